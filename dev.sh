@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# The project's two entry commands (see README):
+#   bash dev.sh run   [args]  set up .venv, then run the main job on its embedded default
+#   bash dev.sh test  [args]  set up .venv, then run the whole test suite
+set -euo pipefail
+cd "$(dirname "$0")"
+
+PY=${PYTHON:-python3.11}
+command -v "$PY" >/dev/null 2>&1 || PY=python3
+VENV=${SWIMMER_VENV:-.venv}
+
+if [ ! -x "$VENV/bin/python" ]; then
+  "$PY" -m venv "$VENV"
+fi
+# Reinstall only when the package metadata changed.
+stamp="$VENV/.installed-$(cat setup.py package.xml | sha1sum | cut -c1-12)"
+if [ ! -f "$stamp" ]; then
+  echo "dev.sh: installing swimmer_ros and its dependencies into $VENV (first run takes a few minutes)" >&2
+  "$VENV/bin/python" -m pip install -q --disable-pip-version-check -e ".[ros,cluster,test]"
+  touch "$stamp"
+fi
+# ament_index_python (used by rclpy and `ros2 run`-style lookups) needs the prefix.
+export AMENT_PREFIX_PATH="$PWD/$VENV${AMENT_PREFIX_PATH:+:$AMENT_PREFIX_PATH}"
+export MPLBACKEND=Agg
+
+cmd=${1:-run}
+[ $# -gt 0 ] && shift
+case "$cmd" in
+  run)  exec "$VENV/bin/swimmer" demo "$@" ;;
+  test) exec "$VENV/bin/python" -m pytest -q "$@" ;;
+  *)    echo "usage: bash dev.sh run|test [args]" >&2; exit 2 ;;
+esac

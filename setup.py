@@ -1,0 +1,58 @@
+"""ament_python package that also installs with plain pip (see README)."""
+from glob import glob
+
+from setuptools import find_packages, setup
+
+PACKAGE = "swimmer_ros"
+
+# Console scripts: `swimmer` is the project's own tool; the node executables are
+# what `ros2 run swimmer_ros <node>` looks up (setup.cfg puts them in lib/swimmer_ros).
+CONSOLE_SCRIPTS = [
+    "swimmer = swimmer_ros.cli.main:main",
+]
+
+# ROS 2 Kilted as PyPI wheels (rclpy 9.1); on a full ROS 2 install these come from the distro.
+ROS_WHEELS = [
+    "ros-rclpy>=9.1,<10",
+    "ros-rmw-fastrtps-cpp>=9.3,<10",
+    "ros-rosgraph-msgs>=2.3,<3",
+] + [
+    f"ros-{name}>=5.5,<6"
+    for name in ("std-msgs", "sensor-msgs", "nav-msgs", "geometry-msgs", "trajectory-msgs",
+                 "visualization-msgs", "diagnostic-msgs", "std-srvs")
+]
+
+setup(
+    name=PACKAGE,
+    version="0.1.0",
+    packages=find_packages(exclude=["test", "test.*", "benchmarks"]),
+    data_files=[
+        ("share/ament_index/resource_index/packages", [f"resource/{PACKAGE}"]),
+        (f"share/{PACKAGE}", ["package.xml"]),
+        (f"share/{PACKAGE}/config", glob("config/*.yaml")),
+    ],
+    python_requires=">=3.10",
+    install_requires=[
+        "numpy>=1.26,<3",
+        "scipy>=1.11,<2",
+        "numba>=0.60,<1",
+        "pyyaml>=6,<7",
+        "matplotlib>=3.8,<4",
+        "tqdm>=4.66,<5",
+        "cma>=3.3,<5",
+        "mcap>=1.2,<2",
+        "zstandard>=0.22,<1",
+    ],
+    extras_require={
+        "ros": ROS_WHEELS,
+        "cluster": ["dask[distributed]>=2024.1"],
+        "test": ["pytest>=8,<10", "pytest-timeout>=2.3,<3", "ruff>=0.6,<1",
+                 "rosbags>=0.10,<1", "dask[distributed]>=2024.1"],
+    },
+    zip_safe=True,
+    maintainer="swimmer_ros developers",
+    maintainer_email="swimmer-ros@example.org",
+    description="Simulation, gait optimisation and control of a multi-link anguilliform swimmer.",
+    license="Apache-2.0",
+    entry_points={"console_scripts": CONSOLE_SCRIPTS},
+)

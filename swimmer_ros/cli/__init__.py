@@ -1,0 +1,1 @@
+"""The ``swimmer`` command-line tool: one subcommand per module in this package."""

@@ -1,0 +1,35 @@
+"""One error base for the package; specific subclasses say which part refused what."""
+
+
+class SwimmerError(Exception):
+    """Base of every error swimmer_ros raises on purpose."""
+
+
+class ParameterError(SwimmerError, ValueError):
+    """A parameter set was given a value outside its allowed range."""
+
+
+class GeometryParameterError(ParameterError):
+    """Swimmer geometry or fluid coefficients out of range."""
+
+
+class GaitParameterError(ParameterError):
+    """Gait parameters out of range."""
+
+
+class SimulationError(SwimmerError, RuntimeError):
+    """The simulation could not proceed (non-finite state, no steady state)."""
+
+
+def check_range(owner: str, name: str, value: float, low: float, high: float,
+                unit: str = "", *, low_open: bool = False, high_open: bool = False,
+                error: type[ParameterError] = ParameterError) -> None:
+    """Raise ``error`` naming ``owner.name``, its value and the allowed range, unless low <= value <= high."""
+    ok = value == value  # NaN fails
+    ok = ok and (value > low if low_open else value >= low)
+    ok = ok and (value < high if high_open else value <= high)
+    if not ok:
+        lo = "(" if low_open else "["
+        hi = ")" if high_open else "]"
+        u = f" {unit}" if unit else ""
+        raise error(f"{owner}: {name}={value!r}{u} is outside {lo}{low}, {high}{hi}{u}")
