@@ -32,4 +32,4 @@ def check_range(owner: str, name: str, value: float, low: float, high: float,
         lo = "(" if low_open else "["
         hi = ")" if high_open else "]"
         u = f" {unit}" if unit else ""
-        raise error(f"{owner}: {name}={value!r}{u} is outside {lo}{low}, {high}{hi}{u}")
+        raise error(f"{owner}: {name}={value!r}{u} is outside {lo}{low:g}, {high:g}{hi}{u}")

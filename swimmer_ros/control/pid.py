@@ -1,0 +1,142 @@
+"""PID controller with output limits, conditional-integration anti-windup and a filtered derivative.
+
+Design choices:
+
+* Anti-windup by **conditional integration** (clamping): the integral is frozen
+  while the output is saturated and the error would drive it further into the
+  limit. The amplitude set point sits on a limit for much of every manoeuvre
+  (s = 1 through each acceleration burst, s = 0 when coasting down), so the
+  integrator must not wind up there; clamping keeps it exactly where it was
+  when saturation began, needs no extra tuning constant (back-calculation
+  needs a tracking time constant T_t that interacts with K_I and the sample
+  time). When the error changes sign the output leaves saturation on the
+  very next step.
+* Derivative **on the measurement** (-K_D dy/dt), not on the error: the set
+  point arrives as steps (speed steps, per-waypoint speeds), and d(error)/dt
+  would turn each into a spike of the set point. For a constant set point
+  both are the same.
+* The derivative is low-pass filtered with time constant
+  ``derivative_time_constant`` (exact first-order discretisation, see
+  :class:`~swimmer_ros.control.filters.LowPassFilter`), which bounds its
+  gain at high frequency to K_D / tau.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from swimmer_ros.control.filters import (ControlParameterError, LowPassFilter, StepClock,
+                                         require_finite)
+from swimmer_ros.errors import check_range
+
+__all__ = ["PidGains", "PidOutput", "Pid"]
+
+
+@dataclass(frozen=True)
+class PidGains:
+    """Gains and limits of :class:`Pid`; units are for the speed loop (error in m/s, output unitless).
+
+    Defaults are the thesis' speed-controller gains (Ch. 5.4.1):
+    K_P = 3 s/m, K_I = 1.5 /m, K_D = 0.1 s^2/m, output limited to [0, 1].
+    """
+
+    kp: float = 3.0
+    """Proportional gain [s/m], in [0, inf)."""
+    ki: float = 1.5
+    """Integral gain [1/m], in [0, inf)."""
+    kd: float = 0.1
+    """Derivative gain [s^2/m], in [0, inf)."""
+    derivative_time_constant: float = 0.05
+    """Time constant of the derivative's first-order filter [s], in [0, inf); 0 = unfiltered."""
+    output_min: float = 0.0
+    """Lower output limit, finite."""
+    output_max: float = 1.0
+    """Upper output limit, in (output_min, inf)."""
+
+    def __post_init__(self) -> None:
+        for name, unit in (("kp", "s/m"), ("ki", "1/m"), ("kd", "s^2/m"),
+                           ("derivative_time_constant", "s")):
+            check_range("PidGains", name, getattr(self, name), 0.0, math.inf, unit,
+                        high_open=True, error=ControlParameterError)
+        check_range("PidGains", "output_min", self.output_min, -math.inf, math.inf,
+                    low_open=True, high_open=True, error=ControlParameterError)
+        check_range("PidGains", "output_max", self.output_max, self.output_min, math.inf,
+                    low_open=True, high_open=True, error=ControlParameterError)
+
+
+@dataclass(frozen=True)
+class PidOutput:
+    """One PID step: the limited output and its parts (before limiting)."""
+
+    value: float
+    """Output, within [output_min, output_max]."""
+    error: float
+    """Set point minus measurement [m/s for the speed loop]."""
+    proportional: float
+    """K_P * error."""
+    integral: float
+    """Integral term (state after this step)."""
+    derivative: float
+    """Filtered -K_D * d(measurement)/dt."""
+    saturated_low: bool
+    """The unlimited output was below output_min."""
+    saturated_high: bool
+    """The unlimited output was above output_max."""
+
+
+class Pid:
+    """Step-based PID: ``update(setpoint, measurement, t) -> PidOutput``, deterministic, with ``reset()``.
+
+    Integration is rectangular with the current error over the elapsed step;
+    the first update after construction or :meth:`reset` only initialises
+    (integral 0, derivative 0). A zero step updates the proportional term only.
+    """
+
+    def __init__(self, gains: PidGains = PidGains()) -> None:
+        self.gains = gains
+        self._clock = StepClock("Pid")
+        self._derivative = LowPassFilter(gains.derivative_time_constant)
+        self.reset()
+
+    @property
+    def integral(self) -> float:
+        """Current integral term [output units]."""
+        return self._integral
+
+    def reset(self) -> None:
+        """Forget integral, derivative and time."""
+        self._integral = 0.0
+        self._last_measurement: float | None = None
+        self._raw_derivative = 0.0
+        self._derivative.reset()
+        self._clock.reset()
+
+    def update(self, setpoint: float, measurement: float, t: float) -> PidOutput:
+        """Advance to time ``t`` [s] and return the output for ``setpoint`` and ``measurement``."""
+        g = self.gains
+        setpoint = require_finite("Pid", "setpoint", setpoint)
+        measurement = require_finite("Pid", "measurement", measurement)
+        dt = self._clock.step(t)
+        error = setpoint - measurement
+        proportional = g.kp * error
+        if dt > 0.0:
+            self._raw_derivative = -g.kd * (measurement - self._last_measurement) / dt
+        derivative = self._derivative.update(self._raw_derivative, t)
+        self._last_measurement = measurement
+
+        unlimited = proportional + self._integral + derivative
+        pushing_up = g.ki * error > 0.0
+        pushing_down = g.ki * error < 0.0
+        frozen = (unlimited >= g.output_max and pushing_up) or (unlimited <= g.output_min and pushing_down)
+        if dt > 0.0 and not frozen:
+            self._integral += g.ki * error * dt
+            unlimited = proportional + self._integral + derivative
+        return PidOutput(
+            value=min(max(unlimited, g.output_min), g.output_max),
+            error=error,
+            proportional=proportional,
+            integral=self._integral,
+            derivative=derivative,
+            saturated_low=unlimited < g.output_min,
+            saturated_high=unlimited > g.output_max,
+        )

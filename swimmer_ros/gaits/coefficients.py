@@ -1,0 +1,52 @@
+"""The common form every gait reduces to: phi_j(t) = R(t) (a_j sin(omega t + p_j) + o_j)."""
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from swimmer_ros.physics import _kernel
+
+
+@dataclass(frozen=True)
+class GaitCoefficients:
+    """Per-joint sinusoid coefficients of one gait, for joints j = 0..n-2 (head to tail).
+
+    amplitude, phase, offset: (n-1,) [rad]; omega [rad/s]; ramp_time [s] of the quintic
+    start ramp R(t) (eq. 5.2) that takes the body from straight and at rest to the gait.
+    """
+
+    amplitude: np.ndarray
+    phase: np.ndarray
+    offset: np.ndarray
+    omega: float
+    ramp_time: float
+
+    @property
+    def period(self) -> float:
+        """[s]"""
+        return 2.0 * np.pi / self.omega
+
+    @property
+    def n_joints(self) -> int:
+        return int(self.amplitude.size)
+
+    def joints(self, t: float) -> np.ndarray:
+        """(3, n-1): joint angles [rad], rates [rad/s] and accelerations [rad/s^2] at time t [s]."""
+        q = np.empty((3, self.n_joints))
+        _kernel.gait_joints(self.amplitude, self.phase, self.offset, self.omega, self.ramp_time,
+                            float(t), q)
+        return q
+
+
+def stack(coefficients: Sequence[GaitCoefficients]) -> tuple[np.ndarray, ...]:
+    """Batch arrays (amplitude, phase, offset (B, n-1); omega, ramp_time (B,)) for the kernel."""
+    sizes = {c.n_joints for c in coefficients}
+    if len(sizes) != 1:
+        raise ValueError(f"all gaits in a batch need the same number of joints, got {sorted(sizes)}")
+    return (np.array([c.amplitude for c in coefficients], dtype=np.float64),
+            np.array([c.phase for c in coefficients], dtype=np.float64),
+            np.array([c.offset for c in coefficients], dtype=np.float64),
+            np.array([c.omega for c in coefficients], dtype=np.float64),
+            np.array([c.ramp_time for c in coefficients], dtype=np.float64))

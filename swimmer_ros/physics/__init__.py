@@ -1,0 +1,1 @@
+"""Physics core: the planar n-link swimmer of thesis Chapter 2 (no rclpy)."""

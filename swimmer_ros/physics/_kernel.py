@@ -1,0 +1,443 @@
+"""Compiled physics kernel: reduced force-balance dynamics of the n-link swimmer.
+
+Conventions (docs/physics.md has the derivation):
+
+- links 0..n-1 run head to tail; link i has centre of mass c_i, angle theta_i and
+  unit vectors e_i = (cos, sin) pointing towards the head, n_i = (-sin, cos);
+- joint j joins links j and j+1 at c_j - (L/2) e_j; its angle is
+  phi_j = theta_{j+1} - theta_j (prescribed, with exact rates);
+- the state is the head link's (x, y, theta, vx, vy, omega).
+
+The thesis's 6n-3 force-balance system (eqs. 2.8-2.17) is reduced exactly to
+three unknowns, the head accelerations u = (ax, ay, theta_dd): every link's
+acceleration is affine in u through the kinematic constraints, and the sums of
+all links' force and moment balances (about c_0) eliminate the joint forces.
+Added-mass forces and moments are linear in u and sit on the left-hand side.
+Joint forces and torques are then recovered by recursion from the tail
+(eq. 2.8-2.15 read backwards); the residual left at the head is a check.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit, prange
+
+# Layout of SwimmerParams.as_kernel_array().
+P_L, P_M, P_I, P_MA, P_RHO, P_D, P_CD, P_CA, P_CF, P_CM, P_APERP, P_LAT = range(12)
+
+# Work-array columns, one row per link.
+_TH, _W, _AL0, _EX, _EY, _RX, _RY, _VX, _VY, _DX, _DY, _BX, _BY, _FX, _FY, _TD = range(16)
+N_WORK = 16
+
+# Quantities recorded at every step node by simulate_span (columns of `rec`).
+R_T, R_X, R_Y, R_TH, R_VX, R_VY, R_OM = range(7)        # time and head state
+R_COMX, R_COMY, R_COMVX, R_COMVY, R_COMAX, R_COMAY = range(7, 13)
+R_TAILX, R_TAILY, R_PJ, R_PFL, R_DKE, R_KE, R_RESF, R_REST = range(13, 21)
+N_REC = 21
+
+
+@njit(cache=True)
+def ramp(t: float, t_ramp: float) -> tuple:
+    """Quintic start ramp R(t) of eq. 5.2 and its first two derivatives."""
+    if t >= t_ramp:
+        return 1.0, 0.0, 0.0
+    if t <= 0.0:
+        return 0.0, 0.0, 0.0
+    s = t / t_ramp
+    r = s * s * s * (10.0 - 15.0 * s + 6.0 * s * s)
+    dr = 30.0 * s * s * (1.0 - s) * (1.0 - s) / t_ramp
+    ddr = 60.0 * s * (1.0 - s) * (1.0 - 2.0 * s) / (t_ramp * t_ramp)
+    return r, dr, ddr
+
+
+@njit(cache=True)
+def gait_joints(amp, phase, offset, omega, t_ramp, t, q):
+    """Joint angles of phi_j = R(t) (amp_j sin(omega t + phase_j) + offset_j).
+
+    Writes q[0] = phi, q[1] = phi_dot, q[2] = phi_ddot, each (n-1,) [rad, rad/s, rad/s^2].
+    Every gait family of the thesis reduces to these coefficients.
+    """
+    r, dr, ddr = ramp(t, t_ramp)
+    for j in range(amp.size):
+        arg = omega * t + phase[j]
+        s = math.sin(arg)
+        c = math.cos(arg)
+        g = amp[j] * s + offset[j]
+        dg = amp[j] * omega * c
+        ddg = -amp[j] * omega * omega * s
+        q[0, j] = r * g
+        q[1, j] = dr * g + r * dg
+        q[2, j] = ddr * g + 2.0 * dr * dg + r * ddg
+
+
+@njit(cache=True)
+def _square_integrals(u, w, a, b):
+    """int_a^b (u + w x)^2 dx and int_a^b x (u + w x)^2 dx."""
+    i0 = u * u * (b - a) + u * w * (b * b - a * a) + w * w * (b ** 3 - a ** 3) / 3.0
+    i1 = (u * u * (b * b - a * a) / 2.0 + 2.0 * u * w * (b ** 3 - a ** 3) / 3.0
+          + w * w * (b ** 4 - a ** 4) / 4.0)
+    return i0, i1
+
+
+@njit(cache=True)
+def _strip_drag(u, w, h):
+    """Exact int_-h^h v|v| dx and int_-h^h x v|v| dx for v(x) = u + w x.
+
+    v|v| is +-v^2 on either side of the zero crossing, so the integral splits
+    there into two polynomial pieces.
+    """
+    x0 = 2.0 * h
+    if w != 0.0:
+        x0 = -u / w
+    if -h < x0 < h:
+        bounds = ((-h, x0), (x0, h))
+    else:
+        bounds = ((-h, h), (h, h))
+    i0 = 0.0
+    i1 = 0.0
+    for a, b in bounds:
+        if b > a:
+            sign = 1.0 if u + w * 0.5 * (a + b) >= 0.0 else -1.0
+            p0, p1 = _square_integrals(u, w, a, b)
+            i0 += sign * p0
+            i1 += sign * p1
+    return i0, i1
+
+
+@njit(cache=True)
+def _kinematics_and_fluid(state, q, p, W):
+    """Fill W with every link's kinematics (affine in u) and velocity-dependent fluid loads."""
+    n = W.shape[0]
+    h = 0.5 * p[P_L]
+    lat = 0.5 * p[P_CD] * p[P_RHO] * p[P_D]          # lateral drag per unit length / v^2
+    fric = 0.5 * p[P_RHO] * p[P_D] * p[P_L] * p[P_CF]  # eq. 2.21
+    ca_ma = p[P_CA] * p[P_MA]
+    link_frame = p[P_APERP] == 1.0
+    strip = p[P_LAT] == 1.0
+    for i in range(n):
+        if i == 0:
+            W[0, _TH] = state[2]
+            W[0, _W] = state[5]
+            W[0, _AL0] = 0.0
+        else:
+            W[i, _TH] = W[i - 1, _TH] + q[0, i - 1]
+            W[i, _W] = W[i - 1, _W] + q[1, i - 1]
+            W[i, _AL0] = W[i - 1, _AL0] + q[2, i - 1]
+        W[i, _EX] = math.cos(W[i, _TH])
+        W[i, _EY] = math.sin(W[i, _TH])
+        ex, ey, wi = W[i, _EX], W[i, _EY], W[i, _W]
+        if i == 0:
+            W[0, _RX] = 0.0
+            W[0, _RY] = 0.0
+            W[0, _VX] = state[3]
+            W[0, _VY] = state[4]
+            W[0, _DX] = 0.0
+            W[0, _DY] = 0.0
+            W[0, _BX] = 0.0
+            W[0, _BY] = 0.0
+        else:
+            k = i - 1
+            pex, pey, pw, pal = W[k, _EX], W[k, _EY], W[k, _W], W[k, _AL0]
+            al = W[i, _AL0]
+            # c_i = c_k - h (e_k + e_i); d/dt e = w n, n = (-ey, ex).
+            W[i, _RX] = W[k, _RX] - h * (pex + ex)
+            W[i, _RY] = W[k, _RY] - h * (pey + ey)
+            W[i, _VX] = W[k, _VX] + h * (pw * pey + wi * ey)
+            W[i, _VY] = W[k, _VY] - h * (pw * pex + wi * ex)
+            # d^2/dt^2 e = theta_dd n - w^2 e with theta_dd = u2 + al: the u2 part goes to D.
+            W[i, _DX] = W[k, _DX] + h * (pey + ey)
+            W[i, _DY] = W[k, _DY] - h * (pex + ex)
+            W[i, _BX] = W[k, _BX] - h * (-pal * pey - pw * pw * pex - al * ey - wi * wi * ex)
+            W[i, _BY] = W[k, _BY] - h * (pal * pex - pw * pw * pey + al * ex - wi * wi * ey)
+        vx, vy = W[i, _VX], W[i, _VY]
+        nx, ny = -ey, ex
+        vperp = vx * nx + vy * ny
+        vpar = vx * ex + vy * ey
+        i0, i1 = _strip_drag(vperp, wi, h)
+        if strip:
+            fperp = -lat * i0
+        else:
+            fperp = -lat * 2.0 * h * vperp * abs(vperp)
+        if link_frame:
+            # a_perp = d/dt (v . n) = a . n - w v_par: the known part moves to the right.
+            fperp += ca_ma * wi * vpar
+        fpar = -fric * vpar * math.sqrt(vx * vx + vy * vy)
+        W[i, _FX] = fperp * nx + fpar * ex
+        W[i, _FY] = fperp * ny + fpar * ey
+        W[i, _TD] = -lat * i1
+
+
+@njit(cache=True)
+def _det3(a, b, c, d, e, f, g, h, i):
+    return a * (e * i - f * h) - b * (d * i - f * g) + c * (d * h - e * g)
+
+
+@njit(cache=True)
+def head_accelerations(state, q, p, W):
+    """Head accelerations (ax, ay, theta_dd) for head state and joint motion q (3, n-1).
+
+    Assembles the 3x3 system H u = b from the sums of every link's balances (no
+    allocation: this is the innermost call) and solves it by Cramer's rule; H is
+    a mass matrix, positive definite up to the moment-arm coupling.
+    """
+    _kinematics_and_fluid(state, q, p, W)
+    n = W.shape[0]
+    m = p[P_M]
+    ca_ma = p[P_CA] * p[P_MA]
+    J = p[P_I] + p[P_CM] * p[P_MA] * p[P_L] ** 2 / 12.0
+    h00 = h01 = h11 = h02 = h12 = h20 = h21 = h22 = 0.0
+    b0 = b1 = b2 = 0.0
+    for i in range(n):
+        nx, ny = -W[i, _EY], W[i, _EX]
+        rx, ry = W[i, _RX], W[i, _RY]
+        dx, dy = W[i, _DX], W[i, _DY]
+        bx, by = W[i, _BX], W[i, _BY]
+        fx, fy = W[i, _FX], W[i, _FY]
+        rn = rx * ny - ry * nx
+        nd = nx * dx + ny * dy
+        nb = nx * bx + ny * by
+        # K a = m a + C_A m_a (n . a) n, and r x (K a).
+        h00 += m + ca_ma * nx * nx
+        h01 += ca_ma * nx * ny
+        h11 += m + ca_ma * ny * ny
+        h02 += m * dx + ca_ma * nd * nx
+        h12 += m * dy + ca_ma * nd * ny
+        h20 += -m * ry + ca_ma * nx * rn
+        h21 += m * rx + ca_ma * ny * rn
+        h22 += J + m * (rx * dy - ry * dx) + ca_ma * nd * rn
+        b0 += fx - (m * bx + ca_ma * nb * nx)
+        b1 += fy - (m * by + ca_ma * nb * ny)
+        b2 += (W[i, _TD] + rx * fy - ry * fx - J * W[i, _AL0]
+               - m * (rx * by - ry * bx) - ca_ma * nb * rn)
+    det = _det3(h00, h01, h02, h01, h11, h12, h20, h21, h22)
+    return (_det3(b0, h01, h02, b1, h11, h12, b2, h21, h22) / det,
+            _det3(h00, b0, h02, h01, b1, h12, h20, b2, h22) / det,
+            _det3(h00, h01, b0, h01, h11, b1, h20, h21, b2) / det)
+
+
+@njit(cache=True)
+def loads(state, q, p, W, u, torque, rec, row):
+    """Joint torques (n-1,) [N m] and the energetics of one instant, after head_accelerations.
+
+    torque[j] is the moment link j+1 exerts on link j; joint power is -torque[j] * phi_dot[j]
+    (eq. 2.23; positive when the actuator delivers energy). Writes centre-of-mass,
+    tail-tip, power and residual columns of rec[row].
+    """
+    n = W.shape[0]
+    h = 0.5 * p[P_L]
+    m = p[P_M]
+    I = p[P_I]
+    ca_ma = p[P_CA] * p[P_MA]
+    jm = p[P_CM] * p[P_MA] * p[P_L] ** 2 / 12.0
+    fx_next = 0.0  # force on link i from link i+1 (zero beyond the tail)
+    fy_next = 0.0
+    t_next = 0.0
+    p_fluid = 0.0
+    dke = 0.0
+    ke = 0.0
+    comx = comy = comvx = comvy = comax = comay = 0.0
+    for i in range(n - 1, -1, -1):
+        ex, ey = W[i, _EX], W[i, _EY]
+        nx, ny = -ey, ex
+        ax = u[0] + u[2] * W[i, _DX] + W[i, _BX]
+        ay = u[1] + u[2] * W[i, _DY] + W[i, _BY]
+        thdd = u[2] + W[i, _AL0]
+        vx, vy = W[i, _VX], W[i, _VY]
+        wi = W[i, _W]
+        na = nx * ax + ny * ay
+        ffx = W[i, _FX] - ca_ma * na * nx
+        ffy = W[i, _FY] - ca_ma * na * ny
+        tf = W[i, _TD] - jm * thdd
+        # m a_i = F_i - F_{i-1} + F_fluid, with F_i from link i+1 at joint i (-h e_i).
+        fx_prev = fx_next + ffx - m * ax
+        fy_prev = fy_next + ffy - m * ay
+        # I thdd = T_i - T_{i-1} + T_fluid + (-h e) x F_i - (h e) x F_{i-1}
+        cross_next = -h * (ex * fy_next - ey * fx_next)
+        cross_prev = h * (ex * fy_prev - ey * fx_prev)
+        t_prev = t_next + tf + cross_next - cross_prev - I * thdd
+        if i > 0:
+            torque[i - 1] = t_prev
+        p_fluid += ffx * vx + ffy * vy + tf * wi
+        dke += m * (vx * ax + vy * ay) + I * wi * thdd
+        ke += 0.5 * m * (vx * vx + vy * vy) + 0.5 * I * wi * wi
+        comx += W[i, _RX]
+        comy += W[i, _RY]
+        comvx += vx
+        comvy += vy
+        comax += ax
+        comay += ay
+        fx_next, fy_next, t_next = fx_prev, fy_prev, t_prev
+    pj = 0.0
+    for j in range(n - 1):
+        pj += -torque[j] * q[1, j]
+    rec[row, R_X] = state[0]
+    rec[row, R_Y] = state[1]
+    rec[row, R_TH] = state[2]
+    rec[row, R_VX] = state[3]
+    rec[row, R_VY] = state[4]
+    rec[row, R_OM] = state[5]
+    rec[row, R_COMX] = state[0] + comx / n
+    rec[row, R_COMY] = state[1] + comy / n
+    rec[row, R_COMVX] = comvx / n
+    rec[row, R_COMVY] = comvy / n
+    rec[row, R_COMAX] = comax / n
+    rec[row, R_COMAY] = comay / n
+    rec[row, R_TAILX] = state[0] + W[n - 1, _RX] - h * W[n - 1, _EX]
+    rec[row, R_TAILY] = state[1] + W[n - 1, _RY] - h * W[n - 1, _EY]
+    rec[row, R_PJ] = pj
+    rec[row, R_PFL] = p_fluid
+    rec[row, R_DKE] = dke
+    rec[row, R_KE] = ke
+    # What is left at the head once every other balance is used: zero up to rounding.
+    rec[row, R_RESF] = math.sqrt(fx_next * fx_next + fy_next * fy_next)
+    rec[row, R_REST] = t_next
+
+
+@njit(cache=True)
+def rk4_step(state, dt, u0, q_half, q_end, p, W):
+    """Advance the head state (x, y, theta, vx, vy, omega) in place by one classical RK4 step.
+
+    u0 are the head accelerations already solved at the step's start (reused as
+    the first stage); q_half and q_end are the joint motions at t + dt/2 and t + dt.
+    """
+    s = np.empty(6)
+    k1 = (state[3], state[4], state[5], u0[0], u0[1], u0[2])
+    for c in range(6):
+        s[c] = state[c] + 0.5 * dt * k1[c]
+    a = head_accelerations(s, q_half, p, W)
+    k2 = (s[3], s[4], s[5], a[0], a[1], a[2])
+    for c in range(6):
+        s[c] = state[c] + 0.5 * dt * k2[c]
+    a = head_accelerations(s, q_half, p, W)
+    k3 = (s[3], s[4], s[5], a[0], a[1], a[2])
+    for c in range(6):
+        s[c] = state[c] + dt * k3[c]
+    a = head_accelerations(s, q_end, p, W)
+    k4 = (s[3], s[4], s[5], a[0], a[1], a[2])
+    for c in range(6):
+        state[c] += dt / 6.0 * (k1[c] + 2.0 * k2[c] + 2.0 * k3[c] + k4[c])
+
+
+@njit(cache=True)
+def simulate_span(state, t0, dt, n_steps, amp, phase, offset, omega, t_ramp, p, rec, jpow):
+    """Integrate a coefficient gait for n_steps from (state, t0), recording every node.
+
+    rec (n_steps+1, N_REC) and jpow (n_steps+1, n-1) [W per joint] are filled;
+    state is advanced in place.
+    """
+    nj = amp.size
+    W = np.empty((nj + 1, N_WORK))
+    q0 = np.empty((3, nj))
+    qh = np.empty((3, nj))
+    q1 = np.empty((3, nj))
+    torque = np.empty(nj)
+    gait_joints(amp, phase, offset, omega, t_ramp, t0, q0)
+    for k in range(n_steps + 1):
+        t = t0 + k * dt
+        u = head_accelerations(state, q0, p, W)
+        loads(state, q0, p, W, u, torque, rec, k)
+        rec[k, R_T] = t
+        for j in range(nj):
+            jpow[k, j] = -torque[j] * q0[1, j]
+        if k == n_steps:
+            break
+        gait_joints(amp, phase, offset, omega, t_ramp, t + 0.5 * dt, qh)
+        gait_joints(amp, phase, offset, omega, t_ramp, t + dt, q1)
+        rk4_step(state, dt, u, qh, q1, p, W)
+        q0[:, :] = q1
+
+
+# Columns of steady_batch's output.
+STEADY_COLUMNS = ("speed", "power_abs", "power_net", "te_abs", "te_net", "strouhal",
+                  "t_steady", "joint_power_peak", "tail_amplitude", "turn_rate",
+                  "converged", "cycles")
+
+
+@njit(cache=True)
+def _steady_one(amp, phase, offset, omega, t_ramp, p, steps, tol, max_cycles, out):
+    nj = amp.size
+    period = 2.0 * math.pi / omega
+    dt = period / steps
+    state = np.zeros(6)
+    rec = np.empty((steps + 1, N_REC))
+    jpow = np.empty((steps + 1, nj))
+    # First cycle that starts after the ramp has ended: steady state is judged from there.
+    first = int(math.ceil(t_ramp / period - 1e-12))
+    prev = -1.0
+    converged = 0.0
+    cycle = 0
+    for cycle in range(max_cycles):
+        simulate_span(state, cycle * period, dt, steps, amp, phase, offset, omega, t_ramp, p,
+                      rec, jpow)
+        if cycle < first:
+            continue
+        dx = rec[steps, R_COMX] - rec[0, R_COMX]
+        dy = rec[steps, R_COMY] - rec[0, R_COMY]
+        speed = math.sqrt(dx * dx + dy * dy) / period
+        if prev >= 0.0 and abs(speed - prev) <= tol * speed + 1e-9:
+            converged = 1.0
+            break
+        prev = speed
+    # Metrics of the last simulated cycle (trapezoid rule over the step nodes).
+    dx = rec[steps, R_COMX] - rec[0, R_COMX]
+    dy = rec[steps, R_COMY] - rec[0, R_COMY]
+    dist = math.sqrt(dx * dx + dy * dy)
+    speed = dist / period
+    p_abs = 0.0
+    p_net = 0.0
+    peak = 0.0
+    for k in range(steps):
+        p_net += 0.5 * (rec[k, R_PJ] + rec[k + 1, R_PJ])
+        for j in range(nj):
+            p_abs += 0.5 * (abs(jpow[k, j]) + abs(jpow[k + 1, j]))
+            peak = max(peak, abs(jpow[k, j]))
+    p_abs /= steps
+    p_net /= steps
+    # Tail-tip excursion across the mean swimming direction over the cycle.
+    ux, uy = (dx / dist, dy / dist) if dist > 0.0 else (math.cos(rec[0, R_TH]), math.sin(rec[0, R_TH]))
+    lo = 1e300
+    hi = -1e300
+    for k in range(steps + 1):
+        lat = -(rec[k, R_TAILX] - rec[0, R_COMX]) * uy + (rec[k, R_TAILY] - rec[0, R_COMY]) * ux
+        lo = min(lo, lat)
+        hi = max(hi, lat)
+    tail = hi - lo
+    out[0] = speed
+    out[1] = p_abs
+    out[2] = p_net
+    out[3] = speed / p_abs if p_abs > 0.0 else 0.0
+    out[4] = speed / p_net if p_net > 0.0 else math.inf
+    out[5] = tail / period / speed if speed > 0.0 else math.inf
+    out[6] = (cycle + 1) * period
+    out[7] = peak
+    out[8] = tail
+    out[9] = (rec[steps, R_TH] - rec[0, R_TH]) / period
+    out[10] = converged
+    out[11] = cycle + 1
+
+
+@njit(cache=True, parallel=True)
+def steady_batch(amp, phase, offset, omega, t_ramp, p, steps, tol, max_cycles):
+    """Evaluate B coefficient gaits (rows of amp/phase/offset (B, n-1); omega, t_ramp (B,))
+    from rest to steady state, in parallel across gaits. Returns (B, len(STEADY_COLUMNS))."""
+    B = amp.shape[0]
+    out = np.empty((B, len(STEADY_COLUMNS)))
+    for b in prange(B):
+        _steady_one(amp[b], phase[b], offset[b], omega[b], t_ramp[b], p, steps, tol, max_cycles,
+                    out[b])
+    return out
+
+
+@njit(cache=True, parallel=True)
+def trajectory_batch(amp, phase, offset, omega, t_ramp, p, dt, n_steps):
+    """Record B gaits from rest for n_steps of dt: (B, n_steps+1, N_REC), (B, n_steps+1, n-1)."""
+    B = amp.shape[0]
+    nj = amp.shape[1]
+    rec = np.empty((B, n_steps + 1, N_REC))
+    jpow = np.empty((B, n_steps + 1, nj))
+    for b in prange(B):
+        state = np.zeros(6)
+        simulate_span(state, 0.0, dt, n_steps, amp[b], phase[b], offset[b], omega[b], t_ramp[b],
+                      p, rec[b], jpow[b])
+    return rec, jpow

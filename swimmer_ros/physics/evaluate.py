@@ -1,0 +1,161 @@
+"""Gait evaluation: batched steady state (the optimiser's workhorse), recorded trajectories,
+and manoeuvre metrics (average/peak acceleration over a window).
+
+Steady state is the thesis's (Ch. 2.4): the cycle-mean speed (centre-of-mass
+displacement over one period, divided by the period) changes by less than
+``tol`` (1 % by default) from one cycle to the next, judged from the first
+cycle that starts after the start ramp. Metrics come from that last cycle.
+"""
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from swimmer_ros.errors import ParameterError, check_range
+from swimmer_ros.gaits.coefficients import GaitCoefficients, stack
+from swimmer_ros.gaits.families import Gait
+from swimmer_ros.physics import _kernel
+from swimmer_ros.physics.params import SwimmerParams
+
+STEADY_COLUMNS = _kernel.STEADY_COLUMNS
+
+
+@dataclass(frozen=True)
+class SimSettings:
+    """Integration and steady-state settings.
+
+    steps_per_cycle: fixed RK4 steps per gait period; tol: relative change of the
+    cycle-mean speed that counts as steady (thesis: 0.01); max_cycles: give up
+    after this many periods (the result then has converged = False).
+    """
+
+    steps_per_cycle: int = 64
+    tol: float = 0.01
+    max_cycles: int = 120
+
+    def __post_init__(self) -> None:
+        check_range("SimSettings", "steps_per_cycle", self.steps_per_cycle, 8, 100000)
+        check_range("SimSettings", "tol", self.tol, 0.0, 1.0, low_open=True)
+        check_range("SimSettings", "max_cycles", self.max_cycles, 2, 100000)
+
+
+def _coefficients(gaits: Sequence[Gait | GaitCoefficients], params: SwimmerParams):
+    return [g if isinstance(g, GaitCoefficients) else g.coefficients(params) for g in gaits]
+
+
+def steady_state(gaits: Sequence[Gait | GaitCoefficients], params: SwimmerParams = SwimmerParams(),
+                 settings: SimSettings = SimSettings()) -> np.ndarray:
+    """Evaluate gaits from rest to steady state in one compiled, parallel call.
+
+    Returns a (B, len(STEADY_COLUMNS)) array: speed [m/s], power_abs and power_net [W]
+    (cycle means of sum |P_j| and sum P_j), te_abs and te_net [m/J] (speed / power),
+    strouhal [-] (eq. 4.7, tail-tip peak-to-peak), t_steady [s], joint_power_peak [W]
+    (largest |P_j| in the cycle), tail_amplitude [m], turn_rate [rad/s] (head heading
+    change over the cycle / T), converged (1/0) and cycles simulated.
+    Deterministic: each gait is integrated independently of the others.
+    """
+    if len(gaits) == 0:
+        return np.empty((0, len(STEADY_COLUMNS)))
+    arrays = stack(_coefficients(gaits, params))
+    if arrays[0].shape[1] != params.n_joints:
+        raise ParameterError(f"gaits have {arrays[0].shape[1]} joints but the swimmer has "
+                             f"{params.n_joints}")
+    return _kernel.steady_batch(*arrays, params.as_kernel_array(), settings.steps_per_cycle,
+                                settings.tol, settings.max_cycles)
+
+
+def steady_state_dicts(gaits: Sequence[Gait | GaitCoefficients],
+                       params: SwimmerParams = SwimmerParams(),
+                       settings: SimSettings = SimSettings()) -> list[dict]:
+    """``steady_state`` as one dict per gait (converged as bool, cycles as int)."""
+    rows = []
+    for values in steady_state(gaits, params, settings):
+        row = dict(zip(STEADY_COLUMNS, (float(v) for v in values)))
+        row["converged"] = bool(row["converged"])
+        row["cycles"] = int(row["cycles"])
+        rows.append(row)
+    return rows
+
+
+@dataclass(frozen=True)
+class Trajectory:
+    """A recorded run from rest. Every array has one row per step node.
+
+    t (N,) [s]; head (N, 6) head-link (x, y, theta, vx, vy, omega); com, com_velocity,
+    com_acceleration (N, 2); tail (N, 2) tail-tip position; joint_power (N, n-1) [W];
+    power_joints, power_fluid (fluid -> body), dke_dt [W], ke [J] (N,); residual (N, 2)
+    the head force [N] and torque [N m] left over by the tail-to-head recursion.
+    """
+
+    t: np.ndarray
+    head: np.ndarray
+    com: np.ndarray
+    com_velocity: np.ndarray
+    com_acceleration: np.ndarray
+    tail: np.ndarray
+    joint_power: np.ndarray
+    power_joints: np.ndarray
+    power_fluid: np.ndarray
+    dke_dt: np.ndarray
+    ke: np.ndarray
+    residual: np.ndarray
+
+    @classmethod
+    def from_record(cls, rec: np.ndarray, jpow: np.ndarray) -> Trajectory:
+        k = _kernel
+        return cls(t=rec[:, k.R_T], head=rec[:, k.R_X:k.R_OM + 1],
+                   com=rec[:, k.R_COMX:k.R_COMY + 1], com_velocity=rec[:, k.R_COMVX:k.R_COMVY + 1],
+                   com_acceleration=rec[:, k.R_COMAX:k.R_COMAY + 1],
+                   tail=rec[:, k.R_TAILX:k.R_TAILY + 1], joint_power=jpow,
+                   power_joints=rec[:, k.R_PJ], power_fluid=rec[:, k.R_PFL],
+                   dke_dt=rec[:, k.R_DKE], ke=rec[:, k.R_KE],
+                   residual=rec[:, [k.R_RESF, k.R_REST]])
+
+    def cycle_mean_speed(self, period: float) -> np.ndarray:
+        """Speed [m/s] of the centre of mass averaged over each whole period in the record."""
+        per = int(round(period / (self.t[1] - self.t[0])))
+        idx = np.arange(0, self.t.size, per)
+        return np.linalg.norm(np.diff(self.com[idx], axis=0), axis=1) / period
+
+
+def simulate(gaits: Sequence[Gait | GaitCoefficients], duration: float,
+             params: SwimmerParams = SwimmerParams(), steps_per_cycle: int = 64) -> list[Trajectory]:
+    """Record each gait from rest for ``duration`` [s] with steps of T/steps_per_cycle
+    (all gaits of one call must share the period), in one parallel compiled call."""
+    coefs = _coefficients(gaits, params)
+    periods = {round(c.period, 12) for c in coefs}
+    if len(periods) != 1:
+        raise ParameterError(f"simulate: gaits of one call must share a period, got {sorted(periods)}")
+    check_range("simulate", "duration", duration, 0.0, 1e5, "s", low_open=True)
+    dt = coefs[0].period / steps_per_cycle
+    n_steps = int(np.ceil(duration / dt - 1e-9))
+    rec, jpow = _kernel.trajectory_batch(*stack(coefs), params.as_kernel_array(), dt, n_steps)
+    return [Trajectory.from_record(rec[b], jpow[b]) for b in range(len(coefs))]
+
+
+MANEUVER_COLUMNS = ("accel_avg", "accel_peak", "window_speed_peak", "window_speed_end",
+                    "window_power_avg", "window_power_peak", "window_joint_power_peak")
+
+
+def maneuver_metrics(traj: Trajectory, window: float) -> dict:
+    """Acceleration metrics of a start from rest over [0, window] s (thesis Ch. 5.2.2).
+
+    Forward means along the body's initial heading (+x). accel_avg [m/s^2] is the
+    forward centre-of-mass velocity at the window's end over the window; accel_peak
+    the largest forward centre-of-mass acceleration; window_speed_peak/_end [m/s];
+    window_power_avg and _peak [W] of sum_j |P_j|; window_joint_power_peak [W] the
+    largest single-joint |P_j| (the 10 W limit of eq. 5.4 applies to this).
+    """
+    k = int(np.searchsorted(traj.t, window - 1e-9))
+    if k >= traj.t.size:
+        raise ParameterError(f"maneuver_metrics: window={window} s is longer than the record "
+                             f"({traj.t[-1]:.3f} s)")
+    sl = slice(0, k + 1)
+    v = traj.com_velocity[sl, 0]
+    total = np.abs(traj.joint_power[sl]).sum(axis=1)
+    values = (v[-1] / traj.t[k], traj.com_acceleration[sl, 0].max(), v.max(), v[-1],
+              np.trapezoid(total, traj.t[sl]) / traj.t[k], total.max(),
+              np.abs(traj.joint_power[sl]).max())
+    return {name: float(x) for name, x in zip(MANEUVER_COLUMNS, values)}

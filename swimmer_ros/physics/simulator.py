@@ -1,0 +1,112 @@
+"""One swimmer advanced step by step from arbitrary joint commands (the plant node's core).
+
+It runs the same compiled routines as the batched evaluation (head accelerations,
+RK4 step, loads), so the two paths agree to rounding for the same joint motion.
+"""
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+
+from swimmer_ros.errors import SimulationError, check_range
+from swimmer_ros.physics import _kernel
+from swimmer_ros.physics.params import SwimmerParams
+
+JointMotion = Callable[[float], np.ndarray]
+"""t [s] -> (3, n-1) joint angles [rad], rates [rad/s], accelerations [rad/s^2]."""
+
+
+@dataclass(frozen=True)
+class SwimmerSample:
+    """The swimmer at one instant.
+
+    t [s]; head (6,) head-link x, y [m], theta [rad], vx, vy [m/s], omega [rad/s];
+    links (n, 3) every link's centre x, y [m] and angle [rad]; joints (3, n-1) as
+    commanded; torque (n-1,) [N m] (moment of link j+1 on link j); joint_power (n-1,)
+    [W] (-torque * phi_dot, positive when the actuator delivers energy); com, com_velocity
+    (2,); power_fluid [W] (fluid -> body), ke [J].
+    """
+
+    t: float
+    head: np.ndarray
+    links: np.ndarray
+    joints: np.ndarray
+    torque: np.ndarray
+    joint_power: np.ndarray
+    com: np.ndarray
+    com_velocity: np.ndarray
+    power_fluid: float
+    ke: float
+
+    @property
+    def heading(self) -> float:
+        """Head-link angle [rad]."""
+        return float(self.head[2])
+
+
+class Swimmer:
+    """A single swimmer: ``sample = swimmer.step(dt, joints)``.
+
+    The body starts straight along +x (head forward) at rest unless ``head`` is given.
+    """
+
+    def __init__(self, params: SwimmerParams = SwimmerParams(), head: np.ndarray | None = None,
+                 t0: float = 0.0) -> None:
+        self.params = params
+        self._p = params.as_kernel_array()
+        self._W = np.empty((params.n_links, _kernel.N_WORK))
+        self._state = np.zeros(6) if head is None else np.array(head, dtype=np.float64)
+        if self._state.shape != (6,):
+            raise SimulationError(f"Swimmer: head state must have 6 values, got {self._state.shape}")
+        self.t = float(t0)
+
+    @property
+    def head(self) -> np.ndarray:
+        return self._state.copy()
+
+    def _check_joints(self, q: np.ndarray, t: float) -> np.ndarray:
+        q = np.ascontiguousarray(q, dtype=np.float64)
+        if q.shape != (3, self.params.n_joints):
+            raise SimulationError(f"Swimmer: joint motion at t={t} has shape {q.shape}, "
+                                  f"expected (3, {self.params.n_joints})")
+        if not np.all(np.isfinite(q)):
+            raise SimulationError(f"Swimmer: joint motion at t={t} is not finite")
+        return q
+
+    def sample(self, joints: JointMotion) -> SwimmerSample:
+        """The swimmer now, with the joints at ``joints(self.t)``."""
+        q = self._check_joints(joints(self.t), self.t)
+        u = np.array(_kernel.head_accelerations(self._state, q, self._p, self._W))
+        return self._sample(q, u)
+
+    def step(self, dt: float, joints: JointMotion) -> SwimmerSample:
+        """Advance by dt [s] with one RK4 step, the joints following ``joints``; returns the new sample."""
+        check_range("Swimmer.step", "dt", dt, 0.0, 1.0, "s", low_open=True)
+        t = self.t
+        q0 = self._check_joints(joints(t), t)
+        qh = self._check_joints(joints(t + 0.5 * dt), t + 0.5 * dt)
+        q1 = self._check_joints(joints(t + dt), t + dt)
+        u0 = np.array(_kernel.head_accelerations(self._state, q0, self._p, self._W))
+        _kernel.rk4_step(self._state, dt, u0, qh, q1, self._p, self._W)
+        if not np.all(np.isfinite(self._state)):
+            raise SimulationError(f"Swimmer: state became non-finite at t={t + dt}")
+        self.t = t + dt
+        u1 = np.array(_kernel.head_accelerations(self._state, q1, self._p, self._W))
+        return self._sample(q1, u1)
+
+    def _sample(self, q: np.ndarray, u: np.ndarray) -> SwimmerSample:
+        torque = np.empty(self.params.n_joints)
+        rec = np.empty((1, _kernel.N_REC))
+        _kernel.loads(self._state, q, self._p, self._W, u, torque, rec, 0)
+        W = self._W
+        links = np.column_stack([self._state[0] + W[:, _kernel._RX],
+                                 self._state[1] + W[:, _kernel._RY], W[:, _kernel._TH]])
+        r = rec[0]
+        return SwimmerSample(
+            t=self.t, head=self._state.copy(), links=links, joints=q.copy(), torque=torque,
+            joint_power=-torque * q[1],
+            com=np.array([r[_kernel.R_COMX], r[_kernel.R_COMY]]),
+            com_velocity=np.array([r[_kernel.R_COMVX], r[_kernel.R_COMVY]]),
+            power_fluid=float(r[_kernel.R_PFL]), ke=float(r[_kernel.R_KE]))
