@@ -23,7 +23,8 @@ class SwimmerSample:
     """The swimmer at one instant.
 
     t [s]; head (6,) head-link x, y [m], theta [rad], vx, vy [m/s], omega [rad/s];
-    links (n, 3) every link's centre x, y [m] and angle [rad]; joints (3, n-1) as
+    links (n, 3) every link's centre x, y [m] and angle [rad]; link_velocities (n, 3)
+    their vx, vy [m/s] and angular rate [rad/s]; joints (3, n-1) as
     commanded; torque (n-1,) [N m] (moment of link j+1 on link j); joint_power (n-1,)
     [W] (-torque * phi_dot, positive when the actuator delivers energy); com, com_velocity
     (2,); power_fluid [W] (fluid -> body), ke [J].
@@ -32,6 +33,7 @@ class SwimmerSample:
     t: float
     head: np.ndarray
     links: np.ndarray
+    link_velocities: np.ndarray
     joints: np.ndarray
     torque: np.ndarray
     joint_power: np.ndarray
@@ -105,7 +107,9 @@ class Swimmer:
                                  self._state[1] + W[:, _kernel._RY], W[:, _kernel._TH]])
         r = rec[0]
         return SwimmerSample(
-            t=self.t, head=self._state.copy(), links=links, joints=q.copy(), torque=torque,
+            t=self.t, head=self._state.copy(), links=links,
+            link_velocities=W[:, [_kernel._VX, _kernel._VY, _kernel._W]].copy(),
+            joints=q.copy(), torque=torque,
             joint_power=-torque * q[1],
             com=np.array([r[_kernel.R_COMX], r[_kernel.R_COMY]]),
             com_velocity=np.array([r[_kernel.R_COMVX], r[_kernel.R_COMVY]]),

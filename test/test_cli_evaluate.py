@@ -1,0 +1,79 @@
+"""``swimmer evaluate`` as a user runs it: JSON keys, batches, clear errors, no tracebacks."""
+import json
+import subprocess
+import sys
+
+import pytest
+
+from swimmer_ros.cli.main import main
+
+KEYS = {"speed", "power_abs", "power_net", "te_abs", "te_net", "strouhal", "t_steady"}
+
+
+def _run(capsys, *argv):
+    code = main(list(argv))
+    out = capsys.readouterr()
+    return code, out.out, out.err
+
+
+def test_fig26_gait_json(capsys):
+    code, out, _ = _run(capsys, "evaluate", "--gait", "exponential", "--period", "1", "--amplitude",
+                        "0.001", "--exponent", "7", "--wavelength", "1", "--json")
+    assert code == 0
+    row = json.loads(out)
+    assert KEYS <= set(row)
+    assert row["speed"] > 0.1 and row["te_abs"] == pytest.approx(row["speed"] / row["power_abs"])
+
+
+def test_acceleration_gait_reports_window_metrics(capsys):
+    code, out, _ = _run(capsys, "evaluate", "--gait", "acceleration", "--nodes",
+                        "0.3,0.2,0.5,0.4,0.6", "--wavelength", "1.3", "--json")
+    row = json.loads(out)
+    assert code == 0 and row["accel_avg"] > 0 and row["window_joint_power_peak"] > 0
+
+
+def test_batch_matches_single_evaluations(tmp_path, capsys):
+    lines = [{"gait": "spline", "period": 1, "wavelength": 1.32, "nodes": [0.05, 0.1, 0.2, 0.35, 0.5]},
+             {"gait": "serpenoid", "amplitude": 0.2, "wavelength": 0.8}]
+    path = tmp_path / "gaits.jsonl"
+    path.write_text("\n".join(json.dumps(x) for x in lines) + "\n")
+    code, out, _ = _run(capsys, "evaluate", "--batch", str(path))
+    rows = [json.loads(x) for x in out.splitlines()]
+    assert code == 0 and len(rows) == 2
+    code, out, _ = _run(capsys, "evaluate", "--gait", "serpenoid", "--amplitude", "0.2",
+                        "--wavelength", "0.8", "--json")
+    assert json.loads(out)["speed"] == rows[1]["speed"]
+
+
+@pytest.mark.parametrize("argv,needle", [
+    (["--wavelength", "9"], "wavelength=9.0 m is outside [0.2, 3] m"),
+    (["--gait", "spline", "--exponent", "3"], "--exponent does not apply"),
+    (["--batch", "/no/such/file"], "cannot open"),
+    (["--links", "1"], "n_links=1"),
+    (["--tol", "0"], "tol=0.0"),
+])
+def test_bad_options_give_one_clear_line(capsys, argv, needle):
+    code, _, err = _run(capsys, "evaluate", *argv)
+    assert code == 2
+    assert needle in err
+    assert "Traceback" not in err
+
+
+@pytest.mark.parametrize("content,needle", [
+    ('{"gait": "spline", "nodes": [0.05, 9]}\n', "line 1: SplineA: nodes[1]=9.0"),
+    ('{"gait": "spline"}\nnot json\n', "line 2: not valid JSON"),
+    ('{"gait": "spline", "colour": 3}\n', "line 1: unknown field(s) colour"),
+    ("\n", "no gaits"),
+])
+def test_bad_batch_lines_are_named(tmp_path, capsys, content, needle):
+    path = tmp_path / "bad.jsonl"
+    path.write_text(content)
+    code, out, err = _run(capsys, "evaluate", "--batch", str(path))
+    assert code == 2 and needle in err and out == ""
+
+
+def test_console_script_exits_nonzero_without_traceback():
+    proc = subprocess.run([sys.executable, "-m", "swimmer_ros.cli.main", "evaluate", "--period", "9"],
+                          capture_output=True, text=True)
+    assert proc.returncode == 2
+    assert "period=9.0 s is outside [1, 5] s" in proc.stderr and "Traceback" not in proc.stderr
