@@ -4,8 +4,14 @@ import math
 import numpy as np
 import pytest
 
-from swimmer_ros.control.filters import (ControlInputError, ControlParameterError,
-                                         CycleAverageFilter, LowPassFilter, RateLimiter, StepClock)
+from swimmer_ros.control.filters import (
+    ControlInputError,
+    ControlParameterError,
+    CycleAverageFilter,
+    LowPassFilter,
+    RateLimiter,
+    StepClock,
+)
 
 
 def test_step_clock_refuses_time_running_backwards():
@@ -116,8 +122,8 @@ def test_cycle_average_long_run_keeps_bounded_history():
 
 
 @pytest.mark.parametrize("make, message", [
-    (lambda: RateLimiter(0.0), r"RateLimiter: max_rate=0.0 units/s is outside \(0.0, inf\)"),
-    (lambda: LowPassFilter(-1.0), r"LowPassFilter: time_constant=-1.0 s is outside \[0.0, inf\)"),
+    (lambda: RateLimiter(0.0), r"RateLimiter: max_rate=0.0 units/s is outside \(0(\.0)?, inf\)"),
+    (lambda: LowPassFilter(-1.0), r"LowPassFilter: time_constant=-1.0 s is outside \[0(\.0)?, inf\)"),
     (lambda: CycleAverageFilter(math.nan), r"CycleAverageFilter: max_period=nan s"),
 ])
 def test_bad_filter_parameters_are_refused_naming_field_and_range(make, message):

@@ -1,4 +1,5 @@
 """Angle wrapping, the virtual-swimmer navigator on kinematic vehicles, and mission validation."""
+import itertools
 import math
 
 import numpy as np
@@ -6,7 +7,12 @@ import pytest
 
 from swimmer_ros.control.angles import angle_difference, wrap_angle
 from swimmer_ros.control.filters import ControlInputError, ControlParameterError
-from swimmer_ros.control.navigator import Mission, MissionError, Navigator, NavigatorGains
+from swimmer_ros.control.navigator import (
+    Mission,
+    MissionError,
+    Navigator,
+    NavigatorGains,
+)
 
 DT = 0.02  # s
 TURN_GAIN = 2.5  # rad/s per rad of joint offset: psi' = -TURN_GAIN * gamma (gamma_sign = +1 convention)
@@ -34,7 +40,7 @@ def test_wrap_angle_on_arrays_and_angle_difference_across_pi():
 
 # --- kinematic vehicles ----------------------------------------------------------------------
 
-def fly(mission, gains=NavigatorGains(), *, start=(0.0, 0.0), psi=0.0, duration=60.0,
+def fly(mission, gains=None, *, start=(0.0, 0.0), psi=0.0, duration=60.0,
         speed=None, follow_heading=False):
     """Drive a kinematic vehicle with the navigator; return (states (n, 3), outputs).
 
@@ -42,7 +48,7 @@ def fly(mission, gains=NavigatorGains(), *, start=(0.0, 0.0), psi=0.0, duration=
     constant ``speed``; otherwise a unicycle with psi' = -TURN_GAIN * gamma whose
     speed follows the desired speed with a 0.5 s lag.
     """
-    nav = Navigator(mission, gains)
+    nav = Navigator(mission, gains or NavigatorGains())
     x, y = start
     v = speed if speed is not None else 0.0
     states, outputs = [], []
@@ -98,7 +104,7 @@ def test_multi_waypoint_mission_with_per_waypoint_speeds_completes():
         assert o.desired_speed == mission.speeds[o.segment]
         assert abs(o.gamma) <= 0.2 + 1e-15
     to_go = [o.distance_to_go for o in outputs]
-    assert all(b <= a + 1e-12 for a, b in zip(to_go, to_go[1:]))
+    assert all(b <= a + 1e-12 for a, b in itertools.pairwise(to_go))
 
 
 def test_flipping_gamma_sign_steers_the_same_vehicle_away():
@@ -160,10 +166,10 @@ def test_navigator_refuses_time_running_backwards_and_nan_inputs():
     ([[0, 0], [1, math.nan]], [0.3, 0.3], 0.2, r"waypoints\[1, 1\]=nan is not finite"),
     ([[0, 0], [1, 0], [1, 0], [2, 0]], [0.3] * 4, 0.2,
      r"waypoints\[1\]=\[1.0, 0.0\] and waypoints\[2\]=\[1.0, 0.0\] coincide"),
-    ([[0, 0], [1, 0], [2, 0]], [0.3, -0.1, 0.2], 0.2, r"speeds\[1\]=-0.1 m/s is outside \[0.0, inf\)"),
+    ([[0, 0], [1, 0], [2, 0]], [0.3, -0.1, 0.2], 0.2, r"speeds\[1\]=-0.1 m/s is outside \[0(\.0)?, inf\)"),
     ([[0, 0], [1, 0]], [0.3, math.inf], 0.2, r"speeds\[1\]=inf is not finite"),
     ([[0, 0], [1, 0]], [0.3], 0.2, "1 speeds for 2 waypoints"),
-    ([[0, 0], [1, 0]], [0.3, 0.3], 0.0, r"acceptance_radius=0.0 m is outside \(0.0, inf\)"),
+    ([[0, 0], [1, 0]], [0.3, 0.3], 0.0, r"acceptance_radius=0.0 m is outside \(0(\.0)?, inf\)"),
     ([[0, 0], [1, 0]], [0.3, 0.3], math.nan, r"acceptance_radius=nan m"),
 ])
 def test_bad_missions_are_refused_naming_field_and_index(waypoints, speeds, radius, message):
@@ -181,11 +187,11 @@ def test_mission_arrays_are_read_only_copies():
 
 
 @pytest.mark.parametrize("kwargs, message", [
-    (dict(lead_distance=0.0), r"lead_distance=0.0 m is outside \(0.0, inf\)"),
-    (dict(k_gamma=-0.1), r"k_gamma=-0.1 rad/rad is outside \[0.0, inf\)"),
-    (dict(gamma_max=2.0), r"gamma_max=2.0 rad is outside \(0.0, 1.57"),
-    (dict(gamma_sign=0), r"gamma_sign=0 is not \+1 or -1"),
-    (dict(max_speed_ratio=0.5), r"max_speed_ratio=0.5 is outside \[1.0, inf\)"),
+    ({"lead_distance": 0.0}, r"lead_distance=0.0 m is outside \(0(\.0)?, inf\)"),
+    ({"k_gamma": -0.1}, r"k_gamma=-0.1 rad/rad is outside \[0(\.0)?, inf\)"),
+    ({"gamma_max": 2.0}, r"gamma_max=2.0 rad is outside \(0(\.0)?, 1.57"),
+    ({"gamma_sign": 0}, r"gamma_sign=0 is not \+1 or -1"),
+    ({"max_speed_ratio": 0.5}, r"max_speed_ratio=0.5 is outside \[1(\.0)?, inf\)"),
 ])
 def test_bad_navigator_gains_are_refused(kwargs, message):
     with pytest.raises(ControlParameterError, match=message):

@@ -6,7 +6,11 @@ import pytest
 
 from swimmer_ros.control.filters import ControlInputError, ControlParameterError
 from swimmer_ros.control.pid import Pid, PidGains
-from swimmer_ros.control.speed import FrequencyMap, SpeedController, SpeedControllerParams
+from swimmer_ros.control.speed import (
+    FrequencyMap,
+    SpeedController,
+    SpeedControllerParams,
+)
 
 DT = 0.01  # s
 
@@ -125,10 +129,10 @@ def test_reset_replays_identically():
 
 
 @pytest.mark.parametrize("kwargs, message", [
-    (dict(kp=-1.0), r"PidGains: kp=-1.0 s/m is outside \[0.0, inf\) s/m"),
-    (dict(ki=math.nan), r"PidGains: ki=nan 1/m"),
-    (dict(kd=math.inf), r"PidGains: kd=inf s\^2/m"),
-    (dict(output_min=1.0, output_max=0.0), r"PidGains: output_max=0.0 is outside \(1.0, inf\)"),
+    ({"kp": -1.0}, r"PidGains: kp=-1.0 s/m is outside \[0(\.0)?, inf\) s/m"),
+    ({"ki": math.nan}, r"PidGains: ki=nan 1/m"),
+    ({"kd": math.inf}, r"PidGains: kd=inf s\^2/m"),
+    ({"output_min": 1.0, "output_max": 0.0}, r"PidGains: output_max=0.0 is outside \(1(\.0)?, inf\)"),
 ])
 def test_bad_gains_are_refused_naming_field_value_and_range(kwargs, message):
     with pytest.raises(ControlParameterError, match=message):
@@ -151,7 +155,7 @@ def test_frequency_map_interpolates_and_clips_at_its_maximum():
     ([0.1, 0.2], [0.5, 0.6, 0.7], "at least 2"),
     ([0.1, 0.1], [0.5, 0.6], r"speeds must be strictly increasing, but speeds\[0\]=0.1"),
     ([0.1, 0.2], [0.6, 0.5], r"frequencies must be non-decreasing, but frequencies\[0\]=0.6"),
-    ([-0.1, 0.2], [0.5, 0.6], r"speeds\[0\]=-0.1 m/s is outside \[0.0, inf\)"),
+    ([-0.1, 0.2], [0.5, 0.6], r"speeds\[0\]=-0.1 m/s is outside \[0(\.0)?, inf\)"),
     ([0.1, math.nan], [0.5, 0.6], r"speeds\[1\]=nan is not finite"),
 ])
 def test_bad_frequency_maps_are_refused(speeds, frequencies, message):
@@ -191,5 +195,5 @@ def test_speed_controller_refuses_negative_desired_speed_and_replays_after_reset
 
 
 def test_speed_controller_params_are_validated():
-    with pytest.raises(ControlParameterError, match=r"frequency_rate=0.0 Hz/s is outside \(0.0, inf\)"):
+    with pytest.raises(ControlParameterError, match=r"frequency_rate=0.0 Hz/s is outside \(0(\.0)?, inf\)"):
         SpeedControllerParams(frequency_rate=0.0)

@@ -14,19 +14,46 @@ time ``t`` [s], deterministic, with ``reset()``, so ROS nodes and the
 in-process simulator wrap the same objects.
 """
 from swimmer_ros.control.angles import angle_difference, wrap_angle
-from swimmer_ros.control.filters import (ControlInputError, ControlParameterError,
-                                         CycleAverageFilter, LowPassFilter, RateLimiter)
-from swimmer_ros.control.navigator import (Mission, MissionError, Navigator, NavigatorGains,
-                                           NavigatorOutput)
+from swimmer_ros.control.filters import (
+    ControlInputError,
+    ControlParameterError,
+    CycleAverageFilter,
+    LowPassFilter,
+    RateLimiter,
+)
+from swimmer_ros.control.navigator import (
+    Mission,
+    MissionError,
+    Navigator,
+    NavigatorGains,
+    NavigatorOutput,
+)
 from swimmer_ros.control.pid import Pid, PidGains, PidOutput
-from swimmer_ros.control.speed import (FrequencyMap, SpeedCommand, SpeedController,
-                                       SpeedControllerParams)
+from swimmer_ros.control.speed import (
+    FrequencyMap,
+    SpeedCommand,
+    SpeedController,
+    SpeedControllerParams,
+)
 
 __all__ = [
-    "wrap_angle", "angle_difference",
-    "ControlParameterError", "ControlInputError",
-    "RateLimiter", "LowPassFilter", "CycleAverageFilter",
-    "Pid", "PidGains", "PidOutput",
-    "FrequencyMap", "SpeedControllerParams", "SpeedCommand", "SpeedController",
-    "Mission", "MissionError", "NavigatorGains", "NavigatorOutput", "Navigator",
+    "ControlInputError",
+    "ControlParameterError",
+    "CycleAverageFilter",
+    "FrequencyMap",
+    "LowPassFilter",
+    "Mission",
+    "MissionError",
+    "Navigator",
+    "NavigatorGains",
+    "NavigatorOutput",
+    "Pid",
+    "PidGains",
+    "PidOutput",
+    "RateLimiter",
+    "SpeedCommand",
+    "SpeedController",
+    "SpeedControllerParams",
+    "angle_difference",
+    "wrap_angle",
 ]

@@ -5,7 +5,7 @@ import math
 
 import numpy as np
 
-__all__ = ["wrap_angle", "angle_difference"]
+__all__ = ["angle_difference", "wrap_angle"]
 
 
 def wrap_angle(angle: float | np.ndarray) -> float | np.ndarray:

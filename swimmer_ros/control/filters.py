@@ -18,14 +18,14 @@ import numpy as np
 from swimmer_ros.errors import ParameterError, SwimmerError, check_range
 
 __all__ = [
-    "ControlParameterError",
     "ControlInputError",
-    "require_finite",
-    "finite_array",
-    "StepClock",
-    "RateLimiter",
-    "LowPassFilter",
+    "ControlParameterError",
     "CycleAverageFilter",
+    "LowPassFilter",
+    "RateLimiter",
+    "StepClock",
+    "finite_array",
+    "require_finite",
 ]
 
 

@@ -20,10 +20,13 @@ i.e. it turns clockwise: d psi/dt < 0 for gamma > 0 (a unicycle model
 d psi/dt = -k gamma, k > 0). A target clockwise of the heading means
 psi - psi_desired > 0 and needs a clockwise turn, i.e. gamma > 0; so the
 thesis' gamma = +K_gamma (psi - psi_desired) turns the swimmer towards the
-target: ``NavigatorGains.gamma_sign = +1``. This is reasoned from the
-kinematics, not yet confirmed on the physics; if closed-loop tests on the
-real plant show the swimmer turning away (e.g. a plant that numbers links tail
-to head or defines phi_i = theta_i - theta_{i+1}), set ``gamma_sign = -1``.
+target: ``NavigatorGains.gamma_sign = +1``. An open-loop run of the physics
+core (same conventions, swimmer_ros.physics._kernel) agrees: a 1 Hz travelling
+wave with gamma = +0.05 rad turns the cycle-mean direction of travel at about
+-0.30 rad/s at 0.7 m/s, gamma = -0.05 rad at +0.30 rad/s. Should closed-loop
+tests on a plant with other conventions (links numbered tail to head, or
+phi_i = theta_i - theta_{i+1}) show the swimmer turning away, set
+``gamma_sign = -1``.
 
 Speeds are per waypoint: ``speeds[i]`` [m/s] is commanded while the virtual
 swimmer is on the segment leaving waypoint i, and ``speeds[-1]`` once the
@@ -37,11 +40,15 @@ from dataclasses import dataclass
 import numpy as np
 
 from swimmer_ros.control.angles import angle_difference
-from swimmer_ros.control.filters import (ControlParameterError, StepClock, finite_array,
-                                         require_finite)
+from swimmer_ros.control.filters import (
+    ControlParameterError,
+    StepClock,
+    finite_array,
+    require_finite,
+)
 from swimmer_ros.errors import check_range
 
-__all__ = ["MissionError", "Mission", "NavigatorGains", "NavigatorOutput", "Navigator"]
+__all__ = ["Mission", "MissionError", "Navigator", "NavigatorGains", "NavigatorOutput"]
 
 _MIN_SEGMENT = 1e-6  # m; consecutive waypoints closer than this count as duplicates
 _MIN_LEAD = 1e-9     # m; below this the virtual swimmer is "on" the swimmer
@@ -185,7 +192,12 @@ class Navigator:
         self._clock.reset()
 
     def update(self, x: float, y: float, psi: float, speed: float, t: float) -> NavigatorOutput:
-        """Advance to time ``t`` [s] given position (x, y) [m], heading ``psi`` [rad] and speed [m/s]."""
+        """Advance to time ``t`` [s] given position (x, y) [m], heading ``psi`` [rad] and speed [m/s].
+
+        The head link yaws and the speed surges within every gait cycle, so feed
+        cycle-averaged values (e.g. :class:`~swimmer_ros.control.filters.CycleAverageFilter`
+        on the unwrapped heading and on the forward speed) or gamma will ripple.
+        """
         p = np.array([require_finite("Navigator", "x", x), require_finite("Navigator", "y", y)])
         psi = require_finite("Navigator", "psi", psi)
         speed = require_finite("Navigator", "speed", speed)

@@ -25,11 +25,15 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from swimmer_ros.control.filters import (ControlParameterError, LowPassFilter, StepClock,
-                                         require_finite)
+from swimmer_ros.control.filters import (
+    ControlParameterError,
+    LowPassFilter,
+    StepClock,
+    require_finite,
+)
 from swimmer_ros.errors import check_range
 
-__all__ = ["PidGains", "PidOutput", "Pid"]
+__all__ = ["Pid", "PidGains", "PidOutput"]
 
 
 @dataclass(frozen=True)

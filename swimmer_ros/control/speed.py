@@ -21,12 +21,17 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from swimmer_ros.control.filters import (ControlInputError, ControlParameterError, RateLimiter,
-                                         finite_array, require_finite)
+from swimmer_ros.control.filters import (
+    ControlInputError,
+    ControlParameterError,
+    RateLimiter,
+    finite_array,
+    require_finite,
+)
 from swimmer_ros.control.pid import Pid, PidGains
 from swimmer_ros.errors import check_range
 
-__all__ = ["FrequencyMap", "SpeedControllerParams", "SpeedCommand", "SpeedController"]
+__all__ = ["FrequencyMap", "SpeedCommand", "SpeedController", "SpeedControllerParams"]
 
 
 @dataclass(frozen=True, eq=False)
