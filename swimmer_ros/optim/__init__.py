@@ -7,9 +7,19 @@ and is built by name::
     opt = make_optimizer("pso", Bounds([0, 0, 0.2, 1], [10, 0.5, 3, 5]), population=100, seed=1)
     result = run(opt, objective, iterations=300)   # result.best_x, .best_fitness, .history
 """
-from .base import (Bounds, History, Objective, OptimizationResult, Optimizer,
-                   OptimizerParameterError, available_optimizers, load_checkpoint,
-                   make_optimizer, run, save_checkpoint)
+from .base import (
+    Bounds,
+    History,
+    Objective,
+    OptimizationResult,
+    Optimizer,
+    OptimizerParameterError,
+    available_optimizers,
+    load_checkpoint,
+    make_optimizer,
+    run,
+    save_checkpoint,
+)
 from .cmaes import CMAES, CMAESOptions
 from .executors import DaskExecutor, Executor, ProcessExecutor, SerialExecutor
 from .ga import GAOptions, GeneticAlgorithm

@@ -14,11 +14,14 @@ import multiprocessing
 import os
 from abc import ABC, abstractmethod
 from types import TracebackType
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from .base import Objective, OptimizerParameterError, check_option
+
+if TYPE_CHECKING:
+    from typing import Self  # Python >= 3.11; only read by type checkers here
 
 
 def split_population(x: np.ndarray, blocks: int) -> list[np.ndarray]:
@@ -48,7 +51,7 @@ class Executor(ABC):
     def close(self) -> None:
         """Release workers or connections (no-op by default)."""
 
-    def __enter__(self) -> Executor:
+    def __enter__(self) -> Self:
         return self
 
     def __exit__(self, exc_type: type[BaseException] | None, exc: BaseException | None,
@@ -86,7 +89,7 @@ class ProcessExecutor(Executor):
         return _join(blocks, list(self._pool.map(objective, blocks)))
 
     def close(self) -> None:
-        self._pool.shutdown()
+        self._pool.shutdown(cancel_futures=True)
 
 
 class DaskExecutor(Executor):

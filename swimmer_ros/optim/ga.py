@@ -35,10 +35,9 @@ class GAOptions:
     mutation_rate: float = 0.03
 
     def __post_init__(self) -> None:
-        bits = self.bits if isinstance(self.bits, Sequence) else (self.bits,)
         if isinstance(self.bits, Sequence):
-            object.__setattr__(self, "bits", tuple(bits))
-        for i, b in enumerate(bits):
+            object.__setattr__(self, "bits", tuple(self.bits))
+        for i, b in enumerate(self.bits if isinstance(self.bits, tuple) else (self.bits,)):
             check_option("ga", f"bits[{i}]", b, 2, 30, integer=True)
         check_option("ga", "elitism", self.elitism, 0.0, 0.5)
         check_option("ga", "mutation_rate", self.mutation_rate, 0.0, 0.5)
@@ -127,10 +126,8 @@ class GeneticAlgorithm(Optimizer):
         if len(self._n_bits) != bounds.dims:
             raise OptimizerParameterError(
                 f"ga: bits has {len(self._n_bits)} entries for {bounds.dims} parameters")
+        # elitism <= 0.5 leaves room for children; round() absorbs 0.05 * 100 = 5.000...01.
         self._n_elite = math.ceil(round(self.options.elitism * self.population, 9))
-        if self._n_elite >= self.population:
-            raise OptimizerParameterError(
-                f"ga: elitism={self.options.elitism} keeps all {self.population} individuals")
         self._children = self._rng.integers(0, 2, (self.population, sum(self._n_bits)),
                                             dtype=np.uint8)
         self._genomes: np.ndarray | None = None
