@@ -15,7 +15,9 @@ MODES = list(itertools.product(("projected", "link_frame"), ("centre", "strip"),
 def _kernel_solution(state, q, params):
     W = np.empty((params.n_links, _kernel.N_WORK))
     pa = params.as_kernel_array()
-    u = np.array(_kernel.head_accelerations(state, q, pa, W))
+    F = np.empty((params.n_links, _kernel.N_FRAME))
+    _kernel.joint_frames(q, F)
+    u = np.array(_kernel.head_accelerations(state, F, pa, W))
     torque = np.empty(params.n_joints)
     rec = np.empty((1, _kernel.N_REC))
     _kernel.loads(state, q, pa, W, u, torque, rec, 0)
@@ -59,3 +61,17 @@ def test_steady_state_matches_literal_rk45_method():
     assert fast["speed"] == pytest.approx(ref["speed"], rel=1e-3)
     assert fast["power_abs"] == pytest.approx(ref["power_abs"], rel=5e-3)
     assert fast["power_net"] == pytest.approx(ref["power_net"], rel=5e-3)
+
+
+def test_strip_integrals_against_quadrature():
+    from scipy.integrate import quad
+    h = 0.05
+    rng = np.random.default_rng(7)
+    cases = [(0.3, 0.0), (0.0, 2.0), (-0.02, 3.0), (0.02, -3.0), (0.1, 2.0), (-0.1, -2.0)]
+    cases += [tuple(rng.normal(size=2) * (0.2, 4.0)) for _ in range(20)]
+    for u, w in cases:
+        f = lambda x: (u + w * x) * abs(u + w * x)            # noqa: E731
+        i0, i1 = _kernel._strip_drag(u, w, h)
+        assert i0 == pytest.approx(quad(f, -h, h, points=[-u / w] if w else None)[0], abs=1e-13)
+        assert i1 == pytest.approx(quad(lambda x: x * f(x), -h, h,
+                                        points=[-u / w] if w else None)[0], abs=1e-13)

@@ -84,30 +84,45 @@ def _square_integrals(u, w, a, b):
 def _strip_drag(u, w, h):
     """Exact int_-h^h v|v| dx and int_-h^h x v|v| dx for v(x) = u + w x.
 
-    v|v| is +-v^2 on either side of the zero crossing, so the integral splits
-    there into two polynomial pieces.
+    v|v| is +-v^2 on either side of the zero crossing x0 = -u/w, so with a crossing
+    inside the link the integral is s (2 P[-h, x0] - P[-h, h]), s the sign left of x0.
     """
-    x0 = 2.0 * h
-    if w != 0.0:
-        x0 = -u / w
-    if -h < x0 < h:
-        bounds = ((-h, x0), (x0, h))
-    else:
-        bounds = ((-h, h), (h, h))
-    i0 = 0.0
-    i1 = 0.0
-    for a, b in bounds:
-        if b > a:
-            sign = 1.0 if u + w * 0.5 * (a + b) >= 0.0 else -1.0
-            p0, p1 = _square_integrals(u, w, a, b)
-            i0 += sign * p0
-            i1 += sign * p1
-    return i0, i1
+    full0 = 2.0 * h * u * u + 2.0 * h ** 3 * w * w / 3.0
+    full1 = 4.0 * u * w * h ** 3 / 3.0
+    if abs(u) >= abs(w) * h:          # no sign change inside the link
+        sign = 1.0 if u >= 0.0 else -1.0
+        return sign * full0, sign * full1
+    x0 = -u / w
+    left0, left1 = _square_integrals(u, w, -h, x0)
+    sign = 1.0 if w < 0.0 else -1.0   # v < 0 left of the root when w > 0
+    return sign * (2.0 * left0 - full0), sign * (2.0 * left1 - full1)
+
+
+N_FRAME = 5
 
 
 @njit(cache=True)
-def _kinematics_and_fluid(state, q, p, W):
-    """Fill W with every link's kinematics (affine in u) and velocity-dependent fluid loads."""
+def joint_frames(q, F):
+    """Each link's orientation relative to the head from joint motion q (3, n-1).
+
+    F (n, 5): Phi_i = phi_0 + ... + phi_{i-1}, its cos and sin, and its first two
+    rates. Computed once per joint motion, so the four RK4 stages pay for the
+    joints' trigonometry only twice per step (the heading costs one sin/cos).
+    """
+    F[0, :] = 0.0
+    F[0, 1] = 1.0
+    for i in range(1, F.shape[0]):
+        F[i, 0] = F[i - 1, 0] + q[0, i - 1]
+        F[i, 1] = math.cos(F[i, 0])
+        F[i, 2] = math.sin(F[i, 0])
+        F[i, 3] = F[i - 1, 3] + q[1, i - 1]
+        F[i, 4] = F[i - 1, 4] + q[2, i - 1]
+
+
+@njit(cache=True)
+def _kinematics_and_fluid(state, F, p, W):
+    """Fill W with every link's kinematics (affine in u) and velocity-dependent fluid loads,
+    for head state and joint frames F (see joint_frames)."""
     n = W.shape[0]
     h = 0.5 * p[P_L]
     lat = 0.5 * p[P_CD] * p[P_RHO] * p[P_D]          # lateral drag per unit length / v^2
@@ -115,17 +130,14 @@ def _kinematics_and_fluid(state, q, p, W):
     ca_ma = p[P_CA] * p[P_MA]
     link_frame = p[P_APERP] == 1.0
     strip = p[P_LAT] == 1.0
+    c0 = math.cos(state[2])
+    s0 = math.sin(state[2])
     for i in range(n):
-        if i == 0:
-            W[0, _TH] = state[2]
-            W[0, _W] = state[5]
-            W[0, _AL0] = 0.0
-        else:
-            W[i, _TH] = W[i - 1, _TH] + q[0, i - 1]
-            W[i, _W] = W[i - 1, _W] + q[1, i - 1]
-            W[i, _AL0] = W[i - 1, _AL0] + q[2, i - 1]
-        W[i, _EX] = math.cos(W[i, _TH])
-        W[i, _EY] = math.sin(W[i, _TH])
+        W[i, _TH] = state[2] + F[i, 0]
+        W[i, _W] = state[5] + F[i, 3]
+        W[i, _AL0] = F[i, 4]
+        W[i, _EX] = c0 * F[i, 1] - s0 * F[i, 2]
+        W[i, _EY] = s0 * F[i, 1] + c0 * F[i, 2]
         ex, ey, wi = W[i, _EX], W[i, _EY], W[i, _W]
         if i == 0:
             W[0, _RX] = 0.0
@@ -174,14 +186,14 @@ def _det3(a, b, c, d, e, f, g, h, i):
 
 
 @njit(cache=True)
-def head_accelerations(state, q, p, W):
-    """Head accelerations (ax, ay, theta_dd) for head state and joint motion q (3, n-1).
+def head_accelerations(state, F, p, W):
+    """Head accelerations (ax, ay, theta_dd) for head state and joint frames F (n, 5).
 
     Assembles the 3x3 system H u = b from the sums of every link's balances (no
     allocation: this is the innermost call) and solves it by Cramer's rule; H is
     a mass matrix, positive definite up to the moment-arm coupling.
     """
-    _kinematics_and_fluid(state, q, p, W)
+    _kinematics_and_fluid(state, F, p, W)
     n = W.shape[0]
     m = p[P_M]
     ca_ma = p[P_CA] * p[P_MA]
@@ -295,25 +307,25 @@ def loads(state, q, p, W, u, torque, rec, row):
 
 
 @njit(cache=True)
-def rk4_step(state, dt, u0, q_half, q_end, p, W):
+def rk4_step(state, dt, u0, F_half, F_end, p, W):
     """Advance the head state (x, y, theta, vx, vy, omega) in place by one classical RK4 step.
 
     u0 are the head accelerations already solved at the step's start (reused as
-    the first stage); q_half and q_end are the joint motions at t + dt/2 and t + dt.
+    the first stage); F_half and F_end are the joint frames at t + dt/2 and t + dt.
     """
     s = np.empty(6)
     k1 = (state[3], state[4], state[5], u0[0], u0[1], u0[2])
     for c in range(6):
         s[c] = state[c] + 0.5 * dt * k1[c]
-    a = head_accelerations(s, q_half, p, W)
+    a = head_accelerations(s, F_half, p, W)
     k2 = (s[3], s[4], s[5], a[0], a[1], a[2])
     for c in range(6):
         s[c] = state[c] + 0.5 * dt * k2[c]
-    a = head_accelerations(s, q_half, p, W)
+    a = head_accelerations(s, F_half, p, W)
     k3 = (s[3], s[4], s[5], a[0], a[1], a[2])
     for c in range(6):
         s[c] = state[c] + dt * k3[c]
-    a = head_accelerations(s, q_end, p, W)
+    a = head_accelerations(s, F_end, p, W)
     k4 = (s[3], s[4], s[5], a[0], a[1], a[2])
     for c in range(6):
         state[c] += dt / 6.0 * (k1[c] + 2.0 * k2[c] + 2.0 * k3[c] + k4[c])
@@ -331,11 +343,15 @@ def simulate_span(state, t0, dt, n_steps, amp, phase, offset, omega, t_ramp, p, 
     q0 = np.empty((3, nj))
     qh = np.empty((3, nj))
     q1 = np.empty((3, nj))
+    F0 = np.empty((nj + 1, N_FRAME))
+    Fh = np.empty((nj + 1, N_FRAME))
+    F1 = np.empty((nj + 1, N_FRAME))
     torque = np.empty(nj)
     gait_joints(amp, phase, offset, omega, t_ramp, t0, q0)
+    joint_frames(q0, F0)
     for k in range(n_steps + 1):
         t = t0 + k * dt
-        u = head_accelerations(state, q0, p, W)
+        u = head_accelerations(state, F0, p, W)
         loads(state, q0, p, W, u, torque, rec, k)
         rec[k, R_T] = t
         for j in range(nj):
@@ -344,8 +360,11 @@ def simulate_span(state, t0, dt, n_steps, amp, phase, offset, omega, t_ramp, p, 
             break
         gait_joints(amp, phase, offset, omega, t_ramp, t + 0.5 * dt, qh)
         gait_joints(amp, phase, offset, omega, t_ramp, t + dt, q1)
-        rk4_step(state, dt, u, qh, q1, p, W)
+        joint_frames(qh, Fh)
+        joint_frames(q1, F1)
+        rk4_step(state, dt, u, Fh, F1, p, W)
         q0[:, :] = q1
+        F0[:, :] = F1
 
 
 # Columns of steady_batch's output.

@@ -33,7 +33,9 @@ def full_system(state: np.ndarray, q: np.ndarray, params: SwimmerParams) -> dict
     p = params.as_kernel_array()
     n = params.n_links
     W = np.empty((n, _kernel.N_WORK))
-    _kernel._kinematics_and_fluid(state, q, p, W)  # kinematics and velocity-dependent loads
+    F = np.empty((n, _kernel.N_FRAME))
+    _kernel.joint_frames(q, F)
+    _kernel._kinematics_and_fluid(state, F, p, W)  # kinematics and velocity-dependent loads
     e = W[:, [_kernel._EX, _kernel._EY]]
     nrm = np.column_stack([-e[:, 1], e[:, 0]])
     omega = W[:, _kernel._W]

@@ -77,11 +77,19 @@ class Swimmer:
             raise SimulationError(f"Swimmer: joint motion at t={t} is not finite")
         return q
 
+    def _frames(self, q: np.ndarray) -> np.ndarray:
+        F = np.empty((self.params.n_links, _kernel.N_FRAME))
+        _kernel.joint_frames(q, F)
+        return F
+
+    def _accelerations(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        F = self._frames(q)
+        return F, np.array(_kernel.head_accelerations(self._state, F, self._p, self._W))
+
     def sample(self, joints: JointMotion) -> SwimmerSample:
         """The swimmer now, with the joints at ``joints(self.t)``."""
         q = self._check_joints(joints(self.t), self.t)
-        u = np.array(_kernel.head_accelerations(self._state, q, self._p, self._W))
-        return self._sample(q, u)
+        return self._sample(q, self._accelerations(q)[1])
 
     def step(self, dt: float, joints: JointMotion) -> SwimmerSample:
         """Advance by dt [s] with one RK4 step, the joints following ``joints``; returns the new sample."""
@@ -90,13 +98,12 @@ class Swimmer:
         q0 = self._check_joints(joints(t), t)
         qh = self._check_joints(joints(t + 0.5 * dt), t + 0.5 * dt)
         q1 = self._check_joints(joints(t + dt), t + dt)
-        u0 = np.array(_kernel.head_accelerations(self._state, q0, self._p, self._W))
-        _kernel.rk4_step(self._state, dt, u0, qh, q1, self._p, self._W)
+        u0 = self._accelerations(q0)[1]
+        _kernel.rk4_step(self._state, dt, u0, self._frames(qh), self._frames(q1), self._p, self._W)
         if not np.all(np.isfinite(self._state)):
             raise SimulationError(f"Swimmer: state became non-finite at t={t + dt}")
         self.t = t + dt
-        u1 = np.array(_kernel.head_accelerations(self._state, q1, self._p, self._W))
-        return self._sample(q1, u1)
+        return self._sample(q1, self._accelerations(q1)[1])
 
     def _sample(self, q: np.ndarray, u: np.ndarray) -> SwimmerSample:
         torque = np.empty(self.params.n_joints)
