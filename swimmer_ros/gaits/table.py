@@ -1,0 +1,179 @@
+"""The optimised gait table the controllers load (thesis Ch. 5.4.1, Fig. 5.8).
+
+Anchors of the amplitude look-up table are optimised gaits ordered by speed:
+set point 0 is the low-speed efficient profile, 1 the acceleration profile, and
+the high-speed efficient profiles lie in between at set points proportional to
+their speeds. Between anchors every joint's amplitude (and the wavelength) is
+interpolated with a monotone cubic (PCHIP), so profiles change smoothly and never
+overshoot their neighbours. The frequency feedforward maps desired speed to
+gait frequency, up to the frequency limit.
+
+On disk the table is a ROS 2 parameter file (``/**: ros__parameters:``, so every
+node picks the entries it declares); parameters must be scalars or flat arrays,
+so the profiles are one ``float64[]`` of ``len(set_points) * n_joints`` values.
+"""
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+import yaml
+from scipy.interpolate import PchipInterpolator
+
+from swimmer_ros.errors import ParameterError
+from swimmer_ros.gaits.families import JOINT_AMPLITUDE_RANGE, WAVELENGTH_RANGE
+
+
+class GaitTableError(ParameterError):
+    """A gait table is malformed or out of bounds."""
+
+
+PREFIX = "gait_table."
+_ARRAYS = ("set_points", "profiles", "wavelengths", "anchor_speeds", "feedforward_speeds",
+           "feedforward_frequencies")
+
+
+def _array(name: str, value, ndim: int = 1) -> np.ndarray:
+    try:
+        a = np.array(value, dtype=np.float64)
+    except (TypeError, ValueError):
+        raise GaitTableError(f"gait table: {name} must be numbers, got {value!r}") from None
+    if a.ndim != ndim or a.size == 0:
+        raise GaitTableError(f"gait table: {name} must be a non-empty {ndim}-d array, got shape {a.shape}")
+    if not np.all(np.isfinite(a)):
+        raise GaitTableError(f"gait table: {name} has non-finite values")
+    return a
+
+
+def _within(name: str, a: np.ndarray, low: float, high: float) -> None:
+    bad = np.flatnonzero((a < low) | (a > high))
+    if bad.size:
+        raise GaitTableError(f"gait table: {name}[{bad[0]}]={a.flat[bad[0]]:g} is outside "
+                             f"[{low:g}, {high:g}]")
+
+
+@dataclass(frozen=True, eq=False)
+class GaitTable:
+    """set_points (K,) from 0 to 1, increasing; profiles (K, n-1) joint amplitudes [rad];
+    wavelengths (K,) [m]; anchor_speeds (K,) [m/s] the speed each anchor was optimised
+    for (the acceleration anchor: its steady speed); feedforward_speeds (M,) increasing
+    [m/s] and feedforward_frequencies (M,) non-decreasing [Hz] up to frequency_limit [Hz];
+    provenance: free-form strings (command, seed, algorithm, budget, fitness, version)."""
+
+    set_points: np.ndarray
+    profiles: np.ndarray
+    wavelengths: np.ndarray
+    anchor_speeds: np.ndarray
+    feedforward_speeds: np.ndarray
+    feedforward_frequencies: np.ndarray
+    frequency_limit: float
+    provenance: dict[str, str] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        for name in _ARRAYS:
+            object.__setattr__(self, name, _array(name, getattr(self, name), 2 if name == "profiles" else 1))
+        k = self.set_points.size
+        if k < 2:
+            raise GaitTableError("gait table: set_points needs at least 2 anchors (0 and 1)")
+        if self.set_points[0] != 0.0 or self.set_points[-1] != 1.0 or np.any(np.diff(self.set_points) <= 0):
+            raise GaitTableError(f"gait table: set_points must rise strictly from 0 to 1, got "
+                                 f"{self.set_points.tolist()}")
+        for name in ("profiles", "wavelengths", "anchor_speeds"):
+            if getattr(self, name).shape[0] != k:
+                raise GaitTableError(f"gait table: {name} has {getattr(self, name).shape[0]} rows "
+                                     f"but there are {k} set points")
+        _within("profiles", self.profiles, *JOINT_AMPLITUDE_RANGE)
+        _within("wavelengths", self.wavelengths, *WAVELENGTH_RANGE)
+        if self.feedforward_speeds.size != self.feedforward_frequencies.size:
+            raise GaitTableError("gait table: feedforward_speeds and feedforward_frequencies differ in length")
+        if np.any(np.diff(self.feedforward_speeds) <= 0) or self.feedforward_speeds[0] < 0:
+            raise GaitTableError("gait table: feedforward_speeds must be >= 0 and strictly increasing")
+        if np.any(np.diff(self.feedforward_frequencies) < 0):
+            raise GaitTableError("gait table: feedforward_frequencies must not decrease")
+        if not 0.0 < float(self.frequency_limit) <= 10.0:
+            raise GaitTableError(f"gait table: frequency_limit={self.frequency_limit!r} Hz is outside (0, 10] Hz")
+        _within("feedforward_frequencies", self.feedforward_frequencies, 0.0, float(self.frequency_limit))
+        object.__setattr__(self, "provenance", {str(a): str(b) for a, b in dict(self.provenance).items()})
+        object.__setattr__(self, "_amp", PchipInterpolator(self.set_points, self.profiles, axis=0))
+        object.__setattr__(self, "_wl", PchipInterpolator(self.set_points, self.wavelengths))
+
+    @property
+    def n_joints(self) -> int:
+        return int(self.profiles.shape[1])
+
+    def amplitude(self, set_point: float) -> np.ndarray:
+        """Joint amplitudes (n-1,) [rad] at a set point, clipped to [0, 1]."""
+        return self._amp(float(np.clip(set_point, 0.0, 1.0)))
+
+    def wavelength(self, set_point: float) -> float:
+        """[m]"""
+        return float(self._wl(float(np.clip(set_point, 0.0, 1.0))))
+
+    def feedforward(self, speed: float) -> float:
+        """Frequency [Hz] for a desired speed [m/s], held at the table's ends."""
+        return float(np.interp(speed, self.feedforward_speeds, self.feedforward_frequencies))
+
+    # -- ROS 2 parameter file ------------------------------------------------------------
+
+    def to_parameters(self) -> dict:
+        """Flat ROS parameters (names prefixed ``gait_table.``)."""
+        out = {PREFIX + "n_joints": self.n_joints, PREFIX + "frequency_limit": float(self.frequency_limit)}
+        for name in _ARRAYS:
+            out[PREFIX + name] = [float(v) for v in getattr(self, name).ravel()]
+        out[PREFIX + "provenance_keys"] = list(self.provenance)
+        out[PREFIX + "provenance_values"] = list(self.provenance.values())
+        return out
+
+    @classmethod
+    def from_parameters(cls, params: Mapping[str, object]) -> GaitTable:
+        """Inverse of to_parameters; a missing or malformed entry raises GaitTableError."""
+        def get(name):
+            if PREFIX + name not in params:
+                raise GaitTableError(f"gait table: parameter {PREFIX + name} is missing")
+            return params[PREFIX + name]
+        n = get("n_joints")
+        if not isinstance(n, int) or n < 1:
+            raise GaitTableError(f"gait table: {PREFIX}n_joints={n!r} must be a positive integer")
+        flat = _array("profiles", get("profiles"))
+        if flat.size % n:
+            raise GaitTableError(f"gait table: profiles has {flat.size} values, not a multiple of "
+                                 f"n_joints={n}")
+        keys = list(params.get(PREFIX + "provenance_keys", []) or [])
+        values = list(params.get(PREFIX + "provenance_values", []) or [])
+        if len(keys) != len(values):
+            raise GaitTableError("gait table: provenance_keys and provenance_values differ in length")
+        return cls(set_points=get("set_points"), profiles=flat.reshape(-1, n),
+                   wavelengths=get("wavelengths"), anchor_speeds=get("anchor_speeds"),
+                   feedforward_speeds=get("feedforward_speeds"),
+                   feedforward_frequencies=get("feedforward_frequencies"),
+                   frequency_limit=float(get("frequency_limit")), provenance=dict(zip(keys, values)))
+
+    def write_yaml(self, path: str | Path, header: str = "") -> None:
+        """Write the ROS 2 parameter file (``/**: ros__parameters:``), with a comment header."""
+        text = yaml.safe_dump({"/**": {"ros__parameters": self.to_parameters()}},
+                              sort_keys=False, width=100)
+        comment = "".join(f"# {line}\n" for line in header.splitlines())
+        Path(path).write_text(comment + text, encoding="utf-8")
+
+    @classmethod
+    def read_yaml(cls, path: str | Path) -> GaitTable:
+        """Load a parameter file written by write_yaml (or by hand in the same layout)."""
+        try:
+            data = yaml.safe_load(Path(path).read_text(encoding="utf-8"))
+        except OSError as exc:
+            raise GaitTableError(f"gait table {path}: cannot read: {exc.strerror}") from None
+        except yaml.YAMLError as exc:
+            raise GaitTableError(f"gait table {path}: not valid YAML: {exc}") from None
+        if not isinstance(data, dict):
+            raise GaitTableError(f"gait table {path}: expected a mapping of node names")
+        for section in data.values():
+            params = section.get("ros__parameters") if isinstance(section, dict) else None
+            if isinstance(params, dict) and PREFIX + "n_joints" in params:
+                try:
+                    return cls.from_parameters(params)
+                except GaitTableError as exc:
+                    raise GaitTableError(f"{path}: {exc}") from None
+        raise GaitTableError(f"gait table {path}: no section with ros__parameters "
+                             f"{PREFIX}n_joints found")
