@@ -111,6 +111,15 @@ class GaitTable:
         """[m]"""
         return float(self._wl(float(np.clip(set_point, 0.0, 1.0))))
 
+    def profile_derivatives(self, set_point: float) -> tuple[np.ndarray, np.ndarray]:
+        """Amplitudes (3, n-1) and wavelength (3,) with their first two derivatives in the set
+        point, for exact joint rates when the set point moves (PCHIP is C1; its second
+        derivative is piecewise continuous)."""
+        s = float(set_point)
+        amp = np.array([self._amp(s, nu) for nu in range(3)])
+        wl = np.array([float(self._wl(s, nu)) for nu in range(3)])
+        return amp, wl
+
     def feedforward(self, speed: float) -> float:
         """Frequency [Hz] for a desired speed [m/s], held at the table's ends."""
         return float(np.interp(speed, self.feedforward_speeds, self.feedforward_frequencies))

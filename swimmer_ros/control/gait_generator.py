@@ -1,0 +1,189 @@
+"""Gait generator: amplitude set point, frequency and turning offset in, joint motion out.
+
+phi_j(t) = e(t) A_j(s(t)) sin(theta(t) + p_j(s(t))) + gamma(t),   p_j = pi - 2 pi s_j / lambda(s)
+
+which is eq. 5.9 with the amplitude profile A(s) and wavelength lambda(s) looked up
+in the gait table at the set point s (0 = low-speed efficient, 1 = acceleration).
+The phase is integrated, theta = 2 pi * integral of f dt, so a frequency change
+never jumps the body. The set point, frequency, offset and an engagement gain e
+(1 while swimming, 0 at rest, so the body starts and stops straight) each follow
+their command through a critically damped second-order filter: continuous in
+value and rate, bounded acceleration, no overshoot after a step from rest.
+Between commands everything has a closed form, so ``joints_at(t)`` gives exact
+angles, rates and accelerations at any future time (what a trajectory horizon needs).
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from swimmer_ros.errors import ParameterError, check_range
+from swimmer_ros.gaits.table import GaitTable
+
+
+@dataclass(frozen=True)
+class GaitGeneratorParams:
+    """Filter time constants [s] and the turning-offset limit [rad]."""
+
+    set_point_time_constant: float = 0.1
+    frequency_time_constant: float = 0.1
+    offset_time_constant: float = 0.2
+    engagement_time_constant: float = 0.3
+    max_offset: float = 0.3
+
+    def __post_init__(self) -> None:
+        for name in ("set_point_time_constant", "frequency_time_constant",
+                     "offset_time_constant", "engagement_time_constant"):
+            check_range("GaitGeneratorParams", name, getattr(self, name), 0.0, 10.0, "s",
+                        low_open=True)
+        check_range("GaitGeneratorParams", "max_offset", self.max_offset, 0.0, math.pi / 2, "rad")
+
+
+@dataclass(frozen=True)
+class GaitCommand:
+    """set_point [-] in [0, 1], frequency [Hz], offset (turning gamma) [rad]."""
+
+    set_point: float
+    frequency: float
+    offset: float
+
+
+@dataclass(frozen=True)
+class CommandResult:
+    """The command as applied (after clipping) and one reason per value that was changed."""
+
+    applied: GaitCommand
+    reasons: tuple[str, ...]
+
+
+@dataclass(frozen=True)
+class GeneratorState:
+    """Filtered set point, frequency [Hz], offset [rad], engagement [-] and phase [rad] at t [s]."""
+
+    t: float
+    set_point: float
+    frequency: float
+    offset: float
+    engagement: float
+    phase: float
+
+
+class _Smoothed:
+    """Critically damped second-order follower x'' = w^2 (r - x) - 2 w x', in closed form."""
+
+    def __init__(self, time_constant: float) -> None:
+        self.w = 1.0 / time_constant
+        self.t0, self.x0, self.v0, self.target = 0.0, 0.0, 0.0, 0.0
+
+    def retarget(self, t: float, target: float) -> None:
+        self.x0, self.v0, _ = self.at(t)
+        self.t0, self.target = t, target
+
+    def at(self, t: float) -> tuple[float, float, float]:
+        """Value, rate and acceleration at t >= t0."""
+        w, tau = self.w, t - self.t0
+        a = self.x0 - self.target
+        b = self.v0 + w * a
+        decay = math.exp(-w * tau)
+        return (self.target + (a + b * tau) * decay, (b - w * (a + b * tau)) * decay,
+                w * (w * (a + b * tau) - 2.0 * b) * decay)
+
+    def integral(self, t: float) -> float:
+        """Integral of the value from t0 to t."""
+        w, tau = self.w, t - self.t0
+        a = self.x0 - self.target
+        b = self.v0 + w * a
+        decay = math.exp(-w * tau)
+        return (self.target * tau + a * (1.0 - decay) / w
+                + b * (1.0 - decay * (1.0 + w * tau)) / (w * w))
+
+
+class GaitGenerator:
+    """Turns (set point, frequency, offset) commands into exact joint motion."""
+
+    def __init__(self, table: GaitTable, params: GaitGeneratorParams = GaitGeneratorParams(),
+                 link_length: float = 0.1) -> None:
+        check_range("GaitGenerator", "link_length", link_length, 0.0, 10.0, "m", low_open=True)
+        self.table = table
+        self.params = params
+        self._s = link_length * np.arange(1, table.n_joints + 1)   # joint body coordinates [m]
+        self._set_point = _Smoothed(params.set_point_time_constant)
+        self._frequency = _Smoothed(params.frequency_time_constant)
+        self._offset = _Smoothed(params.offset_time_constant)
+        self._engagement = _Smoothed(params.engagement_time_constant)
+        self._t0 = 0.0
+        self._phase0 = 0.0
+        self.command_value = GaitCommand(0.0, 0.0, 0.0)
+
+    @property
+    def n_joints(self) -> int:
+        return self.table.n_joints
+
+    def command(self, t: float, set_point: float, frequency: float, offset: float) -> CommandResult:
+        """Apply a new command from time t (not earlier than the previous one).
+
+        Non-finite values keep the previous command for that value; out-of-range values
+        are clipped (frequency to [0, table limit], set point to [0, 1], offset to
+        +-max_offset). Each change is reported in ``reasons``.
+        """
+        if t < self._t0:
+            raise ParameterError(f"GaitGenerator: command time t={t} s is before the previous "
+                                 f"command at {self._t0} s")
+        limits = {"set_point": (0.0, 1.0), "frequency": (0.0, self.table.frequency_limit),
+                  "offset": (-self.params.max_offset, self.params.max_offset)}
+        given = {"set_point": set_point, "frequency": frequency, "offset": offset}
+        applied, reasons = {}, []
+        for name, value in given.items():
+            low, high = limits[name]
+            previous = getattr(self.command_value, name)
+            if not math.isfinite(value):
+                applied[name] = previous
+                reasons.append(f"{name}={value} is not finite; keeping {previous:g}")
+            elif not low <= value <= high:
+                applied[name] = min(max(value, low), high)
+                reasons.append(f"{name}={value:g} is outside [{low:g}, {high:g}]; "
+                               f"clipped to {applied[name]:g}")
+            else:
+                applied[name] = float(value)
+        self._phase0 = self._phase(t)
+        self._t0 = t
+        self._set_point.retarget(t, applied["set_point"])
+        self._frequency.retarget(t, applied["frequency"])
+        self._offset.retarget(t, applied["offset"])
+        self._engagement.retarget(t, 1.0 if applied["frequency"] > 0.0 else 0.0)
+        self.command_value = GaitCommand(**applied)
+        return CommandResult(self.command_value, tuple(reasons))
+
+    def _phase(self, t: float) -> float:
+        return self._phase0 + 2.0 * math.pi * self._frequency.integral(t)
+
+    def state_at(self, t: float) -> GeneratorState:
+        return GeneratorState(t, self._set_point.at(t)[0], self._frequency.at(t)[0],
+                              self._offset.at(t)[0], self._engagement.at(t)[0], self._phase(t))
+
+    def joints_at(self, t: float) -> np.ndarray:
+        """(3, n-1) joint angles [rad], rates [rad/s] and accelerations [rad/s^2] at t [s]
+        (t not earlier than the last command)."""
+        if t < self._t0 - 1e-12:
+            raise ParameterError(f"GaitGenerator: t={t} s is before the last command at {self._t0} s")
+        s, ds, dds = self._set_point.at(t)
+        f, df, _ = self._frequency.at(t)
+        e, de, dde = self._engagement.at(t)
+        g0, dg0, ddg0 = self._offset.at(t)
+        (a, da, dda), (lam, dlam, ddlam) = self.table.profile_derivatives(s)
+        # p_j(s) = pi - 2 pi s_j / lambda(s) and its derivatives in s.
+        k = 2.0 * math.pi * self._s
+        p = math.pi - k / lam
+        dp = k * dlam / lam ** 2
+        ddp = k * (ddlam / lam ** 2 - 2.0 * dlam ** 2 / lam ** 3)
+        psi = self._phase(t) + p
+        dpsi = 2.0 * math.pi * f + dp * ds
+        ddpsi = 2.0 * math.pi * df + ddp * ds * ds + dp * dds
+        sn, cs = np.sin(psi), np.cos(psi)
+        g = a * sn
+        dg = da * ds * sn + a * cs * dpsi
+        ddg = ((dda * ds * ds + da * dds) * sn + 2.0 * da * ds * cs * dpsi
+               - a * sn * dpsi ** 2 + a * cs * ddpsi)
+        return np.array([e * g + g0, de * g + e * dg + dg0, dde * g + 2.0 * de * dg + e * ddg + ddg0])
