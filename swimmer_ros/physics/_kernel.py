@@ -52,23 +52,30 @@ def ramp(t: float, t_ramp: float) -> tuple:
 
 
 @njit(cache=True)
-def gait_joints(amp, phase, offset, omega, t_ramp, t, q):
-    """Joint angles of phi_j = R(t) (amp_j sin(omega t + phase_j) + offset_j).
-
-    Writes q[0] = phi, q[1] = phi_dot, q[2] = phi_ddot, each (n-1,) [rad, rad/s, rad/s^2].
-    Every gait family of the thesis reduces to these coefficients.
-    """
+def _gait_joints(amp, sin_phase, cos_phase, offset, omega, t_ramp, t, q):
+    """gait_joints with sin/cos of the phases precomputed (one sin/cos per instant)."""
     r, dr, ddr = ramp(t, t_ramp)
+    sw = math.sin(omega * t)
+    cw = math.cos(omega * t)
     for j in range(amp.size):
-        arg = omega * t + phase[j]
-        s = math.sin(arg)
-        c = math.cos(arg)
+        s = sw * cos_phase[j] + cw * sin_phase[j]     # sin(omega t + phase_j)
+        c = cw * cos_phase[j] - sw * sin_phase[j]
         g = amp[j] * s + offset[j]
         dg = amp[j] * omega * c
         ddg = -amp[j] * omega * omega * s
         q[0, j] = r * g
         q[1, j] = dr * g + r * dg
         q[2, j] = ddr * g + 2.0 * dr * dg + r * ddg
+
+
+@njit(cache=True)
+def gait_joints(amp, phase, offset, omega, t_ramp, t, q):
+    """Joint angles of phi_j = R(t) (amp_j sin(omega t + phase_j) + offset_j).
+
+    Writes q[0] = phi, q[1] = phi_dot, q[2] = phi_ddot, each (n-1,) [rad, rad/s, rad/s^2].
+    Every gait family of the thesis reduces to these coefficients.
+    """
+    _gait_joints(amp, np.sin(phase), np.cos(phase), offset, omega, t_ramp, t, q)
 
 
 @njit(cache=True)
@@ -347,7 +354,9 @@ def simulate_span(state, t0, dt, n_steps, amp, phase, offset, omega, t_ramp, p, 
     Fh = np.empty((nj + 1, N_FRAME))
     F1 = np.empty((nj + 1, N_FRAME))
     torque = np.empty(nj)
-    gait_joints(amp, phase, offset, omega, t_ramp, t0, q0)
+    sp = np.sin(phase)
+    cp = np.cos(phase)
+    _gait_joints(amp, sp, cp, offset, omega, t_ramp, t0, q0)
     joint_frames(q0, F0)
     for k in range(n_steps + 1):
         t = t0 + k * dt
@@ -358,8 +367,8 @@ def simulate_span(state, t0, dt, n_steps, amp, phase, offset, omega, t_ramp, p, 
             jpow[k, j] = -torque[j] * q0[1, j]
         if k == n_steps:
             break
-        gait_joints(amp, phase, offset, omega, t_ramp, t + 0.5 * dt, qh)
-        gait_joints(amp, phase, offset, omega, t_ramp, t + dt, q1)
+        _gait_joints(amp, sp, cp, offset, omega, t_ramp, t + 0.5 * dt, qh)
+        _gait_joints(amp, sp, cp, offset, omega, t_ramp, t + dt, q1)
         joint_frames(qh, Fh)
         joint_frames(q1, F1)
         rk4_step(state, dt, u, Fh, F1, p, W)
