@@ -34,7 +34,8 @@ def test_interpolation_hits_anchors_and_stays_between_them():
     table = _table()
     np.testing.assert_allclose(table.amplitude(0.3), table.profiles[1])
     mid = table.amplitude(0.5)
-    lo, hi = np.minimum(table.profiles[1], table.profiles[2]), np.maximum(table.profiles[1], table.profiles[2])
+    lo = np.minimum(table.profiles[1], table.profiles[2])
+    hi = np.maximum(table.profiles[1], table.profiles[2])
     assert np.all(mid >= lo - 1e-12) and np.all(mid <= hi + 1e-12)
     np.testing.assert_allclose(table.amplitude(7.0), table.profiles[-1])   # clipped set point
     assert table.feedforward(0.3) == pytest.approx(0.75)

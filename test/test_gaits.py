@@ -6,8 +6,18 @@ import numpy as np
 import pytest
 
 from swimmer_ros.errors import GaitParameterError
-from swimmer_ros.gaits import (GAIT_FAMILIES, Acceleration, Exponential, Flapping, Fourier,
-                               FourierWave, Serpenoid, SplineA, SplineAP, gait_from_dict)
+from swimmer_ros.gaits import (
+    GAIT_FAMILIES,
+    Acceleration,
+    Exponential,
+    Flapping,
+    Fourier,
+    FourierWave,
+    Serpenoid,
+    SplineA,
+    SplineAP,
+    gait_from_dict,
+)
 from swimmer_ros.physics import _kernel
 from swimmer_ros.physics.params import SwimmerParams
 

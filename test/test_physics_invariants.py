@@ -135,7 +135,7 @@ def test_batched_and_single_swimmer_paths_agree():
     traj = simulate([gait], 3.0)[0]
     swimmer = Swimmer(PARAMS)
     dt = traj.t[1] - traj.t[0]
-    for k in range(1, traj.t.size):
+    for _ in range(1, traj.t.size):
         s = swimmer.step(dt, coef.joints)
     np.testing.assert_allclose(s.head, traj.head[-1], rtol=1e-12, atol=1e-12)
     np.testing.assert_allclose(s.com, traj.com[-1], rtol=1e-12, atol=1e-12)

@@ -70,8 +70,13 @@ def test_strip_integrals_against_quadrature():
     cases = [(0.3, 0.0), (0.0, 2.0), (-0.02, 3.0), (0.02, -3.0), (0.1, 2.0), (-0.1, -2.0)]
     cases += [tuple(rng.normal(size=2) * (0.2, 4.0)) for _ in range(20)]
     for u, w in cases:
-        f = lambda x: (u + w * x) * abs(u + w * x)            # noqa: E731
+        def f(x, u=u, w=w):
+            return (u + w * x) * abs(u + w * x)
+
+        def xf(x, f=f):
+            return x * f(x)
+
+        points = [-u / w] if w else None
         i0, i1 = _kernel._strip_drag(u, w, h)
-        assert i0 == pytest.approx(quad(f, -h, h, points=[-u / w] if w else None)[0], abs=1e-13)
-        assert i1 == pytest.approx(quad(lambda x: x * f(x), -h, h,
-                                        points=[-u / w] if w else None)[0], abs=1e-13)
+        assert i0 == pytest.approx(quad(f, -h, h, points=points)[0], abs=1e-13)
+        assert i1 == pytest.approx(quad(xf, -h, h, points=points)[0], abs=1e-13)

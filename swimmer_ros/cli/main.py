@@ -16,6 +16,9 @@ from swimmer_ros.errors import SwimmerError
 
 _SUBCOMMANDS = (
     "swimmer_ros.cli.evaluate_cmd",
+    "swimmer_ros.cli.scenario_cmd",
+    "swimmer_ros.cli.optimize_cmd",
+    "swimmer_ros.cli.study_cmd",
 )
 
 

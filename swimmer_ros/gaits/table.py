@@ -87,13 +87,15 @@ class GaitTable:
         _within("profiles", self.profiles, *JOINT_AMPLITUDE_RANGE)
         _within("wavelengths", self.wavelengths, *WAVELENGTH_RANGE)
         if self.feedforward_speeds.size != self.feedforward_frequencies.size:
-            raise GaitTableError("gait table: feedforward_speeds and feedforward_frequencies differ in length")
+            raise GaitTableError(
+                "gait table: feedforward_speeds and feedforward_frequencies differ in length")
         if np.any(np.diff(self.feedforward_speeds) <= 0) or self.feedforward_speeds[0] < 0:
             raise GaitTableError("gait table: feedforward_speeds must be >= 0 and strictly increasing")
         if np.any(np.diff(self.feedforward_frequencies) < 0):
             raise GaitTableError("gait table: feedforward_frequencies must not decrease")
         if not 0.0 < float(self.frequency_limit) <= 10.0:
-            raise GaitTableError(f"gait table: frequency_limit={self.frequency_limit!r} Hz is outside (0, 10] Hz")
+            raise GaitTableError(
+                f"gait table: frequency_limit={self.frequency_limit!r} Hz is outside (0, 10] Hz")
         _within("feedforward_frequencies", self.feedforward_frequencies, 0.0, float(self.frequency_limit))
         object.__setattr__(self, "provenance", {str(a): str(b) for a, b in dict(self.provenance).items()})
         object.__setattr__(self, "_amp", PchipInterpolator(self.set_points, self.profiles, axis=0))

@@ -246,7 +246,7 @@ def loads(state, q, p, W, u, torque, rec, row):
     n = W.shape[0]
     h = 0.5 * p[P_L]
     m = p[P_M]
-    I = p[P_I]
+    inertia = p[P_I]
     ca_ma = p[P_CA] * p[P_MA]
     jm = p[P_CM] * p[P_MA] * p[P_L] ** 2 / 12.0
     fx_next = 0.0  # force on link i from link i+1 (zero beyond the tail)
@@ -274,12 +274,12 @@ def loads(state, q, p, W, u, torque, rec, row):
         # I thdd = T_i - T_{i-1} + T_fluid + (-h e) x F_i - (h e) x F_{i-1}
         cross_next = -h * (ex * fy_next - ey * fx_next)
         cross_prev = h * (ex * fy_prev - ey * fx_prev)
-        t_prev = t_next + tf + cross_next - cross_prev - I * thdd
+        t_prev = t_next + tf + cross_next - cross_prev - inertia * thdd
         if i > 0:
             torque[i - 1] = t_prev
         p_fluid += ffx * vx + ffy * vy + tf * wi
-        dke += m * (vx * ax + vy * ay) + I * wi * thdd
-        ke += 0.5 * m * (vx * vx + vy * vy) + 0.5 * I * wi * wi
+        dke += m * (vx * ax + vy * ay) + inertia * wi * thdd
+        ke += 0.5 * m * (vx * vx + vy * vy) + 0.5 * inertia * wi * wi
         comx += W[i, _RX]
         comy += W[i, _RY]
         comvx += vx

@@ -1,0 +1,40 @@
+"""``swimmer scenario``: the closed-loop scenarios of thesis Ch. 5.4, in process, faster than real time."""
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+from swimmer_ros.control.mission_file import load_mission
+from swimmer_ros.errors import SwimmerError
+from swimmer_ros.gaits.table import GaitTable
+from swimmer_ros.resources import config_path
+from swimmer_ros.scenarios.runner import SCENARIOS, run_scenarios
+
+NAME = "scenario"
+HELP = ("Run the closed-loop scenarios (speed steps, efficient-only steps, waypoint mission) and "
+        "write metrics (JSON) and plots (PNG).")
+
+
+def add_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("which", nargs="*", metavar="SCENARIO",
+                   help=f"any of {', '.join(SCENARIOS)} or all (default: all)")
+    p.add_argument("--table", help="gait table YAML (default: the package's config/gait_table.yaml)")
+    p.add_argument("--mission", help="mission YAML (default: config/mission_fig513.yaml)")
+    p.add_argument("--out", default="out/scenarios", help="output directory (default out/scenarios)")
+    p.add_argument("--duration", type=float, default=20.0, help="length of each speed step [s]")
+    p.add_argument("--timeout", type=float, default=180.0, help="longest mission [s]")
+
+
+def run(args: argparse.Namespace) -> int:
+    table = GaitTable.read_yaml(args.table or config_path("gait_table.yaml"))
+    plan = load_mission(args.mission or config_path("mission_fig513.yaml"))
+    unknown = sorted(set(args.which) - {*SCENARIOS, "all"})
+    if unknown:
+        raise SwimmerError(f"unknown scenario(s) {', '.join(unknown)}; valid: {', '.join(SCENARIOS)}, all")
+    which = SCENARIOS if not args.which or "all" in args.which else tuple(args.which)
+    out = Path(args.out)
+    summary = run_scenarios(table, plan, out, which, args.duration, args.timeout)
+    print(json.dumps(summary, indent=2))
+    print(f"metrics and plots written to {out}/")
+    return 0

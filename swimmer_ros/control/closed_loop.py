@@ -1,0 +1,128 @@
+"""In-process closed loop: plant + gait generator + speed controller (+ navigator), deterministic.
+
+The same core objects the ROS nodes wrap, wired as Fig. 5.12: every control
+period the feedback (cycle-averaged speed and heading) feeds the navigator and
+the speed controller, whose commands go to the gait generator; between control
+ticks the plant integrates the generator's exact joint motion with a fixed RK4
+step. Runs far faster than real time.
+"""
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from swimmer_ros.control.feedback import SwimmerFeedback
+from swimmer_ros.control.gait_generator import GaitGenerator, GaitGeneratorParams
+from swimmer_ros.control.navigator import Mission, Navigator, NavigatorGains
+from swimmer_ros.control.speed import FrequencyMap, SpeedController, SpeedControllerParams
+from swimmer_ros.errors import check_range
+from swimmer_ros.gaits.table import GaitTable
+from swimmer_ros.physics.params import SwimmerParams
+from swimmer_ros.physics.simulator import Swimmer
+
+
+@dataclass(frozen=True)
+class LoopSettings:
+    """physics_dt: plant step [s]; control_period: controller update period [s]."""
+
+    physics_dt: float = 0.01
+    control_period: float = 0.05
+
+    def __post_init__(self) -> None:
+        check_range("LoopSettings", "physics_dt", self.physics_dt, 0.0, 0.1, "s", low_open=True)
+        check_range("LoopSettings", "control_period", self.control_period, self.physics_dt, 1.0, "s")
+
+
+@dataclass(frozen=True)
+class LoopConfig:
+    """Everything that defines a closed loop besides the gait table."""
+
+    swimmer: SwimmerParams = field(default_factory=SwimmerParams)
+    generator: GaitGeneratorParams = field(default_factory=GaitGeneratorParams)
+    speed: SpeedControllerParams = field(default_factory=SpeedControllerParams)
+    navigator: NavigatorGains = field(default_factory=NavigatorGains)
+    settings: LoopSettings = field(default_factory=LoopSettings)
+
+
+RECORD_FIELDS = ("t", "x", "y", "heading", "speed", "raw_speed", "desired_speed", "set_point",
+                 "frequency", "offset", "power_abs", "power_net", "cross_track", "waypoint",
+                 "complete")
+
+
+@dataclass(frozen=True)
+class LoopRecord:
+    """One row per control tick: centre of mass x, y [m]; heading [rad] and speed [m/s]
+    (cycle averaged) and raw_speed; desired_speed; commands (set_point, frequency [Hz],
+    offset [rad]); power_abs / power_net [W] (sum |P_j|, sum P_j, instantaneous);
+    cross_track [m], waypoint index and complete (1/0) when a mission runs."""
+
+    data: dict[str, np.ndarray]
+    waypoints: np.ndarray | None = None
+
+    def __getitem__(self, name: str) -> np.ndarray:
+        return self.data[name]
+
+
+def efficient_set_point(table: GaitTable, speed: float) -> float:
+    """Set point of the efficient gait for a steady speed (anchors ordered by speed)."""
+    return float(np.interp(speed, table.anchor_speeds, table.set_points))
+
+
+class ClosedLoop:
+    """``ClosedLoop(table, config).run(duration, speed_goal=..., mission=...) -> LoopRecord``."""
+
+    def __init__(self, table: GaitTable, config: LoopConfig = LoopConfig()) -> None:
+        self.table = table
+        self.config = config
+
+    def run(self, duration: float, speed_goal: Callable[[float], float] | None = None,
+            mission: Mission | None = None, efficient_only: bool = False,
+            stop_on_complete: bool = True) -> LoopRecord:
+        """Simulate ``duration`` [s] from rest. Either ``speed_goal(t)`` [m/s] or a mission.
+
+        efficient_only: no amplitude burst, the set point is the efficient gait's for the
+        desired speed and the frequency the feedforward alone (the thesis's comparison).
+        """
+        check_range("ClosedLoop.run", "duration", duration, 0.0, 1e5, "s", low_open=True)
+        if (speed_goal is None) == (mission is None):
+            raise ValueError("ClosedLoop.run needs exactly one of speed_goal or mission")
+        cfg, table = self.config, self.table
+        swimmer = Swimmer(cfg.swimmer)
+        generator = GaitGenerator(table, cfg.generator, cfg.swimmer.link_length)
+        controller = SpeedController(
+            FrequencyMap(table.feedforward_speeds, table.feedforward_frequencies), cfg.speed)
+        navigator = Navigator(mission, cfg.navigator) if mission is not None else None
+        feedback = SwimmerFeedback()
+        steps = int(round(cfg.settings.control_period / cfg.settings.physics_dt))
+        dt = cfg.settings.control_period / steps
+        rows = {name: [] for name in RECORD_FIELDS}
+        sample = swimmer.sample(generator.joints_at)
+        t = 0.0
+        while t < duration - 1e-9:
+            fb = feedback.update(t, *sample.com_velocity, sample.heading,
+                                 generator.state_at(t).frequency)
+            offset, cross, wp, done = 0.0, np.nan, -1, 0
+            if navigator is not None:
+                nav = navigator.update(*sample.com, fb.heading, fb.speed, t)
+                desired, offset = nav.desired_speed, nav.gamma
+                cross, wp, done = nav.cross_track_error, nav.waypoint_index, int(nav.complete)
+            else:
+                desired = float(speed_goal(t))
+            cmd = controller.update(desired, fb.speed, t)
+            set_point = efficient_set_point(table, desired) if efficient_only else cmd.set_point
+            frequency = cmd.feedforward_frequency if efficient_only else cmd.frequency
+            generator.command(t, set_point, frequency, offset)
+            values = (t, *sample.com, fb.heading, fb.speed, float(np.hypot(*sample.com_velocity)),
+                      desired, set_point, frequency, offset, float(np.abs(sample.joint_power).sum()),
+                      float(sample.joint_power.sum()), cross, wp, done)
+            for name, value in zip(RECORD_FIELDS, values):
+                rows[name].append(value)
+            if done and stop_on_complete:
+                break
+            for _ in range(steps):
+                sample = swimmer.step(dt, generator.joints_at)
+            t = swimmer.t
+        return LoopRecord({k: np.array(v, dtype=float) for k, v in rows.items()},
+                          None if mission is None else mission.waypoints)

@@ -1,0 +1,46 @@
+"""Speed and heading feedback for the controllers, from the swimmer's raw motion.
+
+The raw speed and heading oscillate within every gait cycle, so both are averaged
+over exactly one current gait period (see CycleAverageFilter): the mean velocity
+vector over one period is the centre-of-mass displacement per period, i.e. the
+thesis's cycle-mean speed; the mean (unwrapped) head angle is the body's heading.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from swimmer_ros.control.angles import wrap_angle
+from swimmer_ros.control.filters import CycleAverageFilter
+
+
+@dataclass(frozen=True)
+class Feedback:
+    """Cycle-averaged speed [m/s], heading [rad] in (-pi, pi] and velocity (vx, vy) [m/s]."""
+
+    speed: float
+    heading: float
+    velocity: tuple[float, float]
+
+
+class SwimmerFeedback:
+    """``update(t, vx, vy, heading, frequency) -> Feedback``; a frequency of 0 averages over
+    ``max_period`` [s]."""
+
+    def __init__(self, max_period: float = 5.0) -> None:
+        self._vx = CycleAverageFilter(max_period)
+        self._vy = CycleAverageFilter(max_period)
+        self._heading = CycleAverageFilter(max_period)
+        self._unwrapped: float | None = None
+
+    def update(self, t: float, vx: float, vy: float, heading: float, frequency: float) -> Feedback:
+        """Centre-of-mass velocity [m/s], head angle [rad] and current gait frequency [Hz] at t [s]."""
+        if self._unwrapped is None:
+            self._unwrapped = float(heading)
+        else:
+            self._unwrapped += wrap_angle(heading - self._unwrapped)
+        period = 1.0 / frequency if frequency > 0.0 else math.inf
+        mvx = self._vx.update(vx, t, period)
+        mvy = self._vy.update(vy, t, period)
+        psi = self._heading.update(self._unwrapped, t, period)
+        return Feedback(math.hypot(mvx, mvy), float(wrap_angle(psi)), (mvx, mvy))

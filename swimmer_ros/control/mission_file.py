@@ -1,0 +1,49 @@
+"""Missions as YAML files: ``waypoints: [[x, y], ...]`` [m], ``speeds: [...]`` [m/s] (one per
+waypoint: the speed from that waypoint on), optional ``acceptance_radius`` [m]."""
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+from swimmer_ros.control.navigator import Mission, MissionError
+
+_KEYS = ("waypoints", "speeds", "acceptance_radius")
+
+
+def mission_from_dict(data: object, where: str = "mission") -> Mission:
+    if not isinstance(data, dict):
+        raise MissionError(f"{where}: expected a mapping with keys {', '.join(_KEYS)}")
+    unknown = sorted(set(data) - set(_KEYS))
+    if unknown:
+        raise MissionError(f"{where}: unknown key(s) {', '.join(unknown)}; valid: {', '.join(_KEYS)}")
+    for key in _KEYS[:2]:
+        if key not in data:
+            raise MissionError(f"{where}: {key} is missing")
+    try:
+        waypoints = np.array(data["waypoints"], dtype=float)
+        speeds = np.array(data["speeds"], dtype=float)
+    except (TypeError, ValueError):
+        raise MissionError(f"{where}: waypoints and speeds must be numbers") from None
+    extra = {"acceptance_radius": float(data["acceptance_radius"])} if "acceptance_radius" in data else {}
+    try:
+        return Mission(waypoints=waypoints, speeds=speeds, **extra)
+    except MissionError as exc:
+        raise MissionError(f"{where}: {exc}") from None
+
+
+def load_mission(path: str | Path) -> Mission:
+    """Read and validate a mission file; problems raise MissionError naming the file."""
+    try:
+        data = yaml.safe_load(Path(path).read_text(encoding="utf-8"))
+    except OSError as exc:
+        raise MissionError(f"mission {path}: cannot read: {exc.strerror}") from None
+    except yaml.YAMLError as exc:
+        raise MissionError(f"mission {path}: not valid YAML: {exc}") from None
+    return mission_from_dict(data, where=f"mission {path}")
+
+
+def mission_to_dict(mission: Mission) -> dict:
+    return {"waypoints": mission.waypoints.tolist(), "speeds": mission.speeds.tolist(),
+            "acceptance_radius": float(mission.acceptance_radius)}

@@ -1,0 +1,63 @@
+"""Plots of closed-loop runs (matplotlib, Agg): speed traces, paths with waypoints."""
+from __future__ import annotations
+
+from collections.abc import Sequence
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+import numpy as np
+
+
+def plot_speed_steps(runs: Sequence[tuple[str, dict]], path: Path, title: str) -> None:
+    """runs: (label, record-like mapping with t, speed, desired_speed, set_point, frequency)."""
+    fig, axes = plt.subplots(3, 1, figsize=(8, 8), sharex=True)
+    for label, r in runs:
+        line, = axes[0].plot(r["t"], r["speed"], label=label)
+        axes[0].plot(r["t"], r["desired_speed"], "--", color=line.get_color(), lw=0.8)
+        axes[1].plot(r["t"], r["set_point"], color=line.get_color())
+        axes[2].plot(r["t"], r["frequency"], color=line.get_color())
+    axes[0].set_ylabel("speed [m/s]\n(cycle avg; dashed: set)")
+    axes[1].set_ylabel("amplitude set point")
+    axes[2].set_ylabel("frequency [Hz]")
+    axes[2].set_xlabel("time [s]")
+    axes[0].legend(loc="lower right", fontsize=8)
+    axes[0].set_title(title)
+    for ax in axes:
+        ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def plot_mission(r: dict, waypoints: np.ndarray, path: Path, title: str) -> None:
+    """Path with waypoints (left) and speed vs desired speed and cross-track error (right)."""
+    fig = plt.figure(figsize=(12, 5))
+    ax = fig.add_subplot(1, 2, 1)
+    ax.plot(waypoints[:, 0], waypoints[:, 1], "k--", lw=0.8, label="path")
+    ax.plot(waypoints[:, 0], waypoints[:, 1], "ks")
+    for i, (wx, wy) in enumerate(waypoints):
+        ax.annotate(f"WP{i}", (wx, wy), textcoords="offset points", xytext=(5, 5))
+    ax.plot(r["x"], r["y"], label="swimmer (centre of mass)")
+    ax.set_aspect("equal")
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    ax.legend(fontsize=8)
+    ax.set_title(title)
+    ax.grid(alpha=0.3)
+    ax1 = fig.add_subplot(2, 2, 2)
+    ax1.plot(r["t"], r["speed"], label="speed (cycle avg)")
+    ax1.plot(r["t"], r["desired_speed"], "--", label="desired")
+    ax1.set_ylabel("speed [m/s]")
+    ax1.legend(fontsize=8)
+    ax1.grid(alpha=0.3)
+    ax2 = fig.add_subplot(2, 2, 4, sharex=ax1)
+    ax2.plot(r["t"], r["cross_track"])
+    ax2.set_ylabel("cross-track [m]")
+    ax2.set_xlabel("time [s]")
+    ax2.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
