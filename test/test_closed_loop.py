@@ -1,0 +1,45 @@
+"""Closed loop on the real physics with the project's own gait table (config/gait_table.yaml)."""
+import numpy as np
+import pytest
+
+from swimmer_ros.control.closed_loop import ClosedLoop
+from swimmer_ros.control.mission_file import load_mission
+from swimmer_ros.gaits.table import GaitTable
+from swimmer_ros.resources import config_path
+from swimmer_ros.scenarios.runner import mission, speed_step
+
+
+@pytest.fixture(scope="module")
+def loop():
+    return ClosedLoop(GaitTable.read_yaml(config_path("gait_table.yaml")))
+
+
+@pytest.mark.parametrize("speed", [0.3, 0.6])
+def test_speed_step_reaches_and_holds_the_set_speed(loop, speed):
+    record, m = speed_step(loop, speed, 25.0)
+    assert m["time_to_set_speed"] < 10.0
+    assert abs(m["steady_state_error"]) < 0.03 * speed
+    assert np.isfinite(m["settling_time"]) and m["settling_time"] < 20.0
+    assert m["overshoot_percent"] < 30.0
+
+
+def test_amplitude_burst_accelerates_faster_than_efficient_gaits_alone(loop):
+    _, burst = speed_step(loop, 0.6, 25.0)
+    _, efficient = speed_step(loop, 0.6, 25.0, efficient_only=True)
+    assert burst["time_to_set_speed"] < efficient["time_to_set_speed"]
+
+
+def test_waypoint_mission_completes(loop):
+    plan = load_mission(config_path("mission_fig513.yaml"))
+    record, m = mission(loop, plan, 150.0)
+    assert m["completed"]
+    assert m["cross_track_max"] < 1.5
+    end = np.array([record["x"][-1], record["y"][-1]])
+    assert np.linalg.norm(end - plan.waypoints[-1]) <= plan.acceptance_radius + 1e-9
+
+
+def test_runs_are_deterministic(loop):
+    a, _ = speed_step(loop, 0.45, 6.0)
+    b, _ = speed_step(loop, 0.45, 6.0)
+    for name in ("x", "y", "speed", "set_point", "frequency"):
+        np.testing.assert_array_equal(a[name], b[name])
