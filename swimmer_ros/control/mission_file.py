@@ -5,9 +5,9 @@ from __future__ import annotations
 from pathlib import Path
 
 import numpy as np
-import yaml
 
 from swimmer_ros.control.navigator import Mission, MissionError
+from swimmer_ros.yaml_io import load_yaml
 
 _KEYS = ("waypoints", "speeds", "acceptance_radius")
 
@@ -35,13 +35,7 @@ def mission_from_dict(data: object, where: str = "mission") -> Mission:
 
 def load_mission(path: str | Path) -> Mission:
     """Read and validate a mission file; problems raise MissionError naming the file."""
-    try:
-        data = yaml.safe_load(Path(path).read_text(encoding="utf-8"))
-    except OSError as exc:
-        raise MissionError(f"mission {path}: cannot read: {exc.strerror}") from None
-    except yaml.YAMLError as exc:
-        raise MissionError(f"mission {path}: not valid YAML: {exc}") from None
-    return mission_from_dict(data, where=f"mission {path}")
+    return mission_from_dict(load_yaml(path, "mission", MissionError), where=f"mission {path}")
 
 
 def mission_to_dict(mission: Mission) -> dict:

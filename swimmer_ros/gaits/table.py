@@ -24,6 +24,7 @@ from scipy.interpolate import PchipInterpolator
 
 from swimmer_ros.errors import ParameterError
 from swimmer_ros.gaits.families import JOINT_AMPLITUDE_RANGE, WAVELENGTH_RANGE
+from swimmer_ros.yaml_io import load_yaml
 
 
 class GaitTableError(ParameterError):
@@ -171,12 +172,7 @@ class GaitTable:
     @classmethod
     def read_yaml(cls, path: str | Path) -> GaitTable:
         """Load a parameter file written by write_yaml (or by hand in the same layout)."""
-        try:
-            data = yaml.safe_load(Path(path).read_text(encoding="utf-8"))
-        except OSError as exc:
-            raise GaitTableError(f"gait table {path}: cannot read: {exc.strerror}") from None
-        except yaml.YAMLError as exc:
-            raise GaitTableError(f"gait table {path}: not valid YAML: {exc}") from None
+        data = load_yaml(path, "gait table", GaitTableError)
         if not isinstance(data, dict):
             raise GaitTableError(f"gait table {path}: expected a mapping of node names")
         for section in data.values():

@@ -1,0 +1,35 @@
+"""Mission files: the default mission loads; malformed ones are refused naming the problem."""
+import pytest
+
+from swimmer_ros.control.mission_file import load_mission, mission_from_dict, mission_to_dict
+from swimmer_ros.control.navigator import MissionError
+from swimmer_ros.resources import config_path
+
+
+def test_default_mission_round_trips():
+    plan = load_mission(config_path("mission_fig513.yaml"))
+    assert plan.waypoints.shape == (4, 2) and plan.speeds.tolist() == [0.3, 0.8, 0.6, 0.6]
+    again = mission_from_dict(mission_to_dict(plan))
+    assert again.waypoints.tolist() == plan.waypoints.tolist()
+
+
+@pytest.mark.parametrize("content,needle", [
+    ("waypoints: [[0, 0], [1, 0]]\n", "speeds is missing"),
+    ("waypoints: [[0, 0], [1, 0]]\nspeeds: [0.3, -1]\nfoo: 1\n", "unknown key(s) foo"),
+    ("waypoints: [[0, 0], [1, 0]]\nspeeds: [0.3, -1]\n", "speeds[1]=-1.0"),
+    ("waypoints: [[0, 0], [0, 0]]\nspeeds: [0.3, 0.3]\n", "coincide"),
+    ("waypoints: [[0, 0], [1, .nan]]\nspeeds: [0.3, 0.3]\n", "waypoints"),
+    ("waypoints: [[0, 0]\n", "not valid YAML"),
+    ("[1, 2]\n", "expected a mapping"),
+])
+def test_bad_missions_are_refused(tmp_path, content, needle):
+    path = tmp_path / "m.yaml"
+    path.write_text(content)
+    with pytest.raises(MissionError) as info:
+        load_mission(path)
+    assert needle in str(info.value) and str(path) in str(info.value)
+
+
+def test_missing_file():
+    with pytest.raises(MissionError, match="cannot read"):
+        load_mission("/no/such/mission.yaml")
