@@ -42,12 +42,13 @@ setup(
         "cma>=3.3,<5",
         "mcap>=1.2,<2",
         "zstandard>=0.22,<1",
+        "rosbags>=0.10,<1",          # ROS-free CDR decoding for offline analysis of recordings
     ],
     extras_require={
         "ros": ROS_WHEELS,
         "cluster": ["dask[distributed]>=2024.1"],
         "test": ["pytest>=8,<10", "pytest-timeout>=2.3,<3", "ruff>=0.6,<1",
-                 "rosbags>=0.10,<1", "dask[distributed]>=2024.1"],
+                 "dask[distributed]>=2024.1"],
     },
     zip_safe=True,
     maintainer="swimmer_ros developers",

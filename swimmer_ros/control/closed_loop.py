@@ -46,15 +46,15 @@ class LoopConfig:
     settings: LoopSettings = field(default_factory=LoopSettings)
 
 
-RECORD_FIELDS = ("t", "x", "y", "heading", "speed", "raw_speed", "desired_speed", "set_point",
-                 "frequency", "offset", "power_abs", "power_net", "cross_track", "waypoint",
-                 "complete")
+RECORD_FIELDS = ("t", "x", "y", "vx", "vy", "head_angle", "heading", "speed", "raw_speed",
+                 "desired_speed", "set_point", "frequency", "offset", "power_abs", "power_net",
+                 "cross_track", "waypoint", "complete")
 
 
 @dataclass(frozen=True)
 class LoopRecord:
-    """One row per control tick: centre of mass x, y [m]; heading [rad] and speed [m/s]
-    (cycle averaged) and raw_speed; desired_speed; commands (set_point, frequency [Hz],
+    """One row per control tick: centre of mass x, y [m] and velocity vx, vy [m/s]; head_angle
+    [rad]; heading [rad] and speed [m/s] (cycle averaged) and raw_speed; desired_speed; commands (set_point, frequency [Hz],
     offset [rad]); power_abs / power_net [W] (sum |P_j|, sum P_j, instantaneous);
     cross_track [m], waypoint index and complete (1/0) when a mission runs."""
 
@@ -99,10 +99,10 @@ class ClosedLoop:
         dt = cfg.settings.control_period / steps
         rows = {name: [] for name in RECORD_FIELDS}
         sample = swimmer.sample(generator.joints_at)
-        t = 0.0
+        t, frequency = 0.0, 0.0
         while t < duration - 1e-9:
-            fb = feedback.update(t, *sample.com_velocity, sample.heading,
-                                 generator.state_at(t).frequency)
+            # Averaged over the period last commanded: what the speed controller node knows.
+            fb = feedback.update(t, *sample.com_velocity, sample.heading, frequency)
             offset, cross, wp, done = 0.0, np.nan, -1, 0
             if navigator is not None:
                 nav = navigator.update(*sample.com, fb.heading, fb.speed, t)
@@ -114,7 +114,8 @@ class ClosedLoop:
             set_point = efficient_set_point(table, desired) if efficient_only else cmd.set_point
             frequency = cmd.feedforward_frequency if efficient_only else cmd.frequency
             generator.command(t, set_point, frequency, offset)
-            values = (t, *sample.com, fb.heading, fb.speed, float(np.hypot(*sample.com_velocity)),
+            values = (t, *sample.com, *sample.com_velocity, sample.heading, fb.heading, fb.speed,
+                      float(np.hypot(*sample.com_velocity)),
                       desired, set_point, frequency, offset, float(np.abs(sample.joint_power).sum()),
                       float(sample.joint_power.sum()), cross, wp, done)
             for name, value in zip(RECORD_FIELDS, values):

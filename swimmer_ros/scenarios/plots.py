@@ -61,3 +61,37 @@ def plot_mission(r: dict, waypoints: np.ndarray, path: Path, title: str) -> None
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
+
+
+def plot_run_signals(r: dict, joint_angles: np.ndarray, joint_power: np.ndarray, path: Path,
+                     title: str) -> None:
+    """Speed vs desired, gait commands, joint angles and per-joint / total power over time."""
+    fig, axes = plt.subplots(4, 1, figsize=(9, 11), sharex=True)
+    t = r["t"]
+    axes[0].plot(t, r["speed"], label="speed (cycle avg)")
+    axes[0].plot(t, r["raw_speed"], lw=0.5, alpha=0.6, label="speed (raw)")
+    axes[0].plot(t, r["desired_speed"], "--", label="desired")
+    axes[0].set_ylabel("speed [m/s]")
+    axes[0].legend(fontsize=8)
+    axes[1].plot(t, r["set_point"], label="amplitude set point")
+    axes[1].plot(t, r["frequency"], label="frequency [Hz]")
+    axes[1].plot(t, r["offset"], label="turning offset [rad]")
+    axes[1].set_ylabel("gait commands")
+    axes[1].legend(fontsize=8)
+    for j in range(joint_angles.shape[1]):
+        axes[2].plot(t, joint_angles[:, j], lw=0.7, label=f"joint {j + 1}")
+    axes[2].set_ylabel("joint angle [rad]")
+    if joint_angles.shape[1]:
+        axes[2].legend(fontsize=6, ncol=5)
+    for j in range(joint_power.shape[1]):
+        axes[3].plot(t, joint_power[:, j], lw=0.5)
+    axes[3].plot(t, r["power_abs"], "k", lw=1.0, label="total |P|")
+    axes[3].set_ylabel("joint power [W]")
+    axes[3].set_xlabel("time [s]")
+    axes[3].legend(fontsize=8)
+    axes[0].set_title(title)
+    for ax in axes:
+        ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)

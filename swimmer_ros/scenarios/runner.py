@@ -28,13 +28,13 @@ def mission(loop: ClosedLoop, plan: Mission, timeout: float) -> tuple[LoopRecord
                               r["cross_track"], r["complete"], r["power_abs"])
 
 
-def _clean(value):
+def clean_json(value):
     if isinstance(value, float) and not math.isfinite(value):
         return None
     if isinstance(value, dict):
-        return {k: _clean(v) for k, v in value.items()}
+        return {k: clean_json(v) for k, v in value.items()}
     if isinstance(value, list):
-        return [_clean(v) for v in value]
+        return [clean_json(v) for v in value]
     return value
 
 
@@ -57,6 +57,6 @@ def run_scenarios(table: GaitTable, plan: Mission, out: Path, which: tuple[str, 
         r, m = mission(loop, plan, timeout)
         summary["mission"] = m
         plot_mission(r.data, plan.waypoints, out / "mission.png", "Waypoint mission (Fig. 5.13)")
-    summary = _clean(summary)
+    summary = clean_json(summary)
     (out / "scenarios.json").write_text(json.dumps(summary, indent=2) + "\n")
     return summary

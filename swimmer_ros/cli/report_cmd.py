@@ -1,0 +1,25 @@
+"""``swimmer report``: metrics and plots of a recorded run, offline."""
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+from swimmer_ros.scenarios.report import report
+
+NAME = "report"
+HELP = ("Analyse a recording (MCAP file or bag directory) offline: path with waypoints, speed vs "
+        "desired, joint angles, power, gait commands (PNG) and the scenario metrics (JSON).")
+
+
+def add_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("recording", help="a .mcap file or a bag directory")
+    p.add_argument("--out", help="output directory (default: <recording>_report)")
+
+
+def run(args: argparse.Namespace) -> int:
+    out = Path(args.out) if args.out else Path(str(Path(args.recording).with_suffix("")) + "_report")
+    metrics = report(args.recording, out)
+    print(json.dumps(metrics, indent=2))
+    print(f"plots and metrics written to {out}/")
+    return 0

@@ -1,0 +1,37 @@
+"""Offline analysis of a recorded run: the scenario metrics and plots, from the bag alone."""
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+
+from swimmer_ros.scenarios.metrics import mission_metrics, step_metrics
+from swimmer_ros.scenarios.plots import plot_mission, plot_run_signals, plot_speed_steps
+from swimmer_ros.scenarios.recorded import load_run
+from swimmer_ros.scenarios.runner import clean_json
+
+
+def report(recording: str | Path, out: Path) -> dict:
+    """Write ``metrics.json``, ``signals.png`` and ``path.png`` (a mission) or ``speed.png``."""
+    run = load_run(recording)
+    r = run.data
+    out.mkdir(parents=True, exist_ok=True)
+    valid = ~np.isnan(r["power_abs"])
+    if run.waypoints is not None and len(run.waypoints) >= 2:
+        metrics = {"kind": "mission", **mission_metrics(
+            r["t"], r["x"], r["y"], r["speed"], r["desired_speed"], r["cross_track"],
+            r["complete"], np.where(valid, r["power_abs"], 0.0))}
+        plot_mission(r, run.waypoints, out / "path.png", f"Recorded mission: {Path(recording).name}")
+    else:
+        goal = float(r["desired_speed"][-1])
+        metrics = {"kind": "speed", **step_metrics(r["t"], r["speed"], goal,
+                                                   np.where(valid, r["power_abs"], 0.0), r["x"], r["y"])}
+        plot_speed_steps([(f"{goal} m/s", r)], out / "speed.png", f"Recorded run: {Path(recording).name}")
+    metrics["duration"] = float(r["t"][-1])
+    metrics["topics"] = run.topics
+    plot_run_signals(r, run.joint_angles, run.joint_power, out / "signals.png",
+                     f"Recorded signals: {Path(recording).name}")
+    metrics = clean_json(metrics)
+    (out / "metrics.json").write_text(json.dumps(metrics, indent=2) + "\n")
+    return metrics
