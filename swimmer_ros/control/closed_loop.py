@@ -54,9 +54,9 @@ RECORD_FIELDS = ("t", "x", "y", "vx", "vy", "head_angle", "heading", "speed", "r
 @dataclass(frozen=True)
 class LoopRecord:
     """One row per control tick: centre of mass x, y [m] and velocity vx, vy [m/s]; head_angle
-    [rad]; heading [rad] and speed [m/s] (cycle averaged) and raw_speed; desired_speed; commands (set_point, frequency [Hz],
-    offset [rad]); power_abs / power_net [W] (sum |P_j|, sum P_j, instantaneous);
-    cross_track [m], waypoint index and complete (1/0) when a mission runs."""
+    [rad]; heading [rad] and speed [m/s] (cycle averaged) and raw_speed; desired_speed;
+    commands (set_point, frequency [Hz], offset [rad]); power_abs / power_net [W] (sum |P_j|,
+    sum P_j, instantaneous); cross_track [m], waypoint index and complete (1/0) when a mission runs."""
 
     data: dict[str, np.ndarray]
     waypoints: np.ndarray | None = None

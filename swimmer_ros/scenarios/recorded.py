@@ -125,7 +125,8 @@ def _assemble(series: dict[str, list], topic_of: dict[str, str]) -> RecordedRun:
     data["power_net"] = _held(ptimes, [msg.data[0] for _, msg in power], t, np.nan)
     data["power_abs"] = _held(ptimes, [msg.data[1] for _, msg in power], t, np.nan)
     joint_power = _held(ptimes, [msg.data[3:] for _, msg in power], t, np.full(n_j, np.nan))
-    progress = [(lt, {kv.key: kv.value for kv in msg.values}) for lt, msg in series.get("navigator/progress", [])]
+    progress = [(lt, {kv.key: kv.value for kv in msg.values})
+                for lt, msg in series.get("navigator/progress", [])]
     gtimes = to_sim(np.array([lt for lt, _ in progress]))
     for key, name, default in (("cross_track", "cross_track_error", np.nan),
                                ("waypoint", "waypoint_index", -1.0), ("complete", "complete", 0.0)):
