@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import os
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -56,12 +56,10 @@ class BagMetadata:
     start_ns: int
     duration_ns: int
     ros_distro: str = ""
-    custom_data: Mapping[str, str] = field(default_factory=dict)
 
 
 def bag_metadata(topics: Sequence[TopicInfo], counts: Mapping[str, int],
-                 files: Sequence[FileStats], *, ros_distro: str = "",
-                 custom_data: Mapping[str, str] | None = None) -> dict[str, Any]:
+                 files: Sequence[FileStats], *, ros_distro: str = "") -> dict[str, Any]:
     """The ``rosbag2_bagfile_information`` mapping of a bag made of ``files``."""
     used = [f for f in files if f.message_count]
     start = min((f.start_ns for f in used), default=0)
@@ -90,7 +88,7 @@ def bag_metadata(topics: Sequence[TopicInfo], counts: Mapping[str, int],
         "compression_format": "",
         "compression_mode": "",
         "files": [file_entry(f) for f in files],
-        "custom_data": dict(custom_data) if custom_data else None,
+        "custom_data": None,
         "ros_distro": ros_distro,
     }
 
@@ -153,5 +151,4 @@ def read_metadata(path: str | os.PathLike[str]) -> BagMetadata:
                                  f"integer number of nanoseconds") from None
     return BagMetadata(relative_file_paths=tuple(files), topics=tuple(topics),
                        message_counts=counts, start_ns=start, duration_ns=duration,
-                       ros_distro=str(info.get("ros_distro") or ""),
-                       custom_data=dict(info.get("custom_data") or {}))
+                       ros_distro=str(info.get("ros_distro") or ""))

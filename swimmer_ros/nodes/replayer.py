@@ -1,0 +1,173 @@
+"""Replayer node: republishes a recording through :class:`Player` with the recorded QoS.
+
+One publisher per replayed topic (remappable), with the QoS the recorded
+publishers offered (rosbag2's choice, :func:`playback_profile`); raw CDR is
+published as recorded, never re-serialised. ``/clock`` carries the bag time
+when asked, so nodes with ``use_sim_time`` follow the recording. Playback runs
+in its own thread; the file is only read.
+"""
+from __future__ import annotations
+
+import argparse
+import sys
+import threading
+import time
+from collections.abc import Mapping, Sequence
+from typing import Any
+
+import rclpy
+from rclpy.duration import Duration
+from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
+from rclpy.node import Node
+from rclpy.qos import QoSProfile
+from rclpy.signals import SignalHandlerOptions
+from rosgraph_msgs.msg import Clock
+
+from swimmer_ros.cli import replay_cmd
+from swimmer_ros.nodes.recorder import (
+    message_class,
+    split_ros_args,
+    stop_on_signals,
+    to_rclpy_qos,
+)
+from swimmer_ros.recording.errors import RecordingError, RecordingOptionError
+from swimmer_ros.recording.playback import PlaybackOptions, Player
+from swimmer_ros.recording.qos import playback_profile
+from swimmer_ros.recording.reader import RecordedMessage, RecordingReader
+
+CLOCK_QOS = QoSProfile(depth=1)  # reliable: matches reliable and best-effort subscribers
+
+
+class ReplayerNode(Node):
+    """Publishes the messages of ``reader`` at their recorded relative times.
+
+    :param reader: an open recording (the caller closes it).
+    :param options: rate, loop, start offset, /clock rate, delay.
+    :param topics: topics to replay (default all); unknown names are refused.
+    :param remap: recorded topic name -> published name.
+    :param wait_for_subscribers_s: before playing, wait up to this long [s] until every
+        replayed topic (and ``/clock``) has a subscriber.
+    """
+
+    def __init__(self, reader: RecordingReader, options: PlaybackOptions, *,
+                 topics: Sequence[str] | None = None, remap: Mapping[str, str] | None = None,
+                 wait_for_subscribers_s: float = 0.0, node_name: str = "swimmer_replayer",
+                 **node_kwargs: Any) -> None:
+        super().__init__(node_name, **node_kwargs)
+        self._wait_s = wait_for_subscribers_s
+        remap = dict(remap or {})
+        selected = sorted(reader.topics) if topics is None else list(topics)
+        for name in [*selected, *remap]:
+            if name not in reader.topics:
+                raise RecordingOptionError(f"topic {name} is not in the recording; it has "
+                                           f"{sorted(reader.topics)}")
+        self._topic_pubs = {}
+        for name in selected:
+            info = reader.topics[name]
+            try:
+                cls = message_class(info.type)
+            except ImportError as exc:
+                raise RecordingError(f"cannot replay {name}: {exc}") from None
+            self._topic_pubs[name] = self.create_publisher(
+                cls, remap.get(name, name), to_rclpy_qos(playback_profile(info.offered_qos)))
+        self._clock_pub = (self.create_publisher(Clock, "/clock", CLOCK_QOS)
+                           if options.clock_hz > 0 else None)
+        self.player = Player(reader, options, self._publish, publish_clock=self._publish_clock,
+                             topics=selected)
+        self._stop = threading.Event()
+        self._thread = threading.Thread(target=self._play, name="replay", daemon=True)
+        self.error: Exception | None = None
+
+    def _publish(self, message: RecordedMessage) -> None:
+        self._topic_pubs[message.topic].publish(message.data)
+
+    def _publish_clock(self, bag_time_ns: int) -> None:
+        assert self._clock_pub is not None
+        msg = Clock()
+        msg.clock.sec, msg.clock.nanosec = divmod(bag_time_ns, 1_000_000_000)
+        self._clock_pub.publish(msg)
+
+    def _wait_for_subscribers(self) -> None:
+        pubs = [*self._topic_pubs.values(), *filter(None, [self._clock_pub])]
+        deadline = time.monotonic() + self._wait_s
+        while time.monotonic() < deadline and any(p.get_subscription_count() == 0 for p in pubs):
+            if self._stop.wait(0.02):
+                return
+
+    def _play(self) -> None:
+        try:
+            self._wait_for_subscribers()
+            self.player.run(self._stop)
+        except Exception as exc:
+            self.error = exc
+
+    def start(self) -> None:
+        """Start playing in a background thread."""
+        self._thread.start()
+
+    def stop(self) -> None:
+        """Ask the playback to stop and wait for its thread."""
+        self._stop.set()
+        if self._thread.is_alive():
+            self._thread.join()
+
+    @property
+    def done(self) -> bool:
+        """Whether playback has ended (or failed, see :attr:`error`)."""
+        return self._thread.ident is not None and not self._thread.is_alive()
+
+    def wait_for_acked(self, timeout_s: float) -> None:
+        """Wait until reliable subscribers acknowledged everything, at most ``timeout_s`` each."""
+        for pub in self._topic_pubs.values():
+            pub.wait_for_all_acked(Duration(seconds=timeout_s))
+
+
+def run_replayer(args: argparse.Namespace, ros_args: list[str] | None = None) -> int:
+    """Replay as ``args`` say (see :mod:`swimmer_ros.cli.replay_cmd`)."""
+    options = PlaybackOptions(rate=args.rate, start_offset_s=args.start_offset, loop=args.loop,
+                              clock_hz=args.clock, delay_s=args.delay)
+    remap = replay_cmd.parse_remaps(args.remap)
+    with RecordingReader(args.bag, recover=args.recover) as reader:
+        stop, restore = stop_on_signals()
+        rclpy.init(args=ros_args, signal_handler_options=SignalHandlerOptions.NO)
+        try:
+            node = ReplayerNode(reader, options, topics=args.topics, remap=remap,
+                                wait_for_subscribers_s=args.wait_for_subscribers)
+            executor = SingleThreadedExecutor()
+            executor.add_node(node)
+            node.start()
+            try:
+                while not stop.is_set() and not node.done:
+                    executor.spin_once(timeout_sec=0.05)
+                node.stop()
+                if args.wait_for_all_acked:
+                    node.wait_for_acked(args.wait_for_all_acked / 1000.0)
+            finally:
+                executor.shutdown()
+                node.destroy_node()
+        finally:
+            restore()
+            rclpy.try_shutdown()
+        if node.error is not None:
+            raise node.error
+        print(f"replayed {node.player.published} messages from {args.bag}", file=sys.stderr)
+    return 0
+
+
+def main(args: list[str] | None = None) -> int:
+    """Console entry point (``ros2 run swimmer_ros replayer FILE [options] [--ros-args ...]``)."""
+    own, ros_args = split_ros_args(sys.argv if args is None else args)
+    parser = argparse.ArgumentParser(prog="replayer", description=replay_cmd.HELP)
+    replay_cmd.add_arguments(parser)
+    options = parser.parse_args(own)
+    try:
+        return run_replayer(options, ros_args=ros_args)
+    except (KeyboardInterrupt, ExternalShutdownException):
+        return 130
+    except RecordingError as exc:
+        print(f"replayer: error: {exc}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())
