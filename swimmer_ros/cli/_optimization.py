@@ -1,0 +1,86 @@
+"""What ``swimmer optimize`` and ``swimmer study`` share: executor options, the progress bar,
+and SIGTERM treated like Ctrl-C (so ``kill PID`` leaves a checkpoint behind)."""
+from __future__ import annotations
+
+import argparse
+import contextlib
+import shlex
+import signal
+import sys
+from collections.abc import Callable, Iterator
+
+from tqdm import tqdm
+
+from swimmer_ros.errors import SwimmerError
+from swimmer_ros.optim import DaskExecutor, Executor, Optimizer, ProcessExecutor
+from swimmer_ros.optimization.plots import PENALISED_BELOW
+
+
+def add_execution_arguments(p: argparse.ArgumentParser) -> None:
+    g = p.add_argument_group("execution")
+    g.add_argument("--workers", type=int, default=1,
+                   help="local worker processes evaluating each population (default 1: this "
+                        "process, whose compiled kernel already runs one thread per core)")
+    g.add_argument("--scheduler", metavar="tcp://HOST:PORT",
+                   help="evaluate on a Dask distributed cluster instead of local workers")
+    g.add_argument("--no-progress", action="store_true", help="no progress bar")
+
+
+def command_line(argv: list[str] | None = None) -> str:
+    """The command as typed, for provenance."""
+    return shlex.join(["swimmer", *(sys.argv[1:] if argv is None else argv)])
+
+
+@contextlib.contextmanager
+def executor_from(args: argparse.Namespace) -> Iterator[Executor | None]:
+    """None (evaluate in this process), local workers, or a Dask client, closed afterwards."""
+    if args.workers < 1:
+        raise SwimmerError(f"--workers={args.workers} must be at least 1")
+    if args.scheduler and args.workers != 1:
+        raise SwimmerError("--workers and --scheduler exclude each other")
+    if args.scheduler:
+        if not args.scheduler.startswith("tcp://"):
+            raise SwimmerError(f"--scheduler={args.scheduler!r} must look like tcp://host:8786")
+        try:
+            executor: Executor | None = DaskExecutor(args.scheduler)
+        except (OSError, TimeoutError) as exc:
+            raise SwimmerError(f"--scheduler {args.scheduler}: cannot connect ({exc})") from None
+    else:
+        executor = ProcessExecutor(args.workers) if args.workers > 1 else None
+    try:
+        yield executor
+    finally:
+        if executor is not None:
+            executor.close()
+
+
+@contextlib.contextmanager
+def sigterm_as_interrupt() -> Iterator[None]:
+    def handler(signum, frame):
+        raise KeyboardInterrupt
+
+    previous = signal.signal(signal.SIGTERM, handler)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+
+
+def progress_bar(total: int, label: str, enabled: bool) -> tuple[Callable[[Optimizer], None] | None,
+                                                                 Callable[[], None]]:
+    """(per-iteration callback, close) for a tqdm bar with ETA and the best fitness so far."""
+    if not enabled:
+        return None, lambda: None
+    bar = tqdm(total=total, desc=label, unit="it", dynamic_ncols=True, file=sys.stderr)
+    first = [True]
+
+    def update(opt: Optimizer) -> None:
+        if first[0]:
+            bar.n = opt.iteration - 1  # a resumed run starts part-way
+            first[0] = False
+        best = opt.best_fitness
+        bar.set_postfix_str(f"best {best:.6g}" if best >= PENALISED_BELOW else "best (penalised)",
+                            refresh=False)
+        bar.update(1)
+
+    return update, bar.close

@@ -1,0 +1,81 @@
+"""``swimmer optimize``: one optimisation run, interruptible and resumable."""
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from swimmer_ros.cli._optimization import (
+    add_execution_arguments,
+    command_line,
+    executor_from,
+    progress_bar,
+    sigterm_as_interrupt,
+)
+from swimmer_ros.errors import ParameterError, SwimmerError
+from swimmer_ros.optim import available_optimizers
+from swimmer_ros.optimization.objectives import OBJECTIVES, WORK_MODES
+from swimmer_ros.optimization.parameterisations import PARAMETERISATIONS
+from swimmer_ros.optimization.runs import GAIT, HISTORY, PLOT, RunSpec, optimise
+
+NAME = "optimize"
+HELP = ("Optimise a gait (efficiency at a desired speed, or acceleration from rest) and write "
+        "the best gait (YAML), its history (JSON) and a convergence plot (PNG).")
+
+
+def add_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--objective", choices=OBJECTIVES, default="efficiency")
+    p.add_argument("--parameterisation", choices=PARAMETERISATIONS,
+                   help="search space (default: spline-a for efficiency, acceleration for "
+                        "acceleration)")
+    p.add_argument("--algorithm", choices=available_optimizers(), default="pso")
+    p.add_argument("--speed", type=float, metavar="M_PER_S",
+                   help="desired speed V_d [m/s] (efficiency objective; required there)")
+    p.add_argument("--work", choices=WORK_MODES, default="absolute",
+                   help="power from absolute work (no recovery, eq. 2.27) or net work")
+    p.add_argument("--population", type=int, default=200)
+    p.add_argument("--iterations", type=int, default=600)
+    p.add_argument("--seed", type=int, default=1)
+    p.add_argument("--out", required=True, metavar="DIR", help="run directory")
+    p.add_argument("--resume", action="store_true",
+                   help="continue the run checkpointed in --out (bit-identical to an "
+                        "uninterrupted run); a larger --iterations extends it")
+    add_execution_arguments(p)
+
+
+def _spec(args: argparse.Namespace) -> RunSpec:
+    parameterisation = args.parameterisation or (
+        "acceleration" if args.objective == "acceleration" else "spline-a")
+    if args.objective == "efficiency" and args.speed is None:
+        raise SwimmerError("--speed is required with --objective efficiency")
+    if args.objective == "acceleration" and args.speed is not None:
+        raise SwimmerError("--speed does not apply to --objective acceleration (T is fixed at 1 s)")
+    try:
+        return RunSpec(args.objective, parameterisation, args.algorithm, args.speed, args.work,
+                       args.population, args.iterations, args.seed)
+    except ParameterError as exc:
+        raise SwimmerError(str(exc).replace("RunSpec: ", "option ")) from None
+
+
+def run(args: argparse.Namespace) -> int:
+    spec = _spec(args)
+    out = Path(args.out)
+    update, close = progress_bar(spec.iterations, spec.algorithm, not args.no_progress)
+    with executor_from(args) as executor, sigterm_as_interrupt():
+        try:
+            doc = optimise(spec, out, command=command_line(), resume=args.resume,
+                           executor=executor, progress=update)
+        except KeyboardInterrupt:
+            close()
+            print(f"swimmer optimize: checkpoint saved in {out}; continue with the same command "
+                  "and --resume", file=sys.stderr)
+            raise
+        close()
+    steady = doc["metrics"]["steady"]
+    print(f"best fitness {doc['best_fitness']:.6g} after {doc['provenance']['budget']['evaluations']} "
+          f"evaluations; steady speed {steady['speed']:.4f} m/s, "
+          f"{steady['frequency']:.3f} Hz, transport economy {steady['te_abs']:.4g} m/J (absolute) / "
+          f"{steady['te_net']:.4g} m/J (net)")
+    for name in (GAIT, HISTORY, PLOT):
+        print(f"wrote {out / name}")
+    return 0

@@ -1,0 +1,32 @@
+"""``swimmer reproduce``: the reproduction report (markdown + PNG figures) from study outputs."""
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+from swimmer_ros.cli._optimization import command_line
+from swimmer_ros.errors import SwimmerError
+from swimmer_ros.optimization.report import write_report
+
+NAME = "reproduce"
+HELP = ("Write docs/reproduction.md and its figures from the study outputs: the thesis's "
+        "reported figures beside ours, and convergence evidence for the budgets.")
+
+
+def add_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--studies", required=True, metavar="DIR", help="the --out of swimmer study")
+    p.add_argument("--out", default="docs/reproduction.md", metavar="FILE")
+    p.add_argument("--figures", default="docs/figures", metavar="DIR")
+    p.add_argument("--benchmark", default="benchmarks/results/optim.json", metavar="FILE",
+                   help="optimiser benchmark result to include, if it exists")
+    p.add_argument("--notes", default="docs/reproduction_discussion.md", metavar="FILE",
+                   help="hand-written discussion appended verbatim, if it exists")
+
+
+def run(args: argparse.Namespace) -> int:
+    if not Path(args.studies).is_dir():
+        raise SwimmerError(f"--studies {args.studies}: no such directory")
+    path = write_report(args.studies, args.out, args.figures, command=command_line(),
+                        benchmark=args.benchmark, notes=args.notes)
+    print(f"wrote {path} and figures in {args.figures}")
+    return 0

@@ -1,0 +1,37 @@
+"""``swimmer table``: build the controllers' gait table from study outputs."""
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+from swimmer_ros.cli._optimization import command_line
+from swimmer_ros.errors import SwimmerError
+from swimmer_ros.gaits.table import GaitTable
+from swimmer_ros.optimization.tables import build_table, study_docs
+
+NAME = "table"
+HELP = ("Build config/gait_table.yaml (ROS 2 parameter file) from the efficiency and "
+        "acceleration study outputs, with provenance for every entry.")
+
+
+def add_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--studies", required=True, metavar="DIR", help="the --out of swimmer study")
+    p.add_argument("--out", default="config/gait_table.yaml", metavar="FILE")
+
+
+def run(args: argparse.Namespace) -> int:
+    if not Path(args.studies).is_dir():
+        raise SwimmerError(f"--studies {args.studies}: no such directory")
+    efficiency = study_docs(args.studies, "efficiency")
+    acceleration = study_docs(args.studies, "acceleration")
+    table = build_table(efficiency, acceleration, command=command_line())
+    header = (f"Gait table built by `{command_line()}` from {len(efficiency)} efficiency and "
+              f"{len(acceleration)} acceleration runs.\nGenerated: do not edit by hand; "
+              "provenance of every anchor is in gait_table.provenance_*.")
+    Path(args.out).parent.mkdir(parents=True, exist_ok=True)
+    table.write_yaml(args.out, header=header)
+    GaitTable.read_yaml(args.out)   # what the controllers will load must load
+    print(f"wrote {args.out}: {table.set_points.size} anchors at set points "
+          f"{', '.join(f'{s:.3f}' for s in table.set_points)}; feedforward "
+          f"{table.feedforward_speeds.size} points")
+    return 0

@@ -1,0 +1,166 @@
+"""The thesis's objectives as picklable, vectorised callables ``x (n, d) -> fitness (n,)``.
+
+Efficiency (eqs. 3.1-3.2)::
+
+    F = V / P_avg - 1e10 * H(V_d - V) * (V_d - V)^2
+
+The thesis prints ``F = V/P_avg + C_v`` with ``C_v = 1e10 [H(V_d - V)(V_d - V)^2] >= 0``, which
+would *reward* gaits slower than V_d; its own text says C_v "penalises" them, so the penalty
+is subtracted here. P_avg is the cycle mean of sum_j |P_j| (absolute work, eq. 2.27) or of
+sum_j P_j (net work, full energy recovery).
+
+Acceleration (eqs. 5.3-5.4)::
+
+    f = a_avg - 1e10 * H(P_max - 10 W) * (P_max - 10 W)^2
+
+over a 1.5 s manoeuvre from rest with T = 1 s; a_avg is the forward centre-of-mass speed
+at 1.5 s over 1.5 s, P_max the largest single-joint |P_j| during the manoeuvre (the
+thesis prints ``+ C_P``; subtracted for the same reason).
+
+A gait whose simulation fails (non-finite result, no steady state within the step
+budget, or non-positive power) gets ``FAILED_FITNESS``, finite and below every
+penalised gait the bounds allow, so optimisers can rank it.
+"""
+from __future__ import annotations
+
+import functools
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from swimmer_ros.errors import ParameterError, check_range
+from swimmer_ros.gaits.coefficients import GaitCoefficients
+from swimmer_ros.optimization.parameterisations import (
+    ACCEL_PERIOD,
+    Parameterisation,
+    get_parameterisation,
+)
+from swimmer_ros.physics.evaluate import (
+    STEADY_COLUMNS,
+    SimSettings,
+    maneuver_metrics,
+    simulate,
+    steady_state,
+)
+from swimmer_ros.physics.params import SwimmerParams
+
+PENALTY = 1e10                 # eqs. 3.2 and 5.4
+FAILED_FITNESS = -1e12         # below any penalised gait: 1e10 * (1 m/s)^2 = 1e10
+POWER_LIMIT = 10.0             # [W] per joint, eq. 5.4
+MANEUVER_TIME = 1.5            # [s] Ch. 5.2.2
+WORK_MODES = ("absolute", "net")
+_COL = {name: i for i, name in enumerate(STEADY_COLUMNS)}
+
+
+def shortfall_penalty(value: np.ndarray, limit: float) -> np.ndarray:
+    """1e10 * H(limit - value) * (limit - value)^2 (eq. 3.2): zero at or above the limit."""
+    gap = np.maximum(limit - np.asarray(value, dtype=np.float64), 0.0)
+    return PENALTY * gap * gap
+
+
+@functools.lru_cache(maxsize=32)
+def _space(name: str, params: SwimmerParams) -> Parameterisation:
+    return get_parameterisation(name, params)
+
+
+@dataclass(frozen=True)
+class EfficiencyObjective:
+    """Transport economy at a desired speed (eqs. 3.1-3.2), maximised.
+
+    parameterisation: a name from ``PARAMETERISATIONS``; desired_speed V_d [m/s];
+    work: "absolute" (eq. 2.27) or "net". ``details(x)`` returns the steady-state rows.
+    """
+
+    parameterisation: str
+    desired_speed: float
+    work: str = "absolute"
+    params: SwimmerParams = field(default_factory=SwimmerParams)
+    settings: SimSettings = field(default_factory=SimSettings)
+
+    def __post_init__(self) -> None:
+        check_range("EfficiencyObjective", "desired_speed", self.desired_speed, 0.0, 5.0, "m/s",
+                    low_open=True)
+        if self.work not in WORK_MODES:
+            raise ParameterError(f"EfficiencyObjective: work={self.work!r} is not one of "
+                                 f"{', '.join(WORK_MODES)}")
+        space = _space(self.parameterisation, self.params)
+        if space.name == "acceleration":
+            raise ParameterError("EfficiencyObjective: the acceleration parameterisation "
+                                 "belongs to the acceleration objective")
+
+    @property
+    def space(self) -> Parameterisation:
+        return _space(self.parameterisation, self.params)
+
+    def details(self, x: np.ndarray) -> np.ndarray:
+        """Steady-state rows (n, len(STEADY_COLUMNS)) of the gaits x (n, d)."""
+        return steady_state(self.space.coefficients(x, self.params), self.params, self.settings)
+
+    def fitness_from(self, rows: np.ndarray) -> np.ndarray:
+        """Fitness (n,) from steady-state rows."""
+        speed = rows[:, _COL["speed"]]
+        power = rows[:, _COL["power_abs" if self.work == "absolute" else "power_net"]]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            fitness = speed / power - shortfall_penalty(speed, self.desired_speed)
+        ok = ((rows[:, _COL["converged"]] > 0) & (power > 0) & np.isfinite(power)
+              & np.isfinite(fitness))
+        return np.where(ok, fitness, FAILED_FITNESS)
+
+    def __call__(self, x: np.ndarray) -> np.ndarray:
+        return self.fitness_from(self.details(x))
+
+
+@dataclass(frozen=True)
+class AccelerationObjective:
+    """Average acceleration of a 1.5 s start from rest under a 10 W per-joint limit
+    (eqs. 5.3-5.4), maximised, over the acceleration parameterisation (5.1).
+
+    ``details(x)`` returns one ``maneuver_metrics`` dict per gait.
+    """
+
+    params: SwimmerParams = field(default_factory=SwimmerParams)
+    steps_per_cycle: int = SimSettings.steps_per_cycle
+    parameterisation: str = "acceleration"
+
+    def __post_init__(self) -> None:
+        if self.parameterisation != "acceleration":
+            raise ParameterError(f"AccelerationObjective: parameterisation="
+                                 f"{self.parameterisation!r}; only 'acceleration' (5.1) applies")
+        check_range("AccelerationObjective", "steps_per_cycle", self.steps_per_cycle, 8, 100000)
+
+    @property
+    def space(self) -> Parameterisation:
+        return _space(self.parameterisation, self.params)
+
+    def details(self, x: np.ndarray) -> list[dict]:
+        coefs: list[GaitCoefficients] = self.space.coefficients(x, self.params)
+        trajectories = simulate(coefs, MANEUVER_TIME + ACCEL_PERIOD / self.steps_per_cycle,
+                                self.params, self.steps_per_cycle)
+        return [maneuver_metrics(t, MANEUVER_TIME) for t in trajectories]
+
+    def fitness_from(self, rows: list[dict]) -> np.ndarray:
+        accel = np.array([r["accel_avg"] for r in rows])
+        peak = np.array([r["window_joint_power_peak"] for r in rows])
+        with np.errstate(invalid="ignore"):
+            fitness = accel - PENALTY * np.maximum(peak - POWER_LIMIT, 0.0) ** 2
+        return np.where(np.isfinite(fitness), fitness, FAILED_FITNESS)
+
+    def __call__(self, x: np.ndarray) -> np.ndarray:
+        return self.fitness_from(self.details(x))
+
+
+OBJECTIVES = ("efficiency", "acceleration")
+
+
+def make_objective(objective: str, parameterisation: str, *, desired_speed: float | None = None,
+                   work: str = "absolute", params: SwimmerParams = SwimmerParams(),
+                   settings: SimSettings = SimSettings()
+                   ) -> EfficiencyObjective | AccelerationObjective:
+    """Build an objective by name; efficiency needs ``desired_speed``."""
+    if objective == "efficiency":
+        if desired_speed is None:
+            raise ParameterError("the efficiency objective needs a desired speed")
+        return EfficiencyObjective(parameterisation, float(desired_speed), work, params, settings)
+    if objective == "acceleration":
+        return AccelerationObjective(params, settings.steps_per_cycle, parameterisation)
+    raise ParameterError(f"objective={objective!r} is not one of {', '.join(OBJECTIVES)}")

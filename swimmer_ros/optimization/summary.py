@@ -1,0 +1,107 @@
+"""Study results reduced to tables, and the thesis's reported figures to compare them with.
+
+``THESIS`` holds what the thesis *reports* (with where), only ever shown in a "thesis"
+column beside a value computed here from the study outputs.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from swimmer_ros.gaits.families import gait_from_dict
+from swimmer_ros.optimization.runs import flat_fraction
+from swimmer_ros.optimization.tables import FREQUENCY_LIMIT
+from swimmer_ros.physics.params import SwimmerParams
+
+_AT_LIMIT = 0.99
+
+
+@dataclass(frozen=True)
+class EfficiencyRow:
+    """One efficiency run: desired and reached speed [m/s], frequency [Hz], wavelength [m],
+    transport economy [m/J] for the run's own work mode, Strouhal number, amplitudes (J,)."""
+
+    name: str
+    work: str
+    desired_speed: float
+    speed: float
+    frequency: float
+    wavelength: float
+    transport_economy: float
+    te_abs: float
+    te_net: float
+    strouhal: float
+    fitness: float
+    amplitudes: np.ndarray
+    iterations: int
+    tail_gain: float          # share of the final best gained over the last quarter
+
+    @property
+    def at_limit(self) -> bool:
+        return self.frequency >= _AT_LIMIT * FREQUENCY_LIMIT
+
+
+def amplitudes(doc: dict, params: SwimmerParams = SwimmerParams()) -> np.ndarray:
+    return gait_from_dict(doc["gait"]).coefficients(params).amplitude
+
+
+def efficiency_rows(docs: dict[str, dict], work: str) -> list[EfficiencyRow]:
+    rows = []
+    for name, doc in docs.items():
+        spec, steady = doc["spec"], doc["metrics"]["steady"]
+        if spec["objective"] != "efficiency" or spec["work"] != work:
+            continue
+        te = steady["te_abs"] if work == "absolute" else steady["te_net"]
+        rows.append(EfficiencyRow(
+            name, work, spec["desired_speed"], steady["speed"], steady["frequency"],
+            doc["gait"]["wavelength"], te, steady["te_abs"], steady["te_net"], steady["strouhal"],
+            doc["best_fitness"], amplitudes(doc), len(doc["history"]["best_so_far"]),
+            flat_fraction(doc["history"]["best_so_far"])))
+    return sorted(rows, key=lambda r: r.desired_speed)
+
+
+def limit_speed(rows: list[EfficiencyRow]) -> float:
+    """Lowest desired speed whose optimum sits at the frequency limit (NaN: none does)."""
+    at = [r.desired_speed for r in rows if r.at_limit]
+    return min(at) if at else math.nan
+
+
+def spread(values) -> tuple[float, float, float]:
+    """(min, median, max); NaNs for no values."""
+    v = np.asarray(list(values), dtype=float)
+    return (math.nan,) * 3 if v.size == 0 else (float(v.min()), float(np.median(v)), float(v.max()))
+
+
+def by_group(docs: dict[str, dict], key) -> dict:
+    """Documents grouped by ``key(doc)``, each group in name order."""
+    groups: dict = {}
+    for name in sorted(docs):
+        groups.setdefault(key(docs[name]), []).append(docs[name])
+    return groups
+
+
+# What the thesis reports: (label, value or (low, high), unit, where).
+THESIS = {
+    "pso_te_0.3": ("PSO transport economy, 4-parameter gait, 0.3 m/s", 4.0, "m/J", "Ch. 3.4, Fig. 3.9"),
+    "pso_te_0.7": ("PSO transport economy, 4-parameter gait, 0.7 m/s", 0.52, "m/J", "Ch. 3.4, Fig. 3.9"),
+    "limit_abs": ("1 Hz limit first reached (absolute work)", 0.4, "m/s", "Ch. 4.2, Fig. 4.5"),
+    "limit_net": ("1 Hz limit first reached (net work)", 0.6, "m/s", "Ch. 4.2, Fig. 4.5"),
+    "wl_abs": ("wavelength, absolute work, all speeds", (1.3, 1.4), "m", "Ch. 4.2, Fig. 4.6"),
+    "wl_net": ("wavelength, net work, below the limit", (0.55, 0.6), "m", "Ch. 4.2, Fig. 4.6"),
+    "st_abs": ("Strouhal number, absolute work, below the limit", 0.33, "", "Ch. 4.2, Fig. 4.8"),
+    "st_net": ("Strouhal number, net work, below the limit", 0.4, "", "Ch. 4.2, Fig. 4.8"),
+    "st_high": ("Strouhal number beyond the limit (both)", 0.5, "", "Ch. 4.2, Fig. 4.8"),
+    "recovery": ("transport economy with / without energy recovery, below the limit", 10.0, "x",
+                 "Ch. 4.3.3"),
+    "acc_avg": ("acceleration: average over 1.5 s", 0.76, "m/s^2", "Table 5.1"),
+    "acc_spread": ("acceleration: average, spread over 10 runs", (0.75, 0.77), "m/s^2", "Ch. 5.3.1"),
+    "acc_peak": ("acceleration: peak", 2.8, "m/s^2", "Table 5.1"),
+    "acc_vpeak": ("acceleration: peak velocity", 1.15, "m/s", "Table 5.1"),
+    "acc_pavg": ("acceleration: average power (sum over joints)", 18.0, "W", "Table 5.1"),
+    "acc_ppeak": ("acceleration: peak power (sum over joints)", 42.0, "W", "Table 5.1"),
+    "acc_wl": ("acceleration: wavelength over the runs", (1.3, 1.4), "m", "Ch. 5.3.1, Fig. 5.2"),
+    "acc_ramp": ("acceleration: ramp times over the runs", (0.77, 1.0), "s", "Ch. 5.3.1, Fig. 5.2"),
+    "acc_steady": ("acceleration gait's steady speed", 1.03, "m/s", "Ch. 5.3.2"),
+}

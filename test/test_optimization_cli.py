@@ -1,0 +1,103 @@
+"""`swimmer optimize` / `study` / `table` end to end in a temp dir: outputs, resume after an
+interrupt is bit-identical, bad input exits 2 with a clear message."""
+import json
+
+import pytest
+import yaml
+
+from swimmer_ros.cli.main import main
+from swimmer_ros.gaits.families import SplineA, gait_from_dict
+from swimmer_ros.optimization.objectives import EfficiencyObjective
+
+TINY = ["--speed", "0.3", "--population", "8", "--iterations", "6", "--seed", "5",
+        "--no-progress"]
+
+
+def optimize(out, *extra):
+    return main(["optimize", *TINY, "--out", str(out), *extra])
+
+
+def test_optimize_writes_gait_history_and_plot(tmp_path):
+    assert optimize(tmp_path / "run") == 0
+    doc = yaml.safe_load((tmp_path / "run" / "gait.yaml").read_text())
+    gait = gait_from_dict(doc["gait"])
+    assert isinstance(gait, SplineA)
+    prov = doc["provenance"]
+    assert prov["seed"] == 5 and prov["algorithm"] == "pso"
+    assert prov["budget"] == {"population": 8, "iterations": 6, "evaluations": 48}
+    assert prov["command"].startswith("swimmer ") and prov["swimmer_ros_version"]
+    history = json.loads((tmp_path / "run" / "history.json").read_text())
+    assert history["best_fitness"] == prov["fitness"] == max(history["history"]["best_so_far"])
+    assert len(history["history"]["best_so_far"]) == 6
+    assert (tmp_path / "run" / "convergence.png").stat().st_size > 1000
+    # the stored best point scores its stored fitness again
+    objective = EfficiencyObjective("spline-a", 0.3)
+    assert objective(objective.space.vector(gait)[None, :])[0] == history["best_fitness"]
+
+
+def test_resume_after_interrupt_equals_an_uninterrupted_run(tmp_path, monkeypatch, capsys):
+    assert optimize(tmp_path / "straight") == 0
+    calls = {"n": 0}
+    original = EfficiencyObjective.__call__
+
+    def interrupt_on_third_call(self, x):
+        calls["n"] += 1
+        if calls["n"] == 3:
+            raise KeyboardInterrupt
+        return original(self, x)
+
+    monkeypatch.setattr(EfficiencyObjective, "__call__", interrupt_on_third_call)
+    assert optimize(tmp_path / "broken") == 130
+    assert "--resume" in capsys.readouterr().err
+    assert (tmp_path / "broken" / "checkpoint.pkl").is_file()
+    assert not (tmp_path / "broken" / "gait.yaml").exists()
+    monkeypatch.setattr(EfficiencyObjective, "__call__", original)
+    assert optimize(tmp_path / "broken") == 2          # refuses to overwrite without --resume
+    assert "--resume" in capsys.readouterr().err
+    assert optimize(tmp_path / "broken", "--resume") == 0
+    a = json.loads((tmp_path / "straight" / "history.json").read_text())
+    b = json.loads((tmp_path / "broken" / "history.json").read_text())
+    assert a["history"] == b["history"] and a["best_x"] == b["best_x"]
+
+
+@pytest.mark.parametrize("argv, message", [
+    (["optimize", "--out", "X"], "--speed is required"),
+    (["optimize", "--out", "X", "--speed", "-1"], "desired_speed=-1.0"),
+    (["optimize", "--out", "X", "--speed", "0.3", "--population", "1"], "population=1"),
+    (["optimize", "--out", "X", "--objective", "acceleration", "--speed", "0.3"],
+     "does not apply"),
+    (["optimize", "--out", "X", "--speed", "0.3", "--parameterisation", "acceleration"],
+     "acceleration objective goes with"),
+    (["optimize", "--out", "X", "--speed", "0.3", "--workers", "0"], "--workers=0"),
+    (["study", "efficiency", "--out", "X", "--budget", "efficiency=lots"], "POPxITERS"),
+    (["study", "efficiency", "--out", "X", "--budget", "speed=10x10"], "STUDY one of"),
+    (["table", "--studies", "no/such/dir"], "no such directory"),
+])
+def test_bad_input_exits_2_with_a_clear_message(tmp_path, monkeypatch, capsys, argv, message):
+    monkeypatch.chdir(tmp_path)
+    assert main(argv) == 2
+    err = capsys.readouterr().err
+    assert message in err and "Traceback" not in err
+
+
+def test_study_skips_finished_runs_and_builds_a_table(tmp_path, capsys):
+    args = ["study", "all", "--out", str(tmp_path), "--no-progress", "--work", "absolute",
+            "--budget", "efficiency=6x2", "--budget", "acceleration=6x2x2",
+            "--budget", "parameterisations=4x1", "--budget", "algorithms=4x1x1"]
+    assert main(args) == 0
+    first = capsys.readouterr().out
+    assert "already finished" not in first and first.count("fitness") == 10 + 2 + 12 + 6
+    assert main(args) == 0
+    assert capsys.readouterr().out.count("already finished") == 30
+    table = tmp_path / "table.yaml"
+    assert main(["table", "--studies", str(tmp_path), "--out", str(table)]) == 0
+    assert "gait_table.provenance_values" in table.read_text()
+    report = tmp_path / "docs" / "reproduction.md"
+    assert main(["reproduce", "--studies", str(tmp_path), "--out", str(report),
+                 "--figures", str(tmp_path / "docs" / "figures"), "--benchmark", "none.json"]) == 0
+    text = report.read_text()
+    assert "| acceleration gait's steady speed | 1.03 m/s |" in text
+    for name in ("fig_3_9_algorithms_v0.30.png", "fig_4_3_parameterisations.png",
+                 "fig_4_5_frequency.png", "fig_5_3_acceleration_amplitudes.png"):
+        assert f"(figures/{name})" in text
+        assert (tmp_path / "docs" / "figures" / name).stat().st_size > 1000
