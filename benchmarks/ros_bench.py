@@ -1,0 +1,227 @@
+"""ROS graph benchmark: sustained real-time factor, CPU per node, odometry -> trajectory latency.
+
+    AMENT_PREFIX_PATH=$PWD/.venv .venv/bin/python benchmarks/ros_bench.py [--quick]
+
+Starts the four nodes as separate processes (swimmer_ros.nodes.launching), sends a
+speed goal so the whole loop works (odometry -> speed controller -> set point ->
+gait generator -> trajectory -> plant), then
+
+1. at real time: CPU of each node process (utime + stime from /proc over the
+   window) and the latency the plant measures from publishing an odometry message
+   to receiving the trajectory stamped with that odometry's time (median, p99);
+2. raises the plant's ``real_time_factor`` parameter step by step on the running
+   graph; a factor is *sustained* when the achieved factor is within 5 % of it and
+   no control deadline was missed in the window: no trajectory arrived a control
+   period (1 / publish_rate) or more after its stamp, none was refused, the plant
+   never dropped a backlog. The highest sustained factor is reported;
+3. switches the plant to lockstep (it waits for the answer to each odometry message, so no
+   control period is skipped by construction) with no real-time cap: the factor achieved
+   is the graph's throughput with every deadline met.
+
+Prints a summary and writes benchmarks/results/ros.json. The machine is shared:
+the load average at start is recorded with the results.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import platform
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+import rclpy
+from rcl_interfaces.srv import SetParameters
+from rclpy.parameter import Parameter
+
+from swimmer_ros.gaits.table import GaitTable, GaitTableError
+from swimmer_ros.nodes.client import GraphClient
+from swimmer_ros.nodes.launching import GraphOptions, GraphProcesses
+from swimmer_ros.resources import config_path
+
+RESULTS = Path(__file__).resolve().parent / "results" / "ros.json"
+_TICK = os.sysconf("SC_CLK_TCK")
+
+
+def _cpu_seconds(pid: int) -> float:
+    fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
+    return (int(fields[11]) + int(fields[12])) / _TICK
+
+
+def _table() -> tuple[Path, str, float]:
+    """The project's gait table if it loads, else a fixed small one; and a goal speed."""
+    try:
+        path = config_path("gait_table.yaml")
+        table = GaitTable.read_yaml(path)
+        source = str(path)
+    except (GaitTableError, OSError, Exception):
+        nj = 9
+        table = GaitTable(set_points=[0.0, 1.0],
+                          profiles=[np.linspace(0.05, 0.35, nj), np.linspace(0.1, 0.5, nj)],
+                          wavelengths=[1.0, 1.0], anchor_speeds=[0.6, 0.7],
+                          feedforward_speeds=[0.0, 0.3, 0.6, 0.9],
+                          feedforward_frequencies=[0.0, 0.49, 0.98, 1.47], frequency_limit=1.5)
+        path = Path(tempfile.mkdtemp(prefix="ros_bench_")) / "gait_table.yaml"
+        table.write_yaml(path, header="ros_bench fallback table")
+        source = "fallback table (config/gait_table.yaml missing or invalid)"
+    goal = 0.6 * float(table.feedforward_speeds[-1])
+    return path, source, goal
+
+
+def _plant(client: GraphClient) -> dict[str, float]:
+    return {k: float(v) for k, v in (client.snapshot.plant or {}).items()}
+
+
+def _wait_for_diagnostics(client: GraphClient, after: float, timeout: float = 10.0) -> dict:
+    """The first plant diagnostics published after wall time ``after``."""
+    client.snapshot.plant = None
+    client.spin_until(lambda: client.snapshot.plant is not None and time.monotonic() > after,
+                      timeout)
+    return _plant(client)
+
+
+def _set_rtf(client: GraphClient, rtf: float) -> bool:
+    return _set(client, [Parameter("real_time_factor", value=float(rtf))])
+
+
+def _set(client: GraphClient, params: list[Parameter]) -> bool:
+    srv = client.create_client(SetParameters, "/plant/set_parameters")
+    try:
+        client.spin_until(srv.service_is_ready, 10.0)
+        future = srv.call_async(SetParameters.Request(
+            parameters=[p.to_parameter_msg() for p in params]))
+        client.spin_until(future.done, 10.0)
+        return bool(future.done() and all(r.successful for r in future.result().results))
+    finally:
+        client.destroy_client(srv)
+
+
+def _lockstep(client: GraphClient, window: float) -> dict:
+    """Throughput with the plant in lockstep (no control period skipped by construction)."""
+    if not _set(client, [Parameter("lockstep", value=True),
+                         Parameter("real_time_factor", value=1000.0)]):
+        return {"error": "could not switch the plant to lockstep"}
+    client.spin_until(lambda: False, 1.5)
+    start = _wait_for_diagnostics(client, time.monotonic())
+    w0 = time.monotonic()
+    client.spin_until(lambda: False, window)
+    end = _wait_for_diagnostics(client, time.monotonic())
+    w = time.monotonic() - w0
+    out = {"achieved_real_time_factor": round((end["sim_time"] - start["sim_time"]) / w, 2),
+           "lockstep_timeouts": int(end["lockstep_timeouts"] - start["lockstep_timeouts"]),
+           "refused": int(end["refused"] - start["refused"])}
+    print(f"  lockstep: achieved {out['achieved_real_time_factor']}, timeouts "
+          f"{out['lockstep_timeouts']}", flush=True)
+    return out
+
+
+def measure(quick: bool, single_process: bool = False) -> dict:
+    table, source, goal = _table()
+    window_rt = 8.0 if quick else 20.0
+    window_fast = 4.0 if quick else 6.0
+    factors = [2, 4, 6, 8, 10, 12, 15, 20, 25, 30]
+    result: dict = {"machine": {"cpus": os.cpu_count(), "python": platform.python_version(),
+                                "load_average_at_start": os.getloadavg()},
+                    "gait_table": source, "speed_goal": goal}
+    log_dir = tempfile.mkdtemp(prefix="ros_bench_logs_")
+    options = GraphOptions(real_time_factor=1.0, gait_table=table, log_dir=log_dir,
+                           single_process=single_process)
+    with GraphProcesses(options) as graph:
+        context = rclpy.Context()
+        rclpy.init(context=context)
+        client = GraphClient("ros_bench", context=context)
+        try:
+            if not client.spin_until(lambda: client.odometry_count > 0, 30.0):
+                raise RuntimeError(f"no odometry; see the logs in {log_dir}")
+            client.send_speed_goal(goal)
+            client.spin_until(lambda: False, 3.0)     # let the loop settle at real time
+            pids = {name: p.pid for name, p in graph.processes.items()}
+            cpu0 = {name: _cpu_seconds(pid) for name, pid in pids.items()}
+            wall0 = time.monotonic()
+            client.spin_until(lambda: False, window_rt)
+            wall = time.monotonic() - wall0
+            cpu = {name: (_cpu_seconds(pid) - cpu0[name]) / wall for name, pid in pids.items()}
+            diag = _wait_for_diagnostics(client, time.monotonic())
+            result["real_time"] = {
+                "window_s": round(wall, 2),
+                "cpu_percent": {name: round(100.0 * value, 1) for name, value in cpu.items()},
+                "cpu_percent_total": round(100.0 * sum(cpu.values()), 1),
+                "latency_ms": {"median": diag.get("latency_median_ms"),
+                               "p99": diag.get("latency_p99_ms"),
+                               "what": "plant: odometry published -> trajectory stamped with "
+                                       "that odometry's time received (last <=4096 samples)"},
+                "achieved_real_time_factor": diag.get("achieved_real_time_factor"),
+            }
+            steps = []
+            best = 1.0
+            for rtf in factors:
+                if not _set_rtf(client, rtf):
+                    break
+                client.spin_until(lambda: False, 1.5)   # settle at the new rate
+                start = _wait_for_diagnostics(client, time.monotonic())
+                w0 = time.monotonic()
+                client.spin_until(lambda: False, window_fast)
+                end = _wait_for_diagnostics(client, time.monotonic())
+                w = time.monotonic() - w0
+                achieved = (end["sim_time"] - start["sim_time"]) / w if w > 0 else math.nan
+                missed = {k: int(end[k] - start[k]) for k in ("late", "refused", "overruns")}
+                ok = achieved >= 0.95 * rtf and not any(missed.values())
+                steps.append({"target": rtf, "achieved": round(achieved, 3), **missed,
+                              "trajectories": int(end["trajectories"] - start["trajectories"]),
+                              "sustained": ok})
+                print(f"  rtf {rtf:>4}: achieved {achieved:6.2f}  late {missed['late']}  "
+                      f"refused {missed['refused']}  overruns {missed['overruns']}"
+                      f"  {'ok' if ok else 'NOT sustained'}", flush=True)
+                if ok:
+                    best = rtf
+                elif achieved < 0.8 * rtf:
+                    break
+            result["real_time_factor_steps"] = steps
+            result["highest_sustained_real_time_factor"] = best
+            result["lockstep"] = _lockstep(client, window_fast)
+        finally:
+            client.destroy_node()
+            rclpy.try_shutdown(context=context)
+        result["shutdown_exit_codes"] = graph.stop()
+    return result
+
+
+def _summary(name: str, result: dict) -> None:
+    rt = result["real_time"]
+    print(f"[{name}] CPU at real time [%]: {rt['cpu_percent']} (total {rt['cpu_percent_total']})")
+    print(f"[{name}] latency odometry -> trajectory at real time: median "
+          f"{rt['latency_ms']['median']} ms, p99 {rt['latency_ms']['p99']} ms")
+    print(f"[{name}] highest sustained real-time factor: "
+          f"{result['highest_sustained_real_time_factor']} (free-running); lockstep throughput "
+          f"{result['lockstep'].get('achieved_real_time_factor')}")
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--quick", action="store_true", help="shorter windows")
+    parser.add_argument("--skip-single-process", action="store_true",
+                        help="only the separate-process graph")
+    parser.add_argument("--out", type=Path, default=RESULTS)
+    args = parser.parse_args(argv)
+    print("separate processes (one per node):", flush=True)
+    separate = measure(args.quick)
+    result = {**separate, "mode": "separate processes"}
+    if not args.skip_single_process:
+        print("single process (four nodes on one executor):", flush=True)
+        result["single_process"] = measure(args.quick, single_process=True)
+    print(f"gait table: {result['gait_table']}; speed goal {result['speed_goal']:.2f} m/s")
+    _summary("separate", separate)
+    if "single_process" in result:
+        _summary("single", result["single_process"])
+    args.out.parent.mkdir(parents=True, exist_ok=True)
+    args.out.write_text(json.dumps(result, indent=2) + "\n", encoding="utf-8")
+    print(f"wrote {args.out}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

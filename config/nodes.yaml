@@ -1,0 +1,61 @@
+# Parameters of the swimmer's four nodes (ROS 2 parameter-file layout), the defaults.
+# The gait table (gait_table.*) comes from its own file, config/gait_table.yaml.
+# Floating-point parameters must be written with a decimal point (5.0, not 5).
+/**:
+  ros__parameters:
+    use_sim_time: true            # the plant publishes /clock
+
+plant:
+  ros__parameters:
+    real_time_factor: 1.0         # simulated s per wall s
+    step_size: 0.005              # physics RK4 step [s]
+    publish_rate: 20.0            # /clock, odom, joint_states, power [Hz of sim time]
+    marker_rate: 10.0             # body_markers [Hz of sim time]; 0 = off
+    initial_x: 0.0                # head link [m]
+    initial_y: 0.0
+    initial_heading: 0.0          # [rad]
+    max_joint_angle: 2.0          # trajectories beyond it are refused [rad]
+    max_lead: 10.0                # trajectories stamped further ahead are refused [s]
+    lockstep: false               # true: wait for the answer to each odometry before stepping
+    lockstep_timeout: 0.5         # longest such wait [wall s]
+    joint_prefix: joint_
+    frame_id: odom
+    child_frame_id: base_link     # centre of mass, head-link yaw
+    swimmer.n_links: 10
+    swimmer.link_length: 0.1
+
+gait_generator:
+  ros__parameters:
+    publish_rate: 10.0            # refresh when no set point arrives [Hz of sim time]
+    horizon: 0.6                  # [s] (also the slack for late deliveries)
+    point_interval: 0.2           # [s] (quintic: < 1e-3 of the amplitude at 1.5 Hz)
+    link_length: 0.1              # must match the plant's swimmer.link_length [m]
+    joint_prefix: joint_
+    set_point_time_constant: 0.1  # [s]
+    frequency_time_constant: 0.1
+    offset_time_constant: 0.2
+    engagement_time_constant: 0.3
+    max_offset: 0.3               # [rad]
+
+speed_controller:
+  ros__parameters:
+    pid.kp: 3.0                   # [s/m]   thesis Ch. 5.4.1
+    pid.ki: 1.5                   # [1/m]
+    pid.kd: 0.1                   # [s^2/m]
+    pid.derivative_time_constant: 0.05
+    pid.output_min: 0.0
+    pid.output_max: 1.0
+    frequency_rate: 0.5           # [Hz/s]
+    max_speed: 1.5                # largest accepted goal [m/s]
+
+navigator:
+  ros__parameters:
+    lead_distance: 1.0            # R* [m]
+    k_gamma: 0.15                 # thesis
+    gamma_max: 0.2                # [rad]
+    gamma_sign: 1
+    max_speed_ratio: 3.0
+    default_speed: 0.5            # for waypoints with z = 0 [m/s]
+    max_speed: 1.5                # [m/s]
+    acceptance_radius: 0.5        # [m] (a Path cannot carry it; set it per mission)
+    progress_rate: 2.0            # [Hz of sim time]

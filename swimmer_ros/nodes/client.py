@@ -1,0 +1,185 @@
+"""A client of the running graph: sends goals and watches progress (the CLI's and tests' side).
+
+``GraphClient`` is a node with latched (transient-local, reliable) publishers for
+``speed_goal`` and ``mission``: a goal is published once the node it is for
+(speed_controller, navigator) subscribes and every known subscription has
+matched, and the call returns when it is acknowledged, so a short-lived
+``swimmer goal`` process never loses its message. It also keeps the latest
+odometry, cycle-averaged speed and heading (the controllers' own
+:class:`~swimmer_ros.control.feedback.SwimmerFeedback`), navigator progress and
+plant diagnostics, for ``swimmer status``.
+"""
+from __future__ import annotations
+
+import math
+import os
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
+from nav_msgs.msg import Odometry, Path
+from rclpy.duration import Duration
+from rclpy.executors import SingleThreadedExecutor
+from rclpy.node import Node
+from std_msgs.msg import Float64
+
+from swimmer_ros.control.feedback import SwimmerFeedback
+from swimmer_ros.control.navigator import Mission
+from swimmer_ros.errors import SwimmerError
+from swimmer_ros.nodes import conversions as conv
+from swimmer_ros.nodes import qos
+
+LATCHED = qos.LATCHED
+RELIABLE = qos.COMMAND
+
+
+class GraphUnavailable(SwimmerError, RuntimeError):
+    """No node of the graph answered in time."""
+
+
+@dataclass
+class Snapshot:
+    """What the client last saw: t [s] sim time, x, y [m], speed [m/s] and heading [rad]
+    (cycle averaged), raw_speed [m/s], goal [m/s], frequency [Hz], progress (navigator key
+    values and message), plant diagnostics."""
+
+    t: float = math.nan
+    x: float = math.nan
+    y: float = math.nan
+    speed: float = math.nan
+    heading: float = math.nan
+    raw_speed: float = math.nan
+    goal: float = math.nan
+    frequency: float = 0.0
+    progress: dict[str, str] | None = None
+    progress_message: str = ""
+    plant: dict[str, str] | None = None
+
+
+def mission_points(mission: Mission) -> list[tuple[float, float, float]]:
+    """(x, y, speed) rows of a core mission, in the Path convention of
+    :mod:`swimmer_ros.nodes.conversions` (speeds[i] from waypoint i on, last = after
+    completion)."""
+    return [(float(x), float(y), float(v)) for (x, y), v in zip(mission.waypoints, mission.speeds)]
+
+
+class GraphClient(Node):
+    """Goals out, progress in (see the module doc)."""
+
+    def __init__(self, name: str | None = None, **kwargs) -> None:
+        super().__init__(name or f"swimmer_client_{os.getpid()}", **kwargs)
+        self._speed = self.create_publisher(Float64, "speed_goal", LATCHED)
+        self._mission = self.create_publisher(Path, "mission", LATCHED)
+        self.snapshot = Snapshot()
+        self._feedback = SwimmerFeedback()
+        self.progress_log: list[DiagnosticStatus] = []
+        self.odometry_count = 0
+        self.goal_changes: list[tuple[float, float]] = []   # (sim time seen [s], goal [m/s])
+        self.odometry: list[tuple[float, ...]] = []   # (t, x, y, yaw, speed, heading), if kept
+        self.keep_odometry = False
+        self.create_subscription(Odometry, "odom", self._on_odom, qos.SENSOR, **qos.quiet_sub())
+        self.create_subscription(Float64, "gait/frequency", self._on_frequency, RELIABLE,
+                                 **qos.quiet_sub())
+        self.create_subscription(Float64, "speed_goal", self._on_goal, RELIABLE)
+        self.create_subscription(DiagnosticStatus, "navigator/progress", self._on_progress, RELIABLE)
+        self.create_subscription(DiagnosticArray, "diagnostics", self._on_diagnostics, RELIABLE)
+        self._executor = SingleThreadedExecutor(context=self.context)
+        self._executor.add_node(self)
+
+    def destroy_node(self) -> None:
+        self._executor.remove_node(self)
+        self._executor.shutdown()
+        super().destroy_node()
+
+    # -- waiting ------------------------------------------------------------------------------
+
+    def spin_until(self, condition: Callable[[], bool], timeout: float) -> bool:
+        """Spin this node until ``condition()`` or ``timeout`` wall seconds; return condition()."""
+        deadline = time.monotonic() + timeout
+        while not condition() and time.monotonic() < deadline:
+            self._executor.spin_once(timeout_sec=min(0.05, max(deadline - time.monotonic(), 0.0)))
+        return condition()
+
+    def _ready(self, publisher, expect: str) -> bool:
+        """A subscription of node ``expect`` exists and every known subscription is matched."""
+        infos = self.get_subscriptions_info_by_topic(publisher.topic_name)
+        return (any(info.node_name == expect for info in infos)
+                and publisher.get_subscription_count() >= len(infos))
+
+    def _send(self, publisher, msg, what: str, expect: str, timeout: float) -> None:
+        if not self.spin_until(lambda: self._ready(publisher, expect), timeout):
+            raise GraphUnavailable(f"no {expect} node subscribes to {publisher.topic_name} after "
+                                   f"{timeout:g} s; is the graph running (swimmer launch)?")
+        publisher.publish(msg)
+        if not publisher.wait_for_all_acked(Duration(seconds=timeout)):
+            raise GraphUnavailable(f"{what} was not acknowledged within {timeout:g} s")
+
+    def send_speed_goal(self, speed: float, timeout: float = 10.0) -> None:
+        """Publish a speed goal [m/s] (the speed controller refuses bad ones)."""
+        self._send(self._speed, conv.to_float64(speed), f"speed goal {speed:g} m/s",
+                   "speed_controller", timeout)
+
+    def send_mission(self, points: Sequence[Sequence[float]] | Mission, timeout: float = 10.0,
+                     frame_id: str = "odom") -> None:
+        """Publish a mission: (x, y[, speed]) rows or a core Mission."""
+        rows = mission_points(points) if isinstance(points, Mission) else points
+        self._send(self._mission, conv.to_path(rows, frame_id=frame_id),
+                   f"mission of {len(rows)} waypoints", "navigator", timeout)
+
+    # -- watching ------------------------------------------------------------------------------
+
+    def _on_odom(self, msg: Odometry) -> None:
+        t, x, y, yaw, vx, vy = conv.odometry_motion(msg)
+        s = self.snapshot
+        if t < s.t:   # the simulation restarted
+            self._feedback = SwimmerFeedback()
+        try:
+            fb = self._feedback.update(t, vx, vy, yaw, s.frequency)
+        except SwimmerError:
+            return
+        self.odometry_count += 1
+        if self.keep_odometry:
+            self.odometry.append((t, x, y, yaw, fb.speed, fb.heading))
+        s.t, s.x, s.y, s.speed, s.heading = t, x, y, fb.speed, fb.heading
+        s.raw_speed = math.hypot(vx, vy)
+
+    def _on_frequency(self, msg: Float64) -> None:
+        if math.isfinite(msg.data) and msg.data >= 0.0:
+            self.snapshot.frequency = float(msg.data)
+
+    def _on_goal(self, msg: Float64) -> None:
+        if float(msg.data) != self.snapshot.goal:
+            self.goal_changes.append((self.snapshot.t, float(msg.data)))
+        self.snapshot.goal = float(msg.data)
+
+    def _on_progress(self, msg: DiagnosticStatus) -> None:
+        self.progress_log.append(msg)
+        self.snapshot.progress = conv.progress_values(msg)
+        self.snapshot.progress_message = msg.message
+
+    def _on_diagnostics(self, msg: DiagnosticArray) -> None:
+        for status in msg.status:
+            if status.name == "plant":
+                self.snapshot.plant = conv.progress_values(status)
+
+    def status_line(self) -> str:
+        """One line: time, position, speed (goal), heading, mission progress, real-time factor."""
+        s = self.snapshot
+        if not math.isfinite(s.t):
+            return "waiting for odometry..."
+        goal = f" (goal {s.goal:.2f})" if math.isfinite(s.goal) else ""
+        line = (f"t={s.t:8.2f} s  pos=({s.x:6.2f}, {s.y:6.2f}) m  speed={s.speed:5.3f} m/s{goal}  "
+                f"heading={math.degrees(s.heading):7.1f} deg  f={s.frequency:4.2f} Hz")
+        if s.progress:
+            p = s.progress
+            if "waypoint_index" in p:
+                done = " COMPLETE" if p.get("complete") == "true" else ""
+                line += (f"  wp {p['waypoint_index']}/{int(p['waypoints']) - 1}"
+                         f"  to go {float(p['distance_to_go']):.2f} m"
+                         f"  xtrack {float(p['cross_track_error']):+.2f} m{done}")
+            else:
+                line += f"  [{s.progress_message}]"
+        if s.plant:
+            line += f"  rtf={s.plant.get('achieved_real_time_factor', '?')}"
+        return line

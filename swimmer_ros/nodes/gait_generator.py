@@ -1,0 +1,183 @@
+"""Gait generator node: set point, frequency and turning offset in, joint trajectories out.
+
+Wraps :class:`~swimmer_ros.control.gait_generator.GaitGenerator` (eq. 5.9 over
+the gait table). Subscribes ``gait/set_point`` [-], ``gait/frequency`` [Hz] and
+``gait/offset`` [rad] (std_msgs/Float64, reliable) and publishes
+``joint_trajectory`` (trajectory_msgs/JointTrajectory, reliable): the exact
+angles, rates and accelerations at ``point_interval`` steps over ``horizon``
+seconds from now (``header.stamp`` = command time; the first point one interval
+ahead, so a joint_trajectory_controller joins it from its current state), which
+it follows with quintic segments.
+
+A set point is the speed loop's fast path: it is applied and a trajectory
+published at once. Frequency and offset are stored and go out with the next
+trajectory: the next set point (the speed controller sends frequency first, so
+both travel together) or the periodic refresh, which publishes whenever no
+trajectory went out for ``1 / publish_rate`` seconds, so the horizon never runs
+out. Values out of range are clipped and NaN keeps the previous value, as the
+core does; each such correction is logged.
+"""
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Any
+
+from rclpy.node import Node
+from std_msgs.msg import Float64
+from trajectory_msgs.msg import JointTrajectory
+
+from swimmer_ros.control.gait_generator import GaitGenerator, GaitGeneratorParams
+from swimmer_ros.control.trajectory import Trajectory
+from swimmer_ros.errors import ParameterError, SwimmerError, check_range
+from swimmer_ros.gaits.table import GaitTable
+from swimmer_ros.nodes import conversions as conv
+from swimmer_ros.nodes import qos
+from swimmer_ros.nodes.parameters import (
+    ParameterBinding,
+    Spec,
+    build_dataclass,
+    dataclass_specs,
+    gait_table_specs,
+)
+
+_GENERATOR_DOCS = {
+    "set_point_time_constant": ("set point smoothing time constant [s]", 0.0, 10.0),
+    "frequency_time_constant": ("frequency smoothing time constant [s]", 0.0, 10.0),
+    "offset_time_constant": ("offset smoothing time constant [s]", 0.0, 10.0),
+    "engagement_time_constant": ("start/stop engagement time constant [s]", 0.0, 10.0),
+    "max_offset": ("limit on the turning offset [rad]", 0.0, math.pi / 2),
+}
+
+
+@dataclass(frozen=True)
+class TrajectorySettings:
+    """publish_rate [Hz of sim time] of the periodic refresh; horizon [s] covered by each
+    trajectory; point_interval [s] between its points (<= horizon)."""
+
+    publish_rate: float = 10.0
+    horizon: float = 0.6
+    point_interval: float = 0.2
+
+    def __post_init__(self) -> None:
+        o = "TrajectorySettings"
+        check_range(o, "publish_rate", self.publish_rate, 0.1, 1000.0, "Hz")
+        check_range(o, "horizon", self.horizon, 0.0, 10.0, "s", low_open=True)
+        check_range(o, "point_interval", self.point_interval, 0.001, self.horizon, "s")
+        if self.horizon < 2.0 / self.publish_rate:
+            raise ParameterError(f"{o}: horizon={self.horizon!r} s must cover two refresh periods "
+                                 f"(2 / publish_rate = {2.0 / self.publish_rate:g} s)")
+
+
+@dataclass(frozen=True)
+class GaitGeneratorConfig:
+    table: GaitTable
+    generator: GaitGeneratorParams
+    trajectory: TrajectorySettings
+    link_length: float
+    joint_prefix: str
+
+
+_TRAJECTORY_DOCS = {
+    "publish_rate": ("refresh rate when no command arrives [Hz of simulated time]", 0.1, 1000.0),
+    "horizon": ("time covered by each trajectory [s]", 0.001, 10.0),
+    "point_interval": ("time between trajectory points [s]", 0.001, 10.0),
+}
+
+
+def _specs() -> list[Spec]:
+    return (dataclass_specs(GaitGeneratorParams, "", _GENERATOR_DOCS, read_only=True)
+            + dataclass_specs(TrajectorySettings, "", _TRAJECTORY_DOCS)
+            + [Spec("link_length", 0.1, "link length L of the swimmer [m]", 1e-3, 10.0,
+                    read_only=True),
+               Spec("joint_prefix", "joint_", "joint names are <prefix>1 .. <prefix>n-1",
+                    read_only=True)]
+            + gait_table_specs())
+
+
+def gait_generator_config(values: Mapping[str, Any]) -> GaitGeneratorConfig:
+    """The ROS parameters -> the core's GaitTable and GaitGeneratorParams."""
+    return GaitGeneratorConfig(GaitTable.from_parameters(values),
+                               build_dataclass(GaitGeneratorParams, values),
+                               build_dataclass(TrajectorySettings, values),
+                               values["link_length"], values["joint_prefix"])
+
+
+class GaitGeneratorNode(Node):
+    """Gait generator (see the module doc)."""
+
+    def __init__(self, **kwargs: Any) -> None:
+        super().__init__("gait_generator", **kwargs)
+        self._params = ParameterBinding(self, _specs(), gait_generator_config, self._reconfigure)
+        cfg = self._params.config
+        self._names = conv.joint_names(cfg.joint_prefix, cfg.table.n_joints)
+        self._generator = self._new_generator()
+        self._command = {"set_point": 0.0, "frequency": 0.0, "offset": 0.0}
+        self._last_publish = -math.inf
+        self._pub = self.create_publisher(JointTrajectory, "joint_trajectory", qos.COMMAND,
+                                          **qos.quiet_pub())
+        for name in ("frequency", "offset", "set_point"):   # set point last when all are ready
+            self.create_subscription(Float64, f"gait/{name}",
+                                     lambda msg, name=name: self._on_command(name, msg),
+                                     qos.COMMAND, **qos.quiet_sub())
+        self._timer = None
+        self._reconfigure(cfg)
+
+    def _new_generator(self) -> GaitGenerator:
+        cfg = self._params.config
+        return GaitGenerator(cfg.table, cfg.generator, cfg.link_length)
+
+    def _reconfigure(self, cfg: GaitGeneratorConfig) -> None:
+        if self._timer is not None:
+            self.destroy_timer(self._timer)
+        self._timer = self.create_timer(1.0 / cfg.trajectory.publish_rate, self._refresh)
+
+    def _on_command(self, name: str, msg: Float64) -> None:
+        self._command[name] = float(msg.data)
+        if name == "set_point":
+            self.publish_trajectory()
+
+    def _refresh(self) -> None:
+        period = 1.0 / self._params.config.trajectory.publish_rate
+        if self._now() >= self._last_publish + 0.999 * period:
+            self.publish_trajectory()
+
+    def _now(self) -> float:
+        return self.get_clock().now().nanoseconds * 1e-9
+
+    def publish_trajectory(self) -> None:
+        """Apply the latest command now and publish the trajectory over the horizon."""
+        settings = self._params.config.trajectory
+        t = self._now()
+        c = self._command
+        try:
+            try:
+                result = self._generator.command(t, c["set_point"], c["frequency"], c["offset"])
+            except ParameterError:   # the clock went backwards (simulation restarted)
+                self.get_logger().warning(f"time went back to {t:.3f} s; gait restarted")
+                self._generator = self._new_generator()
+                result = self._generator.command(t, c["set_point"], c["frequency"], c["offset"])
+            trajectory = Trajectory.from_motion(self._generator.joints_at, t, settings.horizon,
+                                                settings.point_interval, include_start=False)
+        except SwimmerError as exc:
+            self.get_logger().error(f"no trajectory: {exc}", throttle_duration_sec=1.0)
+            return
+        applied = result.applied
+        self._command.update(set_point=applied.set_point, frequency=applied.frequency,
+                             offset=applied.offset)
+        if result.reasons:
+            self.get_logger().warning("command corrected: " + "; ".join(result.reasons),
+                                      throttle_duration_sec=1.0)
+        self._pub.publish(conv.to_joint_trajectory(trajectory, self._names))
+        self._last_publish = t
+
+
+def main(args: list[str] | None = None) -> int:
+    from swimmer_ros.nodes.graph import run_nodes
+    return run_nodes([GaitGeneratorNode], args)
+
+
+if __name__ == "__main__":
+    import sys
+    sys.exit(main(sys.argv))

@@ -1,0 +1,232 @@
+"""Navigator node: odometry and waypoint missions in, speed goal and turning offset out.
+
+Wraps :class:`~swimmer_ros.control.navigator.Navigator` (virtual swimmer, thesis
+Ch. 5.4.2), fed with the centre-of-mass position from ``odom`` and the
+cycle-averaged heading and speed of :class:`~swimmer_ros.control.feedback.SwimmerFeedback`
+(window: one period of ``gait/frequency``). A mission is a ``mission``
+nav_msgs/Path in frame ``odom`` (or no frame); each pose's ``position.z`` is a
+desired speed [m/s] (see :mod:`swimmer_ros.nodes.conversions`: 0 on a pose
+before the last = ``default_speed``; on the last pose, the speed after
+completion, 0 = stop). A path of one pose starts from where the swimmer is.
+
+While a mission runs, every odometry message gives one update, publishing
+``speed_goal`` and ``gait/offset`` (std_msgs/Float64, reliable). On completion
+the final speed and a zero offset are published once and the node goes idle (so
+``swimmer goal speed`` works again). ``navigator/progress``
+(diagnostic_msgs/DiagnosticStatus) reports at ``progress_rate`` and on every
+event: waypoint index, distance to go, cross-track error, complete. A bad
+mission (empty, NaN, negative or above ``max_speed``, coincident consecutive
+waypoints, another frame) is refused with the reason (logged and reported as
+an ERROR status) and the current mission carries on. ``~/cancel``
+(std_srvs/Trigger) stops the mission (speed goal 0, offset 0).
+"""
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+from diagnostic_msgs.msg import DiagnosticStatus
+from nav_msgs.msg import Odometry, Path
+from rclpy.node import Node
+from std_msgs.msg import Float64
+from std_srvs.srv import Trigger
+
+from swimmer_ros.control.feedback import SwimmerFeedback
+from swimmer_ros.control.filters import ControlInputError
+from swimmer_ros.control.navigator import Mission, Navigator, NavigatorGains
+from swimmer_ros.errors import ParameterError, SwimmerError, check_range
+from swimmer_ros.nodes import conversions as conv
+from swimmer_ros.nodes import qos
+from swimmer_ros.nodes.parameters import ParameterBinding, Spec, build_dataclass, dataclass_specs
+
+_GAIN_DOCS = {
+    "lead_distance": ("R*, distance the virtual swimmer keeps ahead [m]", 0.0, 100.0),
+    "k_gamma": ("heading gain K_gamma [rad/rad]", 0.0, 100.0),
+    "gamma_max": ("limit on the turning offset [rad]", 0.0, math.pi / 2),
+    "gamma_sign": ("+1 thesis sign of gamma, -1 flipped", -1, 1),
+    "max_speed_ratio": ("cap on R*/R in the virtual swimmer's speed [-]", 1.0, 1e3),
+}
+
+
+@dataclass(frozen=True)
+class NavigatorNodeSettings:
+    """default_speed [m/s] for poses with z = 0; max_speed [m/s] largest accepted;
+    acceptance_radius [m] completes the mission (a Path cannot carry it; default half a body
+    length, since the swimmer circles a last waypoint at about 0.6 m when its turning offset
+    saturates); progress_rate [Hz of sim time]."""
+
+    default_speed: float = 0.5
+    max_speed: float = 1.5
+    acceptance_radius: float = 0.5
+    progress_rate: float = 2.0
+
+    def __post_init__(self) -> None:
+        o = "NavigatorNodeSettings"
+        check_range(o, "max_speed", self.max_speed, 0.0, 10.0, "m/s", low_open=True)
+        check_range(o, "default_speed", self.default_speed, 0.0, self.max_speed, "m/s",
+                    low_open=True)
+        check_range(o, "acceptance_radius", self.acceptance_radius, 0.0, 100.0, "m", low_open=True)
+        check_range(o, "progress_rate", self.progress_rate, 0.0, 100.0, "Hz", low_open=True)
+
+
+@dataclass(frozen=True)
+class NavigatorConfig:
+    gains: NavigatorGains
+    settings: NavigatorNodeSettings
+    frame_id: str
+    feedback_max_period: float
+
+
+_SETTINGS_DOCS = {
+    "default_speed": ("speed for waypoints whose z is 0 [m/s]", 0.0, 10.0),
+    "max_speed": ("largest waypoint speed accepted [m/s]", 0.0, 10.0),
+    "acceptance_radius": ("distance to the last waypoint that completes a mission [m]", 0.0, 100.0),
+    "progress_rate": ("navigator/progress rate [Hz of simulated time]", 0.0, 100.0),
+}
+
+
+def _specs() -> list[Spec]:
+    return (dataclass_specs(NavigatorGains, "", _GAIN_DOCS)
+            + dataclass_specs(NavigatorNodeSettings, "", _SETTINGS_DOCS)
+            + [Spec("frame_id", "odom", "frame of missions and odometry", read_only=True),
+               Spec("feedback_max_period", 5.0, "longest averaging window (at 0 Hz) [s]", 0.1,
+                    60.0, read_only=True)])
+
+
+def navigator_config(values: Mapping[str, Any]) -> NavigatorConfig:
+    """The ROS parameters -> the core's NavigatorGains and the node's settings."""
+    return NavigatorConfig(build_dataclass(NavigatorGains, values),
+                           build_dataclass(NavigatorNodeSettings, values),
+                           values["frame_id"], values["feedback_max_period"])
+
+
+class NavigatorNode(Node):
+    """Waypoint navigator (see the module doc)."""
+
+    def __init__(self, **kwargs: Any) -> None:
+        super().__init__("navigator", **kwargs)
+        self._params = ParameterBinding(self, _specs(), navigator_config, self._reconfigure)
+        self._feedback = SwimmerFeedback(self._params.config.feedback_max_period)
+        self._navigator: Navigator | None = None
+        self._frequency = 0.0
+        self._position: tuple[float, float] | None = None
+        self._next_progress = -math.inf
+        self.last_output = None
+        self._pub_speed = self.create_publisher(Float64, "speed_goal", qos.COMMAND,
+                                                **qos.quiet_pub())
+        self._pub_offset = self.create_publisher(Float64, "gait/offset", qos.COMMAND,
+                                                 **qos.quiet_pub())
+        self._pub_progress = self.create_publisher(DiagnosticStatus, "navigator/progress",
+                                                   qos.COMMAND)
+        self.create_subscription(Odometry, "odom", self._on_odom, qos.SENSOR, **qos.quiet_sub())
+        self.create_subscription(Path, "mission", self._on_mission, qos.COMMAND)
+        self.create_subscription(Float64, "gait/frequency", self._on_frequency, qos.COMMAND,
+                                 **qos.quiet_sub())
+        self.create_service(Trigger, "~/cancel", self._on_cancel)
+
+    @property
+    def active(self) -> bool:
+        return self._navigator is not None
+
+    def _reconfigure(self, cfg: NavigatorConfig) -> None:
+        if self._navigator is not None:
+            self._navigator.gains = cfg.gains
+
+    def _on_frequency(self, msg: Float64) -> None:
+        if math.isfinite(msg.data) and msg.data >= 0.0:
+            self._frequency = float(msg.data)
+
+    def _refuse(self, reason: str) -> None:
+        keep = "; the current mission carries on" if self.active else ""
+        self.get_logger().warning(f"mission refused: {reason}{keep}")
+        self._pub_progress.publish(conv.to_progress(
+            self.last_output if self.active else None,
+            len(self._navigator.mission.waypoints) if self.active else 0,
+            f"mission refused: {reason}", DiagnosticStatus.ERROR))
+
+    def _on_mission(self, msg: Path) -> None:
+        cfg = self._params.config
+        if msg.header.frame_id not in ("", cfg.frame_id):
+            self._refuse(f"frame {msg.header.frame_id!r} is not {cfg.frame_id!r}")
+            return
+        if not msg.poses:
+            self._refuse("the path is empty")
+            return
+        waypoints, speeds = conv.from_path(msg, cfg.settings.default_speed)
+        try:
+            if waypoints.shape[0] == 1:
+                if self._position is None:
+                    raise ParameterError("a one-waypoint path starts at the swimmer, but no "
+                                         "odometry has arrived yet")
+                waypoints = np.vstack([self._position, waypoints])
+                speeds = np.concatenate([[cfg.settings.default_speed if speeds[0] == 0.0 else
+                                          speeds[0]], speeds])
+            bad = np.flatnonzero(~(np.isfinite(speeds) & (speeds >= 0.0)
+                                   & (speeds <= cfg.settings.max_speed)))
+            if bad.size:
+                check_range("mission", f"speed of waypoint {int(bad[0])}", float(speeds[bad[0]]),
+                            0.0, cfg.settings.max_speed, "m/s", error=ParameterError)
+            mission = Mission(waypoints, speeds, cfg.settings.acceptance_radius)
+        except SwimmerError as exc:
+            self._refuse(str(exc))
+            return
+        self._navigator = Navigator(mission, cfg.gains)
+        self._next_progress = -math.inf
+        self.last_output = None
+        text = (f"mission accepted: {len(waypoints)} waypoints, "
+                f"{self._navigator.path_length:.2f} m")
+        self.get_logger().info(text)
+        self._pub_progress.publish(conv.to_progress(None, len(waypoints), text))
+
+    def _on_cancel(self, request: Trigger.Request, response: Trigger.Response) -> Trigger.Response:
+        was = self.active
+        self._navigator = None
+        self._pub_speed.publish(conv.to_float64(0.0))
+        self._pub_offset.publish(conv.to_float64(0.0))
+        response.success = True
+        response.message = "mission cancelled" if was else "no mission was running"
+        self._pub_progress.publish(conv.to_progress(None, 0, response.message))
+        return response
+
+    def _on_odom(self, msg: Odometry) -> None:
+        t, x, y, yaw, vx, vy = conv.odometry_motion(msg)
+        try:
+            feedback = self._feedback.update(t, vx, vy, yaw, self._frequency)
+            self._position = (x, y)
+            if self._navigator is None:
+                return
+            out = self._navigator.update(x, y, feedback.heading, feedback.speed, t)
+        except ControlInputError as exc:   # time ran backwards (plant restarted) or bad odometry
+            self.get_logger().warning(f"odometry refused ({exc}); feedback restarted",
+                                      throttle_duration_sec=1.0)
+            self._feedback = SwimmerFeedback(self._params.config.feedback_max_period)
+            if self._navigator is not None:
+                self._navigator.reset()
+            return
+        self.last_output = out
+        self._pub_speed.publish(conv.to_float64(out.desired_speed))
+        self._pub_offset.publish(conv.to_float64(out.gamma))
+        k = len(self._navigator.mission.waypoints)
+        if out.complete:
+            self._navigator = None
+            text = f"mission complete at t={t:.2f} s"
+            self.get_logger().info(text)
+            self._pub_progress.publish(conv.to_progress(out, k, text))
+        elif t >= self._next_progress:
+            self._next_progress = t + 1.0 / self._params.config.settings.progress_rate
+            self._pub_progress.publish(conv.to_progress(
+                out, k, f"to waypoint {out.waypoint_index} of {k - 1}, "
+                        f"{out.distance_to_go:.2f} m to go"))
+
+
+def main(args: list[str] | None = None) -> int:
+    from swimmer_ros.nodes.graph import run_nodes
+    return run_nodes([NavigatorNode], args)
+
+
+if __name__ == "__main__":
+    import sys
+    sys.exit(main(sys.argv))

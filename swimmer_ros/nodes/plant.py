@@ -1,0 +1,361 @@
+"""Plant node: the simulated swimmer, stepped at a real-time factor, publishing the clock.
+
+Subscribes ``joint_trajectory`` (trajectory_msgs/JointTrajectory, reliable),
+followed as joint_trajectory_controller does (:mod:`swimmer_ros.control.trajectory`).
+Every ``1 / publish_rate`` seconds of simulated time it publishes ``/clock``,
+``joint_states`` and ``odom`` (sensor-data QoS), ``power``, and at ``marker_rate``
+``body_markers`` (message conventions: :mod:`swimmer_ros.nodes.conversions`).
+``diagnostics`` carries, once a wall second, the achieved real-time factor,
+late and refused trajectories and the odometry -> trajectory latency.
+
+Simulated time starts at 0 and is the stamp of everything published; the other
+nodes must run with ``use_sim_time:=true`` (the launch file sets it). The
+stepping runs on a wall (steady) timer: chunk k of simulated time is due at
+k * period / real_time_factor wall seconds; a plant that falls more than a few
+chunks behind drops the backlog and counts an overrun. A trajectory is *late*
+when it arrives a full publish period (one control period) after its stamp. With
+``lockstep`` the plant instead waits for a trajectory after each odometry message
+(up to ``lockstep_timeout``), so no control period is ever skipped and runs are
+independent of the machine's load; it then runs as fast as the loop closes, at most
+at ``real_time_factor``.
+``~/reset`` (std_srvs/Trigger) puts the swimmer back at its initial pose, at rest.
+"""
+from __future__ import annotations
+
+import math
+import time
+from collections import deque
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from nav_msgs.msg import Odometry
+from rclpy.clock import Clock, ClockType
+from rclpy.node import Node
+from rosgraph_msgs.msg import Clock as ClockMsg
+from sensor_msgs.msg import JointState
+from std_msgs.msg import Float64MultiArray
+from std_srvs.srv import Trigger
+from trajectory_msgs.msg import JointTrajectory
+from visualization_msgs.msg import MarkerArray
+
+from swimmer_ros.control.trajectory import TrajectoryError, TrajectoryFollower
+from swimmer_ros.errors import ParameterError, SimulationError, check_range
+from swimmer_ros.nodes import conversions as conv
+from swimmer_ros.nodes import qos
+from swimmer_ros.nodes.parameters import ParameterBinding, Spec, build_dataclass, dataclass_specs
+from swimmer_ros.physics.params import SwimmerParams
+from swimmer_ros.physics.simulator import Swimmer
+
+_MAX_CATCH_UP = 4      # chunks stepped in one timer callback before the backlog is dropped
+_LATENCY_WINDOW = 4096
+
+
+@dataclass(frozen=True)
+class PlantSettings:
+    """real_time_factor [-] in (0, 1000]; step_size [s] physics RK4 step (rounded so a publish
+    period holds a whole number of steps); publish_rate [Hz of sim time] of clock, odometry,
+    joint states and power; marker_rate [Hz of sim time], 0 = none; initial pose of the head
+    link (x, y [m], heading [rad]); max_joint_angle [rad]: trajectories beyond it are refused;
+    max_lead [s]: trajectories stamped further ahead of the plant clock are refused;
+    lockstep: step the next chunk only once a trajectory has arrived after the latest
+    odometry (or lockstep_timeout wall seconds have passed), real_time_factor being then an
+    upper bound."""
+
+    real_time_factor: float = 1.0
+    step_size: float = 0.005
+    publish_rate: float = 20.0
+    marker_rate: float = 10.0
+    initial_x: float = 0.0
+    initial_y: float = 0.0
+    initial_heading: float = 0.0
+    max_joint_angle: float = 2.0
+    max_lead: float = 10.0
+    lockstep: bool = False
+    lockstep_timeout: float = 0.5
+
+    def __post_init__(self) -> None:
+        o = "PlantSettings"
+        check_range(o, "real_time_factor", self.real_time_factor, 0.0, 1000.0, low_open=True)
+        check_range(o, "step_size", self.step_size, 0.0, 0.05, "s", low_open=True)
+        check_range(o, "publish_rate", self.publish_rate, 0.1, 1000.0, "Hz")
+        check_range(o, "marker_rate", self.marker_rate, 0.0, self.publish_rate, "Hz")
+        if self.step_size > 1.0 / self.publish_rate:
+            raise ParameterError(f"{o}: step_size={self.step_size!r} s is longer than a publish "
+                                 f"period (1/publish_rate = {1.0 / self.publish_rate:g} s)")
+        for name in ("initial_x", "initial_y", "initial_heading"):
+            check_range(o, name, getattr(self, name), -1e6, 1e6)
+        check_range(o, "max_joint_angle", self.max_joint_angle, 0.0, math.pi, "rad", low_open=True)
+        check_range(o, "max_lead", self.max_lead, 0.0, 3600.0, "s")
+        check_range(o, "lockstep_timeout", self.lockstep_timeout, 0.0, 60.0, "s", low_open=True)
+
+    @property
+    def period(self) -> float:
+        """Simulated time between publications [s]."""
+        return 1.0 / self.publish_rate
+
+
+@dataclass(frozen=True)
+class PlantConfig:
+    swimmer: SwimmerParams
+    settings: PlantSettings
+    joint_prefix: str
+    frame_id: str
+    child_frame_id: str
+
+
+_SWIMMER_DOCS = {
+    "n_links": ("number of links [-]", 2, 200),
+    "link_length": ("link length L [m]", 0.0, 10.0),
+    "major_diameter": ("major diameter D, parallel to the joint axes [m]", 0.0, 10.0),
+    "minor_diameter": ("minor diameter, in-plane width [m]", 0.0, 10.0),
+    "fluid_density": ("fluid density [kg/m^3]", 0.0, 2.0e4),
+    "body_density": ("body density [kg/m^3]", 0.0, 2.0e4),
+    "drag_coefficient": ("lateral drag coefficient C_D [-]", 0.0, 100.0),
+    "added_mass_coefficient": ("lateral added-mass coefficient C_A [-]", 0.0, 100.0),
+    "friction_coefficient": ("axial skin-friction coefficient C_f [-]", 0.0, 100.0),
+    "moment_coefficient": ("added-mass moment coefficient C_M [-]", 0.0, 100.0),
+    "accel_perp": ("lateral acceleration model: projected | link_frame", None, None),
+    "lateral_drag": ("lateral drag model: centre | strip", None, None),
+    "inertia": ("link inertia model: cylinder | rod", None, None),
+}
+_SETTINGS_DOCS = {
+    "real_time_factor": ("simulated seconds per wall second (1 = real time) [-]", 0.001, 1000.0),
+    "step_size": ("physics RK4 step [s]", 1e-5, 0.05),
+    "publish_rate": ("clock/odometry/joint-state rate [Hz of simulated time]", 0.1, 1000.0),
+    "marker_rate": ("body marker rate [Hz of simulated time], 0 = off", 0.0, 1000.0),
+    "initial_x": ("initial head-link x [m]", -1e6, 1e6),
+    "initial_y": ("initial head-link y [m]", -1e6, 1e6),
+    "initial_heading": ("initial heading [rad]", -10.0, 10.0),
+    "max_joint_angle": ("trajectories with |angle| above this are refused [rad]", 0.01, math.pi),
+    "max_lead": ("trajectories stamped further ahead of the plant clock are refused [s]", 0.0,
+                 3600.0),
+    "lockstep": ("wait for the answer to each odometry before stepping on", None, None),
+    "lockstep_timeout": ("longest wait for that answer [wall s]", 0.001, 60.0),
+}
+_DYNAMIC = {"real_time_factor", "max_joint_angle", "max_lead", "lockstep", "lockstep_timeout"}
+
+
+def _specs() -> list[Spec]:
+    specs = dataclass_specs(SwimmerParams, "swimmer.", _SWIMMER_DOCS, read_only=True)
+    for spec in dataclass_specs(PlantSettings, "", _SETTINGS_DOCS):
+        specs.append(Spec(spec.name, spec.default, spec.description, spec.low, spec.high,
+                          read_only=spec.name not in _DYNAMIC))
+    specs += [Spec("joint_prefix", "joint_", "joint names are <prefix>1 .. <prefix>n-1",
+                   read_only=True),
+              Spec("frame_id", "odom", "odometry frame", read_only=True),
+              Spec("child_frame_id", "base_link", "body frame (centre of mass, head-link yaw)",
+                   read_only=True)]
+    return specs
+
+
+def plant_config(values: Mapping[str, Any]) -> PlantConfig:
+    """The ROS parameters -> the core's SwimmerParams and the node's PlantSettings."""
+    return PlantConfig(build_dataclass(SwimmerParams, values, "swimmer."),
+                       build_dataclass(PlantSettings, values),
+                       values["joint_prefix"], values["frame_id"], values["child_frame_id"])
+
+
+class PlantNode(Node):
+    """The swimmer plant (see the module doc)."""
+
+    def __init__(self, **kwargs: Any) -> None:
+        super().__init__("plant", **kwargs)
+        self._params = ParameterBinding(self, _specs(), plant_config, self._reconfigure)
+        cfg = self._params.config
+        self._names = conv.joint_names(cfg.joint_prefix, cfg.swimmer.n_joints)
+        self._steps = max(1, int(round(cfg.settings.period / cfg.settings.step_size)))
+        self._reset_swimmer(t0=0.0)
+
+        quiet = qos.quiet_pub()
+        self._pub_clock = self.create_publisher(ClockMsg, "/clock", 10, **quiet)
+        self._pub_joints = self.create_publisher(JointState, "joint_states", qos.SENSOR, **quiet)
+        self._pub_odom = self.create_publisher(Odometry, "odom", qos.SENSOR, **quiet)
+        self._pub_power = self.create_publisher(Float64MultiArray, "power", qos.SENSOR, **quiet)
+        self._pub_markers = self.create_publisher(MarkerArray, "body_markers", 5, **quiet)
+        self._pub_diag = self.create_publisher(DiagnosticArray, "diagnostics", 10)
+        self.create_subscription(JointTrajectory, "joint_trajectory", self._on_trajectory,
+                                 qos.COMMAND, **qos.quiet_sub())
+        self.create_service(Trigger, "~/reset", self._on_reset)
+
+        self._wall = Clock(clock_type=ClockType.STEADY_TIME)
+        self._odom_wall: dict[int, float] = {}
+        self._odom_order: deque[int] = deque(maxlen=64)
+        self._latencies: deque[float] = deque(maxlen=_LATENCY_WINDOW)
+        self.counters = {"trajectories": 0, "refused": 0, "late": 0, "overruns": 0,
+                         "simulation_errors": 0, "lockstep_timeouts": 0}
+        self._published_wall = time.monotonic()
+        self._answered = False
+        self._next_marker = 0.0
+        self._timer = None
+        self._start_pacing()
+        self._diag_anchor = (time.monotonic(), self._sim.t)
+        self.create_timer(1.0, self._publish_diagnostics, clock=self._wall)
+        self._publish(self._sim.sample(self._follower.sample))
+        self.get_logger().info(
+            f"plant: {cfg.swimmer.n_links} links, step {cfg.settings.period / self._steps:g} s, "
+            f"publishing at {cfg.settings.publish_rate:g} Hz sim, real-time factor "
+            f"{cfg.settings.real_time_factor:g}")
+
+    # -- stepping ---------------------------------------------------------------------------
+
+    @property
+    def sim_time(self) -> float:
+        return self._sim.t
+
+    def latencies(self) -> list[float]:
+        """Odometry publish -> trajectory arrival, wall seconds, for trajectories stamped with
+        an odometry time (most recent ``_LATENCY_WINDOW``)."""
+        return list(self._latencies)
+
+    def _reset_swimmer(self, t0: float) -> None:
+        cfg = self._params.config
+        s = cfg.settings
+        head = np.array([s.initial_x, s.initial_y, s.initial_heading, 0.0, 0.0, 0.0])
+        self._sim = Swimmer(cfg.swimmer, head=head, t0=t0)
+        self._follower = TrajectoryFollower(cfg.swimmer.n_joints)
+
+    def _start_pacing(self) -> None:
+        s = self._params.config.settings
+        self._chunk_wall = s.period / s.real_time_factor
+        self._next_due = time.monotonic() + self._chunk_wall
+        if self._timer is not None:
+            self.destroy_timer(self._timer)
+        self._timer = self.create_timer(self._chunk_wall, self._tick, clock=self._wall)
+
+    def _reconfigure(self, cfg: PlantConfig) -> None:
+        self._start_pacing()
+
+    def _tick(self) -> None:
+        now = time.monotonic()
+        s = self._params.config.settings
+        if s.lockstep:
+            if now < self._next_due - 0.25 * self._chunk_wall:
+                return
+            if not self._answered and now - self._published_wall < s.lockstep_timeout:
+                return   # _on_trajectory steps on as soon as the answer arrives
+            if not self._answered:
+                self.counters["lockstep_timeouts"] += 1
+            self._next_due = max(self._next_due + self._chunk_wall, now)
+            self._advance()
+            return
+        done = 0
+        while now >= self._next_due - 0.25 * self._chunk_wall and done < _MAX_CATCH_UP:
+            self._advance()
+            self._next_due += self._chunk_wall
+            done += 1
+        if now - self._next_due > _MAX_CATCH_UP * self._chunk_wall:
+            self.counters["overruns"] += 1
+            self._next_due = now + self._chunk_wall
+
+    def _advance(self) -> None:
+        period = self._params.config.settings.period
+        dt = period / self._steps
+        target = self._sim.t + period
+        try:
+            for _ in range(self._steps):
+                sample = self._sim.step(dt, self._follower.sample)
+        except SimulationError as exc:
+            self.counters["simulation_errors"] += 1
+            self.get_logger().error(f"simulation failed ({exc}); swimmer reset to its initial pose")
+            self._reset_swimmer(t0=target)
+            sample = self._sim.sample(self._follower.sample)
+        self._publish(sample)
+
+    def _publish(self, sample) -> None:
+        cfg = self._params.config
+        stamp = conv.to_stamp(sample.t)
+        self._pub_clock.publish(conv.to_clock(sample.t))   # first: nodes stamp with it
+        key = conv.stamp_ns(stamp)
+        if len(self._odom_order) == self._odom_order.maxlen:
+            self._odom_wall.pop(self._odom_order[0], None)
+        self._odom_order.append(key)
+        self._odom_wall[key] = time.perf_counter()
+        self._published_wall = time.monotonic()
+        self._answered = False
+        self._pub_odom.publish(conv.to_odometry(sample, stamp, cfg.frame_id, cfg.child_frame_id))
+        # messages nobody listens to are not built (the controllers need only clock and odom)
+        if self._pub_joints.get_subscription_count():
+            self._pub_joints.publish(conv.to_joint_state(sample, self._names, stamp))
+        if self._pub_power.get_subscription_count():
+            self._pub_power.publish(conv.to_power(sample))
+        rate = cfg.settings.marker_rate
+        if rate > 0.0 and sample.t >= self._next_marker - 1e-9:
+            self._next_marker = sample.t + 1.0 / rate
+            if self._pub_markers.get_subscription_count():
+                self._pub_markers.publish(conv.to_markers(sample, cfg.swimmer, stamp,
+                                                          cfg.frame_id))
+
+    # -- commands ---------------------------------------------------------------------------
+
+    def _on_trajectory(self, msg: JointTrajectory) -> None:
+        arrival = time.perf_counter()
+        s = self._params.config.settings
+        now = self._sim.t
+        try:
+            trajectory = conv.from_joint_trajectory(msg, self._names)
+            peak = float(np.abs(trajectory.positions).max())
+            if peak > s.max_joint_angle:
+                raise TrajectoryError(f"a joint angle of {peak:.3g} rad exceeds max_joint_angle="
+                                      f"{s.max_joint_angle:g} rad")
+            if trajectory.start > now + s.max_lead:
+                raise TrajectoryError(
+                    f"stamp {trajectory.start:.3f} s is {trajectory.start - now:.3f} s ahead of the "
+                    f"plant clock ({now:.3f} s, max_lead={s.max_lead:g} s): are all nodes running "
+                    f"with use_sim_time:=true?")
+            self._follower.set_trajectory(trajectory, now)
+        except TrajectoryError as exc:
+            self.counters["refused"] += 1
+            self.get_logger().warning(f"trajectory refused: {exc}", throttle_duration_sec=1.0)
+            return
+        self.counters["trajectories"] += 1
+        if trajectory.start > 0.0 and now - trajectory.start >= s.period - 1e-9:
+            self.counters["late"] += 1
+        sent = self._odom_wall.get(conv.stamp_ns(msg.header.stamp))
+        if sent is not None:
+            self._latencies.append(arrival - sent)
+        self._answered = True
+        if s.lockstep and time.monotonic() >= self._next_due - 0.25 * self._chunk_wall:
+            self._next_due = max(self._next_due + self._chunk_wall, time.monotonic())
+            self._advance()
+
+    def _on_reset(self, request: Trigger.Request, response: Trigger.Response) -> Trigger.Response:
+        self._reset_swimmer(t0=self._sim.t)
+        response.success = True
+        response.message = f"swimmer reset to its initial pose at t={self._sim.t:.3f} s"
+        self.get_logger().info(response.message)
+        return response
+
+    def _publish_diagnostics(self) -> None:
+        wall0, sim0 = self._diag_anchor
+        wall = time.monotonic()
+        achieved = (self._sim.t - sim0) / max(wall - wall0, 1e-9)
+        self._diag_anchor = (wall, self._sim.t)
+        lat = np.array(self._latencies) * 1e3 if self._latencies else np.array([math.nan])
+        values = {"sim_time": f"{self._sim.t:.3f}", "real_time_factor":
+                  f"{self._params.config.settings.real_time_factor:g}",
+                  "achieved_real_time_factor": f"{achieved:.3f}",
+                  "latency_median_ms": f"{np.median(lat):.3f}",
+                  "latency_p99_ms": f"{np.percentile(lat, 99):.3f}",
+                  **{k: str(v) for k, v in self.counters.items()}}
+        late = self.counters["late"] + self.counters["overruns"]
+        status = DiagnosticStatus(
+            level=DiagnosticStatus.WARN if late else DiagnosticStatus.OK, name="plant",
+            message="deadlines missed" if late else "ok", hardware_id="swimmer",
+            values=[KeyValue(key=k, value=v) for k, v in values.items()])
+        msg = DiagnosticArray(status=[status])
+        msg.header.stamp = conv.to_stamp(self._sim.t)
+        self._pub_diag.publish(msg)
+
+
+def main(args: list[str] | None = None) -> int:
+    from swimmer_ros.nodes.graph import run_nodes
+    return run_nodes([PlantNode], args)
+
+
+if __name__ == "__main__":
+    import sys
+    sys.exit(main(sys.argv))
+

@@ -1,0 +1,150 @@
+"""Speed controller node: odometry and a speed goal in, gait set point and frequency out.
+
+Wraps :class:`~swimmer_ros.control.speed.SpeedController` (thesis Fig. 5.8) fed
+with the cycle-averaged speed of :class:`~swimmer_ros.control.feedback.SwimmerFeedback`
+(averaging window: one period of the frequency this node commands). One update
+per ``odom`` message, at the message's stamp; each publishes ``gait/frequency``
+then ``gait/set_point`` (std_msgs/Float64, reliable; the gait generator answers
+a set point at once). The goal ``speed_goal`` (std_msgs/Float64 [m/s]) must be
+finite and within [0, max_speed]; anything else is refused, logged, and the
+previous goal kept. The goal is 0 until one arrives.
+
+Parameters: ``pid.*`` gains and limits, ``frequency_rate`` (changing them
+restarts the PID from the current frequency), ``max_speed``,
+``feedback_max_period``, and the read-only ``gait_table.*`` (feedforward map).
+"""
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Any
+
+from nav_msgs.msg import Odometry
+from rclpy.node import Node
+from std_msgs.msg import Float64
+
+from swimmer_ros.control.feedback import SwimmerFeedback
+from swimmer_ros.control.filters import ControlInputError
+from swimmer_ros.control.pid import PidGains
+from swimmer_ros.control.speed import FrequencyMap, SpeedController, SpeedControllerParams
+from swimmer_ros.errors import ParameterError, SwimmerError, check_range
+from swimmer_ros.gaits.table import GaitTable
+from swimmer_ros.nodes import conversions as conv
+from swimmer_ros.nodes import qos
+from swimmer_ros.nodes.parameters import (
+    ParameterBinding,
+    Spec,
+    build_dataclass,
+    dataclass_specs,
+    gait_table_specs,
+)
+
+_PID_DOCS = {
+    "kp": ("proportional gain K_P [s/m]", 0.0, 1e3),
+    "ki": ("integral gain K_I [1/m]", 0.0, 1e3),
+    "kd": ("derivative gain K_D [s^2/m]", 0.0, 1e3),
+    "derivative_time_constant": ("derivative filter time constant [s]", 0.0, 10.0),
+    "output_min": ("lowest set point [-]", 0.0, 1.0),
+    "output_max": ("highest set point [-] (> output_min)", 0.0, 1.0),
+}
+
+
+@dataclass(frozen=True)
+class SpeedControllerConfig:
+    controller: SpeedControllerParams
+    frequency_map: FrequencyMap
+    max_speed: float
+    feedback_max_period: float
+
+
+def _specs() -> list[Spec]:
+    specs = dataclass_specs(PidGains, "pid.", _PID_DOCS)
+    specs.append(Spec("frequency_rate", SpeedControllerParams.frequency_rate,
+                      "frequency rate limit [Hz/s]", 1e-6, 100.0))
+    specs.append(Spec("max_speed", 1.5, "largest speed goal accepted [m/s]", 0.0, 10.0))
+    specs.append(Spec("feedback_max_period", 5.0,
+                      "longest speed-averaging window (used at 0 Hz) [s]", 0.1, 60.0,
+                      read_only=True))
+    return specs + gait_table_specs()
+
+
+def speed_controller_config(values: Mapping[str, Any]) -> SpeedControllerConfig:
+    """The ROS parameters -> the core's SpeedControllerParams and FrequencyMap."""
+    table = GaitTable.from_parameters(values)
+    params = SpeedControllerParams(pid=build_dataclass(PidGains, values, "pid."),
+                                   frequency_rate=values["frequency_rate"])
+    check_range("speed_controller", "max_speed", values["max_speed"], 0.0, 10.0, "m/s",
+                low_open=True)
+    return SpeedControllerConfig(
+        params, FrequencyMap(table.feedforward_speeds, table.feedforward_frequencies),
+        values["max_speed"], values["feedback_max_period"])
+
+
+class SpeedControllerNode(Node):
+    """Speed loop (see the module doc)."""
+
+    def __init__(self, **kwargs: Any) -> None:
+        super().__init__("speed_controller", **kwargs)
+        self._params = ParameterBinding(self, _specs(), speed_controller_config, self._reconfigure)
+        cfg = self._params.config
+        self._controller = SpeedController(cfg.frequency_map, cfg.controller)
+        self._feedback = SwimmerFeedback(cfg.feedback_max_period)
+        self._goal = 0.0
+        self._frequency = 0.0
+        self.last_command = None
+        self._pub_set_point = self.create_publisher(Float64, "gait/set_point", qos.COMMAND,
+                                                    **qos.quiet_pub())
+        self._pub_frequency = self.create_publisher(Float64, "gait/frequency", qos.COMMAND,
+                                                    **qos.quiet_pub())
+        self.create_subscription(Odometry, "odom", self._on_odom, qos.SENSOR, **qos.quiet_sub())
+        self.create_subscription(Float64, "speed_goal", self._on_goal, qos.COMMAND)
+
+    @property
+    def goal(self) -> float:
+        return self._goal
+
+    def _reconfigure(self, cfg: SpeedControllerConfig) -> None:
+        self._controller = SpeedController(cfg.frequency_map, cfg.controller)
+        self._controller.reset(min(self._frequency, cfg.frequency_map.max_frequency))
+        self.get_logger().info("speed controller retuned; PID restarted")
+
+    def _on_goal(self, msg: Float64) -> None:
+        try:
+            check_range("speed_goal", "speed", msg.data, 0.0, self._params.config.max_speed, "m/s",
+                        error=ParameterError)
+        except ParameterError as exc:
+            self.get_logger().warning(f"refused: {exc}; keeping the goal {self._goal:g} m/s")
+            return
+        if msg.data != self._goal:
+            self.get_logger().info(f"speed goal {msg.data:g} m/s")
+        self._goal = float(msg.data)
+
+    def _on_odom(self, msg: Odometry) -> None:
+        t, _x, _y, yaw, vx, vy = conv.odometry_motion(msg)
+        try:
+            feedback = self._feedback.update(t, vx, vy, yaw, self._frequency)
+            command = self._controller.update(self._goal, feedback.speed, t)
+        except ControlInputError as exc:   # time ran backwards (plant restarted) or bad odometry
+            self.get_logger().warning(f"odometry refused ({exc}); controller restarted",
+                                      throttle_duration_sec=1.0)
+            self._feedback = SwimmerFeedback(self._params.config.feedback_max_period)
+            self._controller.reset()
+            self._frequency = 0.0
+            return
+        except SwimmerError as exc:
+            self.get_logger().error(f"controller error: {exc}", throttle_duration_sec=1.0)
+            return
+        self._frequency = command.frequency
+        self.last_command = command
+        self._pub_frequency.publish(conv.to_float64(command.frequency))
+        self._pub_set_point.publish(conv.to_float64(command.set_point))
+
+
+def main(args: list[str] | None = None) -> int:
+    from swimmer_ros.nodes.graph import run_nodes
+    return run_nodes([SpeedControllerNode], args)
+
+
+if __name__ == "__main__":
+    import sys
+    sys.exit(main(sys.argv))

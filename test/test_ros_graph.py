@@ -1,0 +1,281 @@
+"""The node graph for real: four node processes, goals from this process, assertions on odometry.
+
+One graph (plant at a real-time factor of 4) serves the whole module, in order:
+a speed step compared with the in-process closed loop, refused goals, refused
+parameter changes, a short mission, the CLI, and a clean shutdown. The gait
+table is a small fixed one (written to a temp file), so the results do not
+depend on the optimiser's current output.
+"""
+from __future__ import annotations
+
+import math
+import os
+import subprocess
+import sys
+import time
+
+import numpy as np
+import pytest
+
+rclpy = pytest.importorskip("rclpy")
+
+from nav_msgs.msg import Path  # noqa: E402
+from rcl_interfaces.srv import SetParameters, SetParametersAtomically  # noqa: E402
+from rclpy.parameter import Parameter  # noqa: E402
+from std_msgs.msg import Float64  # noqa: E402
+from std_srvs.srv import Trigger  # noqa: E402
+
+from swimmer_ros.control.closed_loop import ClosedLoop  # noqa: E402
+from swimmer_ros.gaits.table import GaitTable  # noqa: E402
+from swimmer_ros.nodes import conversions as conv  # noqa: E402
+from swimmer_ros.nodes.client import RELIABLE, GraphClient  # noqa: E402
+from swimmer_ros.nodes.launching import GraphOptions, GraphProcesses  # noqa: E402
+
+RTF = 4.0
+GOAL = 0.5          # m/s
+# ROS graph (plant in lockstep) vs the in-process closed loop (swimmer_ros.control.closed_loop):
+SPEED_TOL = 0.01    # m/s, cycle-averaged speed at 2 .. 15 s after the goal
+RISE_TOL = 0.2      # s, time to 90 % of the goal (the goal time is known to one odometry period)
+pytestmark = pytest.mark.timeout(120)
+# the swimmer tool's main() with only the ROS subcommands registered (the others import the
+# optimisers, several seconds a process here)
+_CLI = [sys.executable, "-c",
+        "import sys; from swimmer_ros.cli import main as m; m._SUBCOMMANDS = tuple("
+        "f'swimmer_ros.cli.{n}_cmd' for n in ('run', 'launch', 'goal', 'status')); "
+        "sys.exit(m.main(sys.argv[1:]))"]
+
+
+def fixed_table() -> GaitTable:
+    nj = 9
+    return GaitTable(set_points=[0.0, 1.0],
+                     profiles=[np.linspace(0.05, 0.35, nj), np.linspace(0.1, 0.5, nj)],
+                     wavelengths=[1.0, 1.0], anchor_speeds=[0.6, 0.7],
+                     feedforward_speeds=[0.0, 0.3, 0.6, 0.9],
+                     feedforward_frequencies=[0.0, 0.49, 0.98, 1.47], frequency_limit=1.5,
+                     provenance={"source": "test_ros_graph"})
+
+
+@pytest.fixture(scope="module")
+def table_file(tmp_path_factory):
+    path = tmp_path_factory.mktemp("table") / "gait_table.yaml"
+    fixed_table().write_yaml(path, header="test table")
+    return path
+
+
+@pytest.fixture(scope="module")
+def graph(table_file, tmp_path_factory):
+    logs = tmp_path_factory.mktemp("logs")
+    # lockstep: the plant waits for each control answer, so the comparison with the in-process
+    # loop does not depend on how loaded the machine is (free-running: the launch test below)
+    processes = GraphProcesses(GraphOptions(real_time_factor=RTF, gait_table=table_file,
+                                            log_dir=logs,
+                                            parameters={"plant": {"lockstep": True}}))
+    processes.start()
+    processes.log_dir = logs
+    yield processes
+    processes.stop()
+
+
+@pytest.fixture(scope="module")
+def client(graph):
+    context = rclpy.Context()
+    rclpy.init(context=context)
+    node = GraphClient("test_client", context=context)
+    node.keep_odometry = True
+    assert node.spin_until(lambda: node.odometry_count >= 5, 30.0), _logs(graph)
+    yield node
+    node.destroy_node()
+    rclpy.try_shutdown(context=context)
+
+
+def _logs(graph) -> str:
+    return "\n".join(f"--- {p.name}\n{p.read_text()[-3000:]}" for p in sorted(graph.log_dir.glob("*.log")))
+
+
+def _alive(graph) -> None:
+    assert graph.exited() == {}, _logs(graph)
+
+
+def _speed_at(client, t: float) -> float:
+    rows = np.array(client.odometry)
+    return float(np.interp(t, rows[:, 0], rows[:, 4]))
+
+
+def _set(client, node: str, params: list[Parameter], atomic: bool = False):
+    kind = SetParametersAtomically if atomic else SetParameters
+    srv = client.create_client(kind, f"/{node}/{'set_parameters_atomically' if atomic else 'set_parameters'}")
+    try:
+        assert client.spin_until(lambda: srv.service_is_ready(), 10.0)
+        future = srv.call_async(kind.Request(parameters=[p.to_parameter_msg() for p in params]))
+        assert client.spin_until(future.done, 10.0)
+        response = future.result()
+        return [response.result] if atomic else list(response.results)
+    finally:
+        client.destroy_client(srv)
+
+
+def _rise_time(t: np.ndarray, speed: np.ndarray, level: float) -> float:
+    above = np.flatnonzero(speed >= level)
+    return float(t[above[0]]) if above.size else math.inf
+
+
+def test_speed_step_reaches_the_goal_and_matches_the_closed_loop(graph, client):
+    client.send_speed_goal(GOAL)
+    assert client.spin_until(lambda: client.goal_changes and client.goal_changes[-1][1] == GOAL,
+                             10.0)
+    t0 = client.goal_changes[-1][0]
+    assert client.spin_until(lambda: client.snapshot.t >= t0 + 16.0, 16.0 / RTF + 15.0), _logs(graph)
+    reference = ClosedLoop(fixed_table()).run(16.0, speed_goal=lambda t: GOAL)
+    rows = np.array(client.odometry)
+    rows = rows[rows[:, 0] >= t0]
+    ros_rise = _rise_time(rows[:, 0] - t0, rows[:, 4], 0.9 * GOAL)
+    ideal_rise = _rise_time(reference["t"], reference["speed"], 0.9 * GOAL)
+    series = {dt: (round(_speed_at(client, t0 + dt), 3),
+                   round(float(np.interp(dt, reference["t"], reference["speed"])), 3))
+              for dt in (2.0, 4.0, 6.0, 8.0, 10.0, 12.0, 15.0)}
+    assert abs(ros_rise - ideal_rise) < RISE_TOL, (ros_rise, ideal_rise, series)
+    for dt in series:
+        ros, ideal = series[dt]
+        assert abs(ros - ideal) < SPEED_TOL, (dt, series)
+    assert abs(series[15.0][0] - GOAL) < 0.05 * GOAL, series
+    _alive(graph)
+
+
+def test_bad_speed_goals_are_refused_and_the_nodes_stay_up(graph, client):
+    pub = client.create_publisher(Float64, "speed_goal", RELIABLE)
+    assert client.spin_until(lambda: pub.get_subscription_count() >= 2, 10.0)
+    for bad in (math.nan, -0.3, 50.0, math.inf):
+        pub.publish(Float64(data=bad))
+    t = client.snapshot.t
+    client.spin_until(lambda: client.snapshot.t > t + 4.0, 10.0)
+    assert abs(client.snapshot.speed - GOAL) < 0.05 * GOAL   # still swimming at the last good goal
+    _alive(graph)
+    log = lambda: (graph.log_dir / "speed_controller.log").read_text()  # noqa: E731
+    deadline = time.monotonic() + 10.0
+    while log().count("refused") < 4 and time.monotonic() < deadline:
+        time.sleep(0.2)
+    assert log().count("refused") >= 4 and "speed=nan" in log() and "speed=-0.3" in log()
+
+
+@pytest.mark.parametrize("points,needle", [
+    ([], "empty"),
+    ([(1.0, 1.0, 0.3), (math.nan, 2.0, 0.3)], "not finite"),
+    ([(1.0, 1.0, 0.3), (1.0, 1.0, 0.3), (3.0, 1.0, 0.0)], "coincide"),
+    ([(1.0, 1.0, -0.2), (3.0, 1.0, 0.0)], "speed of waypoint 0=-0.2"),
+    ([(1.0, 1.0, 9.0), (3.0, 1.0, 0.0)], "speed of waypoint 0=9"),
+])
+def test_bad_missions_are_refused_with_a_reason(graph, client, points, needle):
+    pub = client.create_publisher(Path, "mission", RELIABLE)
+    try:
+        assert client.spin_until(lambda: pub.get_subscription_count() >= 1, 10.0)
+        seen = len(client.progress_log)
+        pub.publish(conv.to_path(points))
+        assert client.spin_until(lambda: len(client.progress_log) > seen, 10.0)
+        status = client.progress_log[-1]
+        assert status.level == status.ERROR and needle in status.message, status.message
+    finally:
+        client.destroy_publisher(pub)
+    _alive(graph)
+
+
+def test_bad_parameters_are_refused_with_a_reason_while_good_ones_apply(graph, client):
+    results = _set(client, "speed_controller", [Parameter("pid.kp", value=-1.0)])
+    assert not results[0].successful
+    results = _set(client, "speed_controller", [Parameter("pid.output_min", value=0.8),
+                                                Parameter("pid.output_max", value=0.5)], atomic=True)
+    assert not results[0].successful and "output_max=0.5 is outside (0.8" in results[0].reason
+    results = _set(client, "navigator", [Parameter("gamma_sign", value=0)])
+    assert not results[0].successful and "gamma_sign=0" in results[0].reason
+    results = _set(client, "navigator", [Parameter("default_speed", value=2.0)])
+    assert not results[0].successful and "default_speed=2.0" in results[0].reason
+    results = _set(client, "plant", [Parameter("swimmer.n_links", value=5)])
+    assert not results[0].successful   # read-only: the swimmer cannot change mid-run
+    results = _set(client, "plant", [Parameter("real_time_factor", value=-2.0)])
+    assert not results[0].successful
+    results = _set(client, "gait_generator", [Parameter("horizon", value=0.05)])
+    assert not results[0].successful and "point_interval=0.2" in results[0].reason
+    results = _set(client, "navigator", [Parameter("k_gamma", value=0.15)])
+    assert results[0].successful
+    _alive(graph)
+
+
+def test_short_mission_completes(graph, client):
+    s = client.snapshot
+    c, n = np.array([math.cos(s.heading), math.sin(s.heading)]), np.array(
+        [-math.sin(s.heading), math.cos(s.heading)])
+    start = np.array([s.x, s.y])
+    a = start + 2.5 * c                                   # ahead, then 30 degrees left
+    b = a + 2.5 * (math.cos(math.pi / 6) * c + math.sin(math.pi / 6) * n)
+    seen = len(client.progress_log)
+    client.send_mission([(*start, GOAL), (*a, GOAL), (*b, 0.0)])
+    done = lambda: any("complete" in m.message for m in client.progress_log[seen:])  # noqa: E731
+    assert client.spin_until(done, 40.0 / RTF + 20.0), [m.message for m in client.progress_log[seen:]]
+    final = next(m for m in client.progress_log[seen:] if "complete" in m.message)
+    values = conv.progress_values(final)
+    assert values["complete"] == "true" and values["waypoint_index"] == "2"
+    assert math.dist((client.snapshot.x, client.snapshot.y), b) < 0.7
+    accepted = [m for m in client.progress_log[seen:] if "accepted" in m.message]
+    assert accepted and accepted[0].level == accepted[0].OK
+    _alive(graph)
+
+
+def test_cli_status_and_goal(graph, client):
+    env = dict(os.environ)
+    run = _CLI
+    out = subprocess.run([*run, "goal", "speed", "0.3"], capture_output=True, text=True, env=env,
+                         timeout=60)
+    assert out.returncode == 0, out.stderr
+    log = graph.log_dir / "speed_controller.log"
+    deadline = time.monotonic() + 10.0
+    while "speed goal 0.3 m/s" not in log.read_text() and time.monotonic() < deadline:
+        time.sleep(0.2)
+    assert "speed goal 0.3 m/s" in log.read_text()
+    out = subprocess.run([*run, "status", "--once"], capture_output=True, text=True, env=env,
+                         timeout=60)
+    assert out.returncode == 0 and "speed=" in out.stdout and "heading=" in out.stdout, out
+    out = subprocess.run([*run, "goal", "speed", "-1"], capture_output=True, text=True,
+                         env=env, timeout=60)
+    assert out.returncode == 2 and "outside [0, inf)" in out.stderr
+    _alive(graph)
+
+
+def _trigger(client, service: str):
+    srv = client.create_client(Trigger, service)
+    try:
+        assert client.spin_until(srv.service_is_ready, 10.0)
+        future = srv.call_async(Trigger.Request())
+        assert client.spin_until(future.done, 10.0)
+        return future.result()
+    finally:
+        client.destroy_client(srv)
+
+
+def test_cancel_and_reset_services(graph, client):
+    assert _trigger(client, "/navigator/cancel").success
+    response = _trigger(client, "/plant/reset")
+    assert response.success and "initial pose" in response.message
+    t = client.snapshot.t
+    assert client.spin_until(lambda: client.snapshot.t > t + 0.5, 10.0)
+    assert math.hypot(client.snapshot.x, client.snapshot.y) < 0.6   # centre of mass near start
+    _alive(graph)
+
+
+def test_sigint_stops_every_node_cleanly(graph, client):
+    codes = graph.stop()
+    assert codes == {name: 0 for name in graph.processes}, _logs(graph)
+
+
+def test_swimmer_launch_stops_its_nodes_on_sigterm(table_file, tmp_path):
+    launcher = subprocess.Popen(
+        [*_CLI, "launch", "-r", "2", "--gait-table",
+         str(table_file), "--log-dir", str(tmp_path), "--nodes", "plant", "gait_generator"],
+        stderr=subprocess.PIPE, text=True)
+    line = launcher.stderr.readline()
+    pids = [int(p.split(")")[0]) for p in line.split("(pid ")[1:]]
+    assert len(pids) == 2, line
+    time.sleep(3.0)
+    launcher.terminate()
+    assert launcher.wait(20) == 0
+    for pid in pids:
+        with pytest.raises(ProcessLookupError):
+            os.kill(pid, 0)
