@@ -16,9 +16,19 @@ from swimmer_ros.errors import SwimmerError
 
 _SUBCOMMANDS = (
     "swimmer_ros.cli.evaluate_cmd",
-    "swimmer_ros.cli.scenario_cmd",
     "swimmer_ros.cli.optimize_cmd",
     "swimmer_ros.cli.study_cmd",
+    "swimmer_ros.cli.table_cmd",
+    "swimmer_ros.cli.reproduce_cmd",
+    "swimmer_ros.cli.scenario_cmd",
+    "swimmer_ros.cli.run_cmd",
+    "swimmer_ros.cli.launch_cmd",
+    "swimmer_ros.cli.goal_cmd",
+    "swimmer_ros.cli.status_cmd",
+    "swimmer_ros.cli.record_cmd",
+    "swimmer_ros.cli.replay_cmd",
+    "swimmer_ros.cli.info_cmd",
+    "swimmer_ros.cli.report_cmd",
 )
 
 
