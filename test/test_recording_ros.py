@@ -283,3 +283,46 @@ def test_replay_then_record_keeps_messages_order_timing_and_qos(tmp_path):
 
 if __name__ == "__main__":
     _publisher_main(json.loads(sys.argv[1]))
+
+
+def test_recorder_resubscribes_when_a_publisher_it_cannot_match_appears(tmp_path):
+    """A latched publisher first (the recorder subscribes transient-local), then a volatile
+    one on the same topic: the recorder must follow, or that publisher's messages are lost."""
+    from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+    from std_msgs.msg import Float64
+
+    from swimmer_ros.nodes.recorder import RecorderNode
+    rclpy.init()
+    try:
+        writer = BagWriter(tmp_path / "bag")
+        recorder = RecorderNode(writer, ["/goal"], polling_interval_s=0.05)
+        node = rclpy.create_node("resubscribe_publishers")
+        executor = SingleThreadedExecutor()
+        executor.add_node(recorder)
+        executor.add_node(node)
+
+        def spin_until(condition, timeout=15.0):
+            deadline = time.monotonic() + timeout
+            while not condition() and time.monotonic() < deadline:
+                executor.spin_once(timeout_sec=0.05)
+            return condition()
+
+        latched = node.create_publisher(Float64, "/goal", QoSProfile(
+            depth=1, reliability=ReliabilityPolicy.RELIABLE,
+            durability=DurabilityPolicy.TRANSIENT_LOCAL))
+        latched.publish(Float64(data=1.0))
+        assert spin_until(lambda: writer.message_counts.get("/goal", 0) == 1)
+        volatile = node.create_publisher(Float64, "/goal", 10)
+        assert spin_until(lambda: volatile.get_subscription_count() > 0)
+        for k in range(5):
+            volatile.publish(Float64(data=2.0 + k))
+        assert spin_until(lambda: writer.message_counts["/goal"] == 6)
+        executor.shutdown()
+        recorder.destroy_node()
+        node.destroy_node()
+        writer.close()
+    finally:
+        rclpy.try_shutdown()
+    with RecordingReader(tmp_path / "bag") as reader:
+        values = [TS.deserialize_cdr(m.data, m.type).data for m in reader.messages()]
+    assert values == [1.0, 2.0, 3.0, 4.0, 5.0, 6.0]

@@ -119,11 +119,13 @@ def stop_on_signals() -> tuple[threading.Event, Callable[[], None]]:
 class _TopicSink:
     """Subscription callback of one topic: writes the message and drains the queue."""
 
-    def __init__(self, node: RecorderNode, topic: str, has_header: bool) -> None:
+    def __init__(self, node: RecorderNode, topic: str, has_header: bool, msg_type: type) -> None:
         self.node = node
         self.topic = topic
         self.has_header = has_header
+        self.msg_type = msg_type
         self.subscription: Subscription | None = None
+        self.request: QosProfile | None = None
 
     def __call__(self, data: bytes, info: MessageInfo) -> None:
         self.node.write(self.topic, data, info, self.has_header)
@@ -192,7 +194,10 @@ class RecorderNode(Node):
 
     def _discover(self) -> None:
         for topic, types in self.get_topic_names_and_types():
-            if topic in self._sinks or topic in self.unrecorded or not self._selected(topic):
+            if topic in self._sinks:
+                self._adapt(topic)
+                continue
+            if topic in self.unrecorded or not self._selected(topic):
                 continue
             publishers = self.get_publishers_info_by_topic(topic)
             if not publishers:
@@ -208,12 +213,31 @@ class RecorderNode(Node):
             except (ImportError, RecordingError) as exc:
                 self._refuse(topic, str(exc))
                 continue
-            sink = _TopicSink(self, topic, has_header)
-            qos = to_rclpy_qos(request_profile(self.writer.topics[topic].offered_qos,
-                                               self._depth))
-            sink.subscription = self.create_subscription(cls, topic, sink, qos, raw=True)
+            sink = _TopicSink(self, topic, has_header, cls)
+            sink.request = request_profile(self.writer.topics[topic].offered_qos, self._depth)
+            sink.subscription = self.create_subscription(cls, topic, sink,
+                                                         to_rclpy_qos(sink.request), raw=True)
             self._sinks[topic] = sink
             self.get_logger().info(f"recording {topic} ({types[0]})")
+
+    def _adapt(self, topic: str) -> None:
+        """Subscribe again, with weaker QoS, when a publisher appears that the subscription
+        cannot match (a volatile one beside latched ones, a best-effort one beside reliable
+        ones): rosbag2 only warns and loses that publisher's messages."""
+        sink = self._sinks[topic]
+        offers = [from_rclpy_qos(p.qos_profile) for p in self.get_publishers_info_by_topic(topic)]
+        request = request_profile(offers, self._depth) if offers else sink.request
+        weaker = ((sink.request.reliability == "reliable" and request.reliability != "reliable")
+                  or (sink.request.durability == "transient_local"
+                      and request.durability != "transient_local"))
+        if not weaker:
+            return
+        self.destroy_subscription(sink.subscription)
+        sink.request = request
+        sink.subscription = self.create_subscription(sink.msg_type, topic, sink,
+                                                     to_rclpy_qos(request), raw=True)
+        self.get_logger().info(f"{topic}: a publisher offers {request.reliability}/"
+                               f"{request.durability}; subscribed again to match it")
 
     def write(self, topic: str, data: bytes, info: MessageInfo, has_header: bool) -> None:
         """Write one received message: log time = receive time, publish time = header stamp."""
