@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import argparse
 import math
-import time
 
 from swimmer_ros.control.mission_file import load_mission
 from swimmer_ros.errors import SwimmerError
@@ -71,29 +70,10 @@ def run(args: argparse.Namespace) -> int:
         print("mission sent")
         if not args.wait:
             return 0
-        return _wait_for_completion(client)
+        from swimmer_ros.nodes.client import wait_for_mission
+        return wait_for_mission(client)
     except (KeyboardInterrupt, ExternalShutdownException):
         return 130
     finally:
         client.destroy_node()
         rclpy.try_shutdown()
-
-
-def _wait_for_completion(client, interval: float = 5.0) -> int:
-    """Print progress (on a new waypoint, or every ``interval`` wall seconds) until the
-    mission completes (0) or is refused (1)."""
-    seen, printed, last_wall = 0, None, -math.inf
-    while True:
-        client.spin_until(lambda n=seen: len(client.progress_log) > n, 1.0)
-        for status in client.progress_log[seen:]:
-            values = dict((kv.key, kv.value) for kv in status.values)
-            key = (status.level, values.get("waypoint_index"))
-            final = status.level == status.ERROR or "complete" in status.message
-            if key != printed or final or time.monotonic() - last_wall >= interval:
-                print(status.message, flush=True)
-                printed, last_wall = key, time.monotonic()
-            if status.level == status.ERROR:
-                return 1
-            if "complete" in status.message:
-                return 0
-        seen = len(client.progress_log)

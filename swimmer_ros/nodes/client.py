@@ -19,9 +19,11 @@ from dataclasses import dataclass
 
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from nav_msgs.msg import Odometry, Path
+from rcl_interfaces.srv import SetParameters
 from rclpy.duration import Duration
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
+from rclpy.parameter import Parameter
 from std_msgs.msg import Float64
 
 from swimmer_ros.control.feedback import SwimmerFeedback
@@ -122,10 +124,30 @@ class GraphClient(Node):
 
     def send_mission(self, points: Sequence[Sequence[float]] | Mission, timeout: float = 10.0,
                      frame_id: str = "odom") -> None:
-        """Publish a mission: (x, y[, speed]) rows or a core Mission."""
+        """Publish a mission: (x, y[, speed]) rows or a core Mission. A Mission's
+        acceptance_radius is first set as the navigator's parameter (a Path cannot carry it)."""
+        if isinstance(points, Mission):
+            self.set_navigator_parameters({"acceptance_radius": float(points.acceptance_radius)},
+                                          timeout)
         rows = mission_points(points) if isinstance(points, Mission) else points
         self._send(self._mission, conv.to_path(rows, frame_id=frame_id),
                    f"mission of {len(rows)} waypoints", "navigator", timeout)
+
+    def set_navigator_parameters(self, values: dict, timeout: float = 10.0) -> None:
+        """Set navigator parameters; a refusal raises GraphUnavailable with the node's reason."""
+        srv = self.create_client(SetParameters, "navigator/set_parameters")
+        try:
+            if not self.spin_until(srv.service_is_ready, timeout):
+                raise GraphUnavailable(f"navigator/set_parameters not available after {timeout:g} s")
+            future = srv.call_async(SetParameters.Request(
+                parameters=[Parameter(k, value=v).to_parameter_msg() for k, v in values.items()]))
+            if not self.spin_until(future.done, timeout):
+                raise GraphUnavailable(f"navigator/set_parameters did not answer in {timeout:g} s")
+            for name, result in zip(values, future.result().results):
+                if not result.successful:
+                    raise GraphUnavailable(f"navigator refused {name}: {result.reason}")
+        finally:
+            self.destroy_client(srv)
 
     # -- watching ------------------------------------------------------------------------------
 
@@ -183,3 +205,32 @@ class GraphClient(Node):
         if s.plant:
             line += f"  rtf={s.plant.get('achieved_real_time_factor', '?')}"
         return line
+
+
+def wait_for_mission(client: GraphClient, timeout: float = math.inf, interval: float = 5.0,
+                     echo: Callable[[str], None] | None = print) -> int:
+    """Follow navigator/progress until the mission completes (0), is refused or cancelled (1),
+    or ``timeout`` wall seconds pass (2); progress goes to ``echo`` on a new waypoint and at
+    most every ``interval`` wall seconds."""
+    seen, printed, last = len(client.progress_log), None, -math.inf
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        client.spin_until(lambda n=seen: len(client.progress_log) > n,
+                          min(1.0, max(deadline - time.monotonic(), 0.0)))
+        for status in client.progress_log[seen:]:
+            values = conv.progress_values(status)
+            key = (status.level, values.get("waypoint_index"))
+            refused = status.level == DiagnosticStatus.ERROR or "cancelled" in status.message
+            complete = values.get("complete") == "true"
+            if echo and (key != printed or refused or complete
+                         or time.monotonic() - last >= interval):
+                echo(status.message)
+                printed, last = key, time.monotonic()
+            if refused:
+                return 1
+            if complete:
+                return 0
+        seen = len(client.progress_log)
+    if echo:
+        echo(f"mission not complete after {timeout:g} s")
+    return 2

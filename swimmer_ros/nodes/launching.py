@@ -106,6 +106,10 @@ class GraphProcesses:
         return files + [path]
 
     def start(self) -> None:
+        """Start the nodes (a second call while they run does nothing)."""
+        if any(p.poll() is None for p in self.processes.values()):
+            return
+        self.processes = {}
         files = self.parameter_files()
         log_dir = Path(self.options.log_dir) if self.options.log_dir else None
         if log_dir:

@@ -1,0 +1,80 @@
+"""``swimmer demo``: the main job. Launch the node graph, fly the default mission, record it, report.
+
+The four nodes run as separate ROS 2 processes (``swimmer launch``), a recorder
+records every topic to an MCAP bag, the thesis's Fig. 5.13 mission is sent to the
+navigator, and once it completes (or times out) everything is stopped cleanly and
+the bag is analysed offline (``swimmer report``): summary printed, plots written.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+from swimmer_ros.control.mission_file import load_mission
+from swimmer_ros.errors import SwimmerError
+from swimmer_ros.resources import config_path
+from swimmer_ros.scenarios.report import report
+
+NAME = "demo"
+HELP = ("The main job: launch the node graph, fly the default mission (thesis Fig. 5.13), record "
+        "it to MCAP, then print a summary and write the path and speed plots.")
+
+
+def add_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--mission", help="mission YAML (default config/mission_fig513.yaml)")
+    p.add_argument("--gait-table", help="gait table YAML (default config/gait_table.yaml)")
+    p.add_argument("--real-time-factor", "-r", type=float, default=4.0,
+                   help="simulated seconds per wall second (default 4)")
+    p.add_argument("--timeout", type=float, default=120.0,
+                   help="give up after this many wall seconds (default 120)")
+    p.add_argument("--out", default="out/demo", help="output directory (default out/demo)")
+
+
+def run(args: argparse.Namespace) -> int:
+    import rclpy
+
+    from swimmer_ros.nodes.client import GraphClient, wait_for_mission
+    from swimmer_ros.nodes.launching import GraphOptions, GraphProcesses
+
+    mission_file = args.mission or config_path("mission_fig513.yaml")
+    plan = load_mission(mission_file)
+    out = Path(args.out)
+    run_dir = out / time.strftime("run_%Y%m%d-%H%M%S")
+    logs = run_dir / "logs"
+    logs.mkdir(parents=True)
+    bag = run_dir / "bag"
+    options = GraphOptions(real_time_factor=args.real_time_factor, gait_table=args.gait_table,
+                           log_dir=logs)
+    print(f"swimmer demo: mission {mission_file}, real-time factor {args.real_time_factor:g}, "
+          f"output {run_dir}/", flush=True)
+    with open(logs / "recorder.log", "w", encoding="utf-8") as rec_log, GraphProcesses(options) as graph:
+        graph.start()
+        recorder = subprocess.Popen([sys.executable, "-m", "swimmer_ros.nodes.recorder", "--all",
+                                     "-o", str(bag)], stdout=rec_log, stderr=subprocess.STDOUT)
+        rclpy.init(args=["swimmer_demo"])
+        client = GraphClient("swimmer_demo")
+        try:
+            client.send_mission(plan, timeout=30.0)
+            print("swimmer demo: mission sent", flush=True)
+            status = wait_for_mission(client, args.timeout)
+        finally:
+            client.destroy_node()
+            rclpy.try_shutdown()
+            recorder.send_signal(signal.SIGINT)
+            try:
+                recorder.wait(timeout=20)
+            except subprocess.TimeoutExpired:
+                recorder.kill()
+    if recorder.returncode != 0:
+        raise SwimmerError(f"the recorder exited with status {recorder.returncode}; see {logs}/recorder.log")
+    metrics = report(bag, run_dir / "report")
+    print(json.dumps({k: v for k, v in metrics.items() if k != "topics"}, indent=2))
+    print(f"swimmer demo: bag {bag}/, plots and metrics in {run_dir / 'report'}/")
+    if status != 0:
+        print("swimmer demo: the mission did not complete", file=sys.stderr)
+    return status
