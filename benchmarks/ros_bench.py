@@ -170,10 +170,15 @@ def measure(quick: bool, single_process: bool = False) -> dict:
                 achieved = (end["sim_time"] - start["sim_time"]) / w if w > 0 else math.nan
                 missed = {k: int(end[k] - start[k]) for k in ("late", "refused", "overruns")}
                 ok = achieved >= 0.95 * rtf and not any(missed.values())
+                count = int(end["trajectories"] - start["trajectories"])
+                late_fraction = (missed["late"] + missed["refused"]) / max(count + missed["refused"], 1)
                 steps.append({"target": rtf, "achieved": round(achieved, 3), **missed,
-                              "trajectories": int(end["trajectories"] - start["trajectories"]),
-                              "sustained": ok})
-                print(f"  rtf {rtf:>4}: achieved {achieved:6.2f}  late {missed['late']}  "
+                              "trajectories": count, "late_fraction": round(late_fraction, 4),
+                              "sustained": ok,
+                              "sustained_1_percent": achieved >= 0.95 * rtf
+                              and late_fraction <= 0.01})
+                print(f"  rtf {rtf:>4}: achieved {achieved:6.2f}  late {missed['late']} "
+                      f"({100 * late_fraction:.1f} %)  "
                       f"refused {missed['refused']}  overruns {missed['overruns']}"
                       f"  {'ok' if ok else 'NOT sustained'}", flush=True)
                 if ok:
@@ -182,6 +187,8 @@ def measure(quick: bool, single_process: bool = False) -> dict:
                     break
             result["real_time_factor_steps"] = steps
             result["highest_sustained_real_time_factor"] = best
+            result["highest_real_time_factor_within_1_percent_late"] = max(
+                [1.0] + [st["target"] for st in steps if st["sustained_1_percent"]])
             result["lockstep"] = _lockstep(client, window_fast)
         finally:
             client.destroy_node()

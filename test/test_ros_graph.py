@@ -26,9 +26,10 @@ from std_msgs.msg import Float64  # noqa: E402
 from std_srvs.srv import Trigger  # noqa: E402
 
 from swimmer_ros.control.closed_loop import ClosedLoop  # noqa: E402
+from swimmer_ros.control.navigator import Mission  # noqa: E402
 from swimmer_ros.gaits.table import GaitTable  # noqa: E402
 from swimmer_ros.nodes import conversions as conv  # noqa: E402
-from swimmer_ros.nodes.client import RELIABLE, GraphClient  # noqa: E402
+from swimmer_ros.nodes.client import RELIABLE, GraphClient, wait_for_mission  # noqa: E402
 from swimmer_ros.nodes.launching import GraphOptions, GraphProcesses  # noqa: E402
 
 RTF = 4.0
@@ -207,9 +208,10 @@ def test_short_mission_completes(graph, client):
     a = start + 2.5 * c                                   # ahead, then 30 degrees left
     b = a + 2.5 * (math.cos(math.pi / 6) * c + math.sin(math.pi / 6) * n)
     seen = len(client.progress_log)
-    client.send_mission([(*start, GOAL), (*a, GOAL), (*b, 0.0)])
-    done = lambda: any("complete" in m.message for m in client.progress_log[seen:])  # noqa: E731
-    assert client.spin_until(done, 40.0 / RTF + 20.0), [m.message for m in client.progress_log[seen:]]
+    # a core Mission: its acceptance radius goes to the navigator as a parameter first
+    client.send_mission(Mission(np.array([start, a, b]), np.array([GOAL, GOAL, 0.0]), 0.45))
+    messages = []
+    assert wait_for_mission(client, 40.0 / RTF + 20.0, echo=messages.append) == 0, messages
     final = next(m for m in client.progress_log[seen:] if "complete" in m.message)
     values = conv.progress_values(final)
     assert values["complete"] == "true" and values["waypoint_index"] == "2"

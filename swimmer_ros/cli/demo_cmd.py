@@ -48,12 +48,13 @@ def run(args: argparse.Namespace) -> int:
     logs = run_dir / "logs"
     logs.mkdir(parents=True)
     bag = run_dir / "bag"
+    # Lockstep: the plant waits for the answer to each odometry message, so the run is the
+    # same whatever the machine's load (and matches the in-process closed loop).
     options = GraphOptions(real_time_factor=args.real_time_factor, gait_table=args.gait_table,
-                           log_dir=logs)
+                           log_dir=logs, parameters={"plant": {"lockstep": True}})
     print(f"swimmer demo: mission {mission_file}, real-time factor {args.real_time_factor:g}, "
           f"output {run_dir}/", flush=True)
-    with open(logs / "recorder.log", "w", encoding="utf-8") as rec_log, GraphProcesses(options) as graph:
-        graph.start()
+    with open(logs / "recorder.log", "w", encoding="utf-8") as rec_log, GraphProcesses(options):
         recorder = subprocess.Popen([sys.executable, "-m", "swimmer_ros.nodes.recorder", "--all",
                                      "-o", str(bag)], stdout=rec_log, stderr=subprocess.STDOUT)
         rclpy.init(args=["swimmer_demo"])
