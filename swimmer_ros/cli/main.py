@@ -8,11 +8,15 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import os
 import sys
 from collections.abc import Sequence
 
 from swimmer_ros import __version__
 from swimmer_ros.errors import SwimmerError
+
+_DESCRIPTION = ("swimmer_ros: simulate, optimise and control a multi-link anguilliform swimmer "
+                "(thesis models, optimisers, controllers, ROS 2 graph, MCAP recording).")
 
 _SUBCOMMANDS = (
     "swimmer_ros.cli.evaluate_cmd",
@@ -33,11 +37,19 @@ _SUBCOMMANDS = (
 )
 
 
-def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(prog="swimmer", description=__doc__.splitlines()[0])
+def _command_name(module: str) -> str:
+    return module.rsplit(".", 1)[1].removesuffix("_cmd")
+
+
+def build_parser(only: str | None = None) -> argparse.ArgumentParser:
+    """The parser; with ``only``, just that subcommand's module is imported (they pull in numba,
+    scipy, cma or rclpy, which a one-line ``swimmer goal`` should not wait for)."""
+    parser = argparse.ArgumentParser(prog="swimmer", description=_DESCRIPTION)
     parser.add_argument("--version", action="version", version=f"swimmer_ros {__version__}")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
     for name in _SUBCOMMANDS:
+        if only is not None and _command_name(name) != only:
+            continue
         module = importlib.import_module(name)
         p = sub.add_parser(module.NAME, help=module.HELP, description=module.HELP)
         module.add_arguments(p)
@@ -46,7 +58,10 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    args = build_parser().parse_args(argv)
+    argv = list(sys.argv[1:] if argv is None else argv)
+    first = next((a for a in argv if not a.startswith("-")), None)
+    known = {_command_name(m) for m in _SUBCOMMANDS}
+    args = build_parser(first if first in known else None).parse_args(argv)
     try:
         return int(args._run(args) or 0)
     except SwimmerError as exc:
@@ -55,6 +70,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     except KeyboardInterrupt:
         print(f"swimmer {args.command}: interrupted", file=sys.stderr)
         return 130
+    except BrokenPipeError:   # output piped into e.g. `head`, which stopped reading
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 141
 
 
 if __name__ == "__main__":
