@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The project's two entry commands (see README):
 #   bash dev.sh run   [args]  set up .venv, then run the main job on its embedded default
-#   bash dev.sh test  [args]  set up .venv, then run the whole test suite
+#   bash dev.sh test  [args]  set up .venv, then lint (ruff) and run the whole test suite
 set -euo pipefail
 cd "$(dirname "$0")"
 
@@ -27,6 +27,6 @@ cmd=${1:-run}
 [ $# -gt 0 ] && shift
 case "$cmd" in
   run)  exec "$VENV/bin/swimmer" demo "$@" ;;
-  test) exec "$VENV/bin/python" -m pytest -q "$@" ;;
+  test) "$VENV/bin/ruff" check . && exec "$VENV/bin/python" -m pytest -q "$@" ;;
   *)    echo "usage: bash dev.sh run|test [args]" >&2; exit 2 ;;
 esac

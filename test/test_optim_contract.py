@@ -111,7 +111,9 @@ def test_run_stops_at_the_evaluation_budget_and_resumes_to_the_iteration_target(
 @pytest.mark.parametrize("pending", [False, True], ids=["between-iterations", "after-ask"])
 @pytest.mark.parametrize("name", ALGORITHMS)
 def test_checkpoint_resume_is_bit_identical(name, pending, tmp_path):
-    make = (lambda: make_optimizer(name, BOX, population=12, seed=7))
+    def make():
+        return make_optimizer(name, BOX, population=12, seed=7)
+
     reference = make()
     run(reference, rastrigin, 6)
     if pending:

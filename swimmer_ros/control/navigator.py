@@ -254,7 +254,8 @@ class Navigator:
         return self.mission.waypoints[i] + (s - self._nodes[i]) * self._directions[i]
 
     def _project(self, p: np.ndarray, low: float, high: float) -> tuple[float, float]:
-        """Closest path point to ``p`` with arc length in [low, high]: (arc length [m], signed distance [m])."""
+        """Closest path point to ``p`` with arc length in [low, high]:
+        (arc length [m], signed distance [m])."""
         starts = self._nodes[:-1]
         lo = np.maximum(starts, low)
         hi = np.minimum(self._nodes[1:], high)

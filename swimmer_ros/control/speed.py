@@ -148,7 +148,8 @@ class SpeedController:
         self._frequency.reset(frequency)
 
     def update(self, desired_speed: float, speed: float, t: float) -> SpeedCommand:
-        """Return the gait command for ``desired_speed`` [m/s, >= 0] given measured ``speed`` [m/s] at ``t`` [s]."""
+        """The gait command for ``desired_speed`` [m/s, >= 0] given the measured ``speed`` [m/s]
+        at ``t`` [s]."""
         desired_speed = require_finite("SpeedController", "desired_speed", desired_speed)
         if desired_speed < 0.0:
             raise ControlInputError(

@@ -41,7 +41,8 @@ def check_option(owner: str, name: str, value: Any, low: float, high: float, *,
     if isinstance(value, bool) or not isinstance(value, kinds):
         kind = "an integer" if integer else "a number"
         raise OptimizerParameterError(f"{owner}: {name}={value!r} must be {kind}")
-    check_range(owner, name, int(value) if integer else float(value), low, high, low_open=low_open, high_open=high_open,
+    check_range(owner, name, int(value) if integer else float(value), low, high,
+                low_open=low_open, high_open=high_open,
                 error=OptimizerParameterError)
 
 
@@ -73,7 +74,8 @@ class Bounds:
             label = names[i] if names else f"x[{i}]"
             if not (np.isfinite(low[i]) and np.isfinite(high[i]) and low[i] < high[i]):
                 raise OptimizerParameterError(
-                    f"Bounds: {label} needs finite low < high, got low={float(low[i])!r}, high={float(high[i])!r}")
+                    f"Bounds: {label} needs finite low < high, got low={float(low[i])!r}, "
+                    f"high={float(high[i])!r}")
         low.setflags(write=False)
         high.setflags(write=False)
         object.__setattr__(self, "low", low)

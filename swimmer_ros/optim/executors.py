@@ -48,7 +48,7 @@ class Executor(ABC):
     def evaluate(self, objective: Objective, x: np.ndarray) -> np.ndarray:
         """Fitness (n,) of the points ``x`` (n, d), in row order."""
 
-    def close(self) -> None:
+    def close(self) -> None:  # noqa: B027 - optional hook, not abstract
         """Release workers or connections (no-op by default)."""
 
     def __enter__(self) -> Self:
