@@ -23,10 +23,14 @@ def test_speed_step_reaches_and_holds_the_set_speed(loop, speed):
     assert m["overshoot_percent"] < 30.0
 
 
-def test_amplitude_burst_accelerates_faster_than_efficient_gaits_alone(loop):
-    _, burst = speed_step(loop, 0.6, 25.0)
-    _, efficient = speed_step(loop, 0.6, 25.0, efficient_only=True)
-    assert burst["time_to_set_speed"] < efficient["time_to_set_speed"]
+@pytest.mark.parametrize("speed", [0.3, 0.6])
+def test_amplitude_burst_accelerates_faster_than_efficient_gaits_alone(loop, speed):
+    """What the acceleration profile buys: a shorter 10-90 % rise. (At 0.9 m/s it does not:
+    the integrator then takes longer to find the efficient set point than the table gives it.)"""
+    _, burst = speed_step(loop, speed, 25.0)
+    _, efficient = speed_step(loop, speed, 25.0, efficient_only=True)
+    assert burst["rise_time"] < efficient["rise_time"]
+    assert burst["energy_per_metre"] > efficient["energy_per_metre"]   # ...and what it costs
 
 
 def test_waypoint_mission_completes(loop):
