@@ -298,19 +298,25 @@ def run_recorder(args: argparse.Namespace, ros_args: list[str] | None = None) ->
     return 0
 
 
-def main(args: list[str] | None = None) -> int:
-    """Console entry point (``ros2 run swimmer_ros recorder [options] [--ros-args ...]``)."""
+def node_main(prog: str, command: Any, runner: Any, args: list[str] | None) -> int:
+    """A bag node's console entry point: the CLI command's options before ``--ros-args``,
+    ROS arguments after; a bad bag or option is one line on stderr and status 2."""
     own, ros_args = split_ros_args(sys.argv if args is None else args)
-    parser = argparse.ArgumentParser(prog="recorder", description=record_cmd.HELP)
-    record_cmd.add_arguments(parser)
+    parser = argparse.ArgumentParser(prog=prog, description=command.HELP)
+    command.add_arguments(parser)
     options = parser.parse_args(own)
     try:
-        return run_recorder(options, ros_args=ros_args)
+        return runner(options, ros_args=ros_args)
     except (KeyboardInterrupt, ExternalShutdownException):
         return 130
     except RecordingError as exc:
-        print(f"recorder: error: {exc}", file=sys.stderr)
+        print(f"{prog}: error: {exc}", file=sys.stderr)
         return 2
+
+
+def main(args: list[str] | None = None) -> int:
+    """Console entry point (``ros2 run swimmer_ros recorder [options] [--ros-args ...]``)."""
+    return node_main("recorder", record_cmd, run_recorder, args)
 
 
 if __name__ == "__main__":

@@ -17,7 +17,7 @@ from typing import Any
 
 import rclpy
 from rclpy.duration import Duration
-from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
+from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.qos import QoSProfile
 from rclpy.signals import SignalHandlerOptions
@@ -26,7 +26,7 @@ from rosgraph_msgs.msg import Clock
 from swimmer_ros.cli import replay_cmd
 from swimmer_ros.nodes.recorder import (
     message_class,
-    split_ros_args,
+    node_main,
     stop_on_signals,
     to_rclpy_qos,
 )
@@ -156,17 +156,7 @@ def run_replayer(args: argparse.Namespace, ros_args: list[str] | None = None) ->
 
 def main(args: list[str] | None = None) -> int:
     """Console entry point (``ros2 run swimmer_ros replayer FILE [options] [--ros-args ...]``)."""
-    own, ros_args = split_ros_args(sys.argv if args is None else args)
-    parser = argparse.ArgumentParser(prog="replayer", description=replay_cmd.HELP)
-    replay_cmd.add_arguments(parser)
-    options = parser.parse_args(own)
-    try:
-        return run_replayer(options, ros_args=ros_args)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        return 130
-    except RecordingError as exc:
-        print(f"replayer: error: {exc}", file=sys.stderr)
-        return 2
+    return node_main("replayer", replay_cmd, run_replayer, args)
 
 
 if __name__ == "__main__":
