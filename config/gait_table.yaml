@@ -1,4 +1,4 @@
-# Gait table built by `swimmer table --studies out/studies` from 16 efficiency and 10 acceleration runs.
+# Gait table built by `swimmer table --studies out/studies` from 22 efficiency and 10 acceleration runs.
 # Generated: do not edit by hand; provenance of every anchor is in gait_table.provenance_*.
 /**:
   ros__parameters:

@@ -20,13 +20,13 @@ def doc(gait, fitness, steady, spec):
 
 def efficiency_run(v, frequency, work="absolute", node=0.3):
     gait = SplineA(nodes=(0.05, 0.1, 0.2, node, 0.5), wavelength=1.0 + v, period=1 / frequency)
-    return doc(gait, 1.0 / v, {"speed": v, "frequency": frequency},
+    return doc(gait, 1.0 / v, {"speed": v, "frequency": frequency, "te_abs": 1.0 / v},
                {"objective": "efficiency", "work": work, "desired_speed": v})
 
 
 def acceleration_run(fitness, speed):
     gait = Acceleration(nodes=(0.3, 0.2, 0.5, 0.9, 0.7), wavelength=1.3, ramp_time=1.0)
-    return doc(gait, fitness, {"speed": speed, "frequency": 1.0},
+    return doc(gait, fitness, {"speed": speed, "frequency": 1.0, "te_abs": 0.04},
                {"objective": "acceleration", "work": "absolute", "desired_speed": None})
 
 
@@ -78,6 +78,28 @@ def test_runs_short_of_their_desired_speed_are_left_out():
     table = build_table(eff, acc, command="swimmer table")
     assert 0.2 not in table.feedforward_speeds.tolist()
     assert table.provenance["runs_left_out_below_desired_speed"] == "absolute_v0.20"
+
+
+def test_the_fittest_of_several_runs_at_a_speed_is_used():
+    eff, acc = runs()
+    restart = efficiency_run(0.5, 1.0, node=0.9)
+    restart["best_fitness"] = 5.0   # fitter than absolute_v0.50 (1 / 0.5 = 2)
+    eff["absolute_v0.50_s2"] = restart
+    table = build_table(eff, acc, command="swimmer table")
+    assert json.loads(table.provenance["anchor_1"])["run"] == "absolute_v0.50_s2"
+    assert table.feedforward_speeds.tolist().count(0.5) == 1
+
+
+def test_high_speed_anchors_dominated_by_the_acceleration_gait_are_left_out():
+    eff, acc = runs()
+    for name in acc:
+        acc[name]["metrics"]["steady"]["te_abs"] = 0.2
+    eff["absolute_v0.50"]["metrics"]["steady"]["te_abs"] = 0.5
+    eff["absolute_v0.60"]["metrics"]["steady"]["te_abs"] = 0.1   # a local optimum
+    table = build_table(eff, acc, command="swimmer table")
+    np.testing.assert_allclose(table.anchor_speeds, [0.3, 0.5, 0.66])
+    assert table.provenance["anchors_left_out_as_dominated"] == "absolute_v0.60"
+    assert 0.6 in table.feedforward_speeds.tolist()
 
 
 def test_missing_inputs_are_refused():

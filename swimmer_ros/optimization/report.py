@@ -284,7 +284,8 @@ class _Report:
             ours = self.ours.get(key)
             text = ("n/a" if ours is None else
                     f"{_fmt(ours[0])}-{_fmt(ours[1])}" if isinstance(ours, tuple) else _fmt(ours))
-            rows.append([label, f"{_thesis_text(value)} {unit}".strip(), f"{text} {unit}".strip(),
+            ours_text = text if text == "n/a" else f"{text} {unit}".strip()
+            rows.append([label, f"{_thesis_text(value)} {unit}".strip(), ours_text,
                          _difference(ours, value), where])
         head = ["quantity", "thesis", "ours", "difference (ours - thesis)", "thesis source"]
         return ["| " + " | ".join(head) + " |", "|" + "---|" * len(head),

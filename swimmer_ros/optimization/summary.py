@@ -12,7 +12,7 @@ import numpy as np
 
 from swimmer_ros.gaits.families import gait_from_dict
 from swimmer_ros.optimization.runs import flat_fraction
-from swimmer_ros.optimization.tables import FREQUENCY_LIMIT
+from swimmer_ros.optimization.tables import FREQUENCY_LIMIT, best_per_speed
 from swimmer_ros.physics.params import SwimmerParams
 
 _AT_LIMIT = 0.99
@@ -48,18 +48,17 @@ def amplitudes(doc: dict, params: SwimmerParams = SwimmerParams()) -> np.ndarray
 
 
 def efficiency_rows(docs: dict[str, dict], work: str) -> list[EfficiencyRow]:
+    """The fittest run per desired speed in ``work`` mode (``best_per_speed``), by speed."""
     rows = []
-    for name, doc in docs.items():
+    for name, doc in best_per_speed(docs, work):
         spec, steady = doc["spec"], doc["metrics"]["steady"]
-        if spec["objective"] != "efficiency" or spec["work"] != work:
-            continue
         te = steady["te_abs"] if work == "absolute" else steady["te_net"]
         rows.append(EfficiencyRow(
             name, work, spec["desired_speed"], steady["speed"], steady["frequency"],
             doc["gait"]["wavelength"], te, steady["te_abs"], steady["te_net"], steady["strouhal"],
             doc["best_fitness"], amplitudes(doc), len(doc["history"]["best_so_far"]),
             flat_fraction(doc["history"]["best_so_far"])))
-    return sorted(rows, key=lambda r: r.desired_speed)
+    return rows
 
 
 def limit_speed(rows: list[EfficiencyRow]) -> float:

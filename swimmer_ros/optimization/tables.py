@@ -9,6 +9,13 @@ Anchors, in the order of ``GaitTable.set_points``:
   faster than anchor 0 and slower than the acceleration gait, at set point v / v_accel;
 - 1: the best acceleration run, whose anchor speed is its steady speed v_accel.
 
+A high-speed run whose transport economy is below that of the acceleration gait's own
+steady state is left out as an anchor (and named in the provenance): that steady state is a
+feasible gait of the same family at a speed >= its desired speed, so such a run ended in a
+local optimum, and the acceleration anchor above it serves that speed better.
+
+Where a speed has several runs (restarts with other seeds), the fittest one is used.
+
 Efficiency runs whose best gait falls short of its desired speed (negative, penalised
 fitness) are left out and named in the provenance. The feedforward map is (0, 0) followed
 by (desired speed, optimal frequency) of every remaining absolute-work efficiency run, held
@@ -45,10 +52,19 @@ def study_docs(out: str | Path, study: str) -> dict[str, dict]:
             if (d / HISTORY).is_file()}
 
 
-def _efficiency(docs: dict[str, dict], work: str) -> list[tuple[str, dict]]:
-    chosen = [(n, d) for n, d in docs.items() if d["spec"]["objective"] == "efficiency"
-              and d["spec"]["work"] == work]
-    return sorted(chosen, key=lambda item: item[1]["spec"]["desired_speed"])
+def best_per_speed(docs: dict[str, dict], work: str) -> list[tuple[str, dict]]:
+    """(name, doc) of the fittest efficiency run in ``work`` mode at each desired speed, by
+    speed: extra runs at a speed (other seeds, e.g. ``swimmer optimize --out
+    OUT/efficiency/absolute_v1.00_s2``) act as restarts of the stochastic search."""
+    best: dict[float, tuple[str, dict]] = {}
+    for name, doc in sorted(docs.items()):
+        spec = doc["spec"]
+        if spec["objective"] != "efficiency" or spec["work"] != work:
+            continue
+        v = spec["desired_speed"]
+        if v not in best or doc["best_fitness"] > best[v][1]["best_fitness"]:
+            best[v] = (name, doc)
+    return [best[v] for v in sorted(best)]
 
 
 def _profile(doc: dict, params: SwimmerParams) -> tuple[np.ndarray, int]:
@@ -68,7 +84,7 @@ def build_table(efficiency: dict[str, dict], acceleration: dict[str, dict], *,
                 high_speeds: Sequence[float] = HIGH_SPEEDS) -> GaitTable:
     """The gait table from run documents (``study_docs`` of the efficiency and acceleration
     studies); refuses, naming what is missing, when the inputs cannot make a table."""
-    finished = _efficiency(efficiency, "absolute")
+    finished = best_per_speed(efficiency, "absolute")
     runs = [(n, d) for n, d in finished if d["best_fitness"] >= 0]   # reached V_d
     if not runs:
         raise GaitTableError("gait table: no finished absolute-work efficiency runs that "
@@ -81,9 +97,12 @@ def build_table(efficiency: dict[str, dict], acceleration: dict[str, dict], *,
              if d["metrics"]["steady"]["frequency"] < _AT_LIMIT * FREQUENCY_LIMIT]
     low_name, low = below[-1] if below else runs[0]
     v_low = low["spec"]["desired_speed"]
+    te_accel = accel["metrics"]["steady"]["te_abs"]
     high = [(n, d) for n, d in runs
             if any(abs(d["spec"]["desired_speed"] - v) < 1e-9 for v in high_speeds)
             and v_low < d["spec"]["desired_speed"] < v_accel]
+    dominated = [n for n, d in high if d["metrics"]["steady"]["te_abs"] < te_accel]
+    high = [(n, d) for n, d in high if n not in dominated]
     anchors = [(low_name, low, 0.0, v_low)]
     anchors += [(n, d, d["spec"]["desired_speed"] / v_accel, d["spec"]["desired_speed"])
                 for n, d in high]
@@ -103,6 +122,7 @@ def build_table(efficiency: dict[str, dict], acceleration: dict[str, dict], *,
     provenance.update({
         "built_by": command, "swimmer_ros_version": __version__,
         "clipped_profile_values": str(clipped),
+        "anchors_left_out_as_dominated": ", ".join(dominated) or "none",
         "runs_left_out_below_desired_speed": ", ".join(n for n, d in finished
                                                        if d["best_fitness"] < 0) or "none",
         "feedforward_raised_points": str(int(np.count_nonzero(frequencies != np.array(raw)))),
