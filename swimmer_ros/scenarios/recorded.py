@@ -98,11 +98,22 @@ def _assemble(series: dict[str, list], topic_of: dict[str, str]) -> RecordedRun:
     odo = series["odom"]
     if not odo:
         raise RecordingError(f"{topic_of['odom']}: no odometry messages in the recording")
-    t = np.array([_stamp(msg) for _, msg in odo])
+    stamps = np.array([_stamp(msg) for _, msg in odo])
     log_t = np.array([lt for lt, _ in odo])
-    # Commands carry no stamp: place them on the odometry clock by their receive times.
-    to_sim = lambda times: np.interp(times, log_t, t)        # noqa: E731
-    data: dict[str, np.ndarray] = {"t": t - t[0]}
+
+    def to_sim(times: np.ndarray) -> np.ndarray:
+        """Messages without a stamp go on the odometry clock by their receive times."""
+        return np.interp(times, log_t, stamps)
+
+    # A mission run is timed from the mission's arrival, as the in-process scenario is.
+    missions = series.get("mission", [])
+    start = to_sim(np.array([missions[-1][0]]))[0] if missions else stamps[0]
+    keep = stamps >= start - 1e-9
+    if not keep.any():
+        raise RecordingError(f"{topic_of['odom']}: no odometry after the mission was received")
+    odo = [m for m, k in zip(odo, keep) if k]
+    t = stamps[keep]
+    data: dict[str, np.ndarray] = {"t": t - start}
     for key in _COMMANDS.values():
         pts = series.get(key, [])
         data[key] = _held(to_sim(np.array([lt for lt, _ in pts])), [msg.data for _, msg in pts], t, 0.0)
@@ -135,7 +146,6 @@ def _assemble(series: dict[str, list], topic_of: dict[str, str]) -> RecordedRun:
     js = series.get("joint_states", [])
     angles = _held(np.array([_stamp(m) for _, m in js]), [list(m.position) for _, m in js], t,
                    np.full(len(js[0][1].position) if js else 0, np.nan))
-    missions = series.get("mission", [])
     waypoints = (np.array([[ps.pose.position.x, ps.pose.position.y] for ps in missions[-1][1].poses])
                  if missions else None)
     return RecordedRun(data, angles, joint_power, waypoints, {k: v for k, v in topic_of.items()})
