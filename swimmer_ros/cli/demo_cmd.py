@@ -60,6 +60,13 @@ def run(args: argparse.Namespace) -> int:
         rclpy.init(args=["swimmer_demo"])
         client = GraphClient("swimmer_demo")
         try:
+            # Send the mission only once the recorder listens, so the bag holds all of it.
+            def recording() -> bool:
+                return all(any(info.node_name == "swimmer_recorder"
+                               for info in client.get_subscriptions_info_by_topic(topic))
+                           for topic in ("/odom", "/navigator/progress", "/mission"))
+            if not client.spin_until(recording, 30.0):
+                raise SwimmerError(f"the recorder did not start recording; see {logs}/recorder.log")
             client.send_mission(plan, timeout=30.0)
             print("swimmer demo: mission sent", flush=True)
             status = wait_for_mission(client, args.timeout)
