@@ -22,9 +22,11 @@ from .base import Bounds, Optimizer, OptimizerParameterError, check_option
 
 @dataclasses.dataclass(frozen=True)
 class CMAESOptions:
-    """``sigma0``: initial step size as a fraction of each parameter's range."""
+    """``sigma0``: initial step size as a fraction of each parameter's range. 0.1: with 0.3 the
+    step size outgrew the box on the efficiency problem and one seed never left its third
+    iteration's best (0.036 against 0.91-0.93 with 0.1 or 0.15, 200 x 40, two seeds)."""
 
-    sigma0: float = 0.3
+    sigma0: float = 0.1
 
     def __post_init__(self) -> None:
         check_option("cmaes", "sigma0", self.sigma0, 0.0, 1.0, low_open=True)
