@@ -18,6 +18,11 @@ gait generator -> trajectory -> plant), then
    control period is skipped by construction) with no real-time cap: the factor achieved
    is the graph's throughput with every deadline met.
 
+Before the graph starts, two figures that explain the others: the machine's parallelism
+(two CPU-bound processes against one) and the core's compute per control cycle measured
+in-process (physics chunk, speed update, trajectory), so the rest of each node's CPU is
+seen to be middleware.
+
 Prints a summary and writes benchmarks/results/ros.json. The machine is shared:
 the load average at start is recorded with the results.
 """
@@ -70,6 +75,76 @@ def _table() -> tuple[Path, str, float]:
         source = "fallback table (config/gait_table.yaml missing or invalid)"
     goal = 0.6 * float(table.feedforward_speeds[-1])
     return path, source, goal
+
+
+def _busy_loop(_: int = 0) -> float:
+    t0 = time.perf_counter()
+    x = 0
+    for i in range(5_000_000):
+        x += i
+    return time.perf_counter() - t0
+
+
+def _parallelism() -> dict:
+    """Throughput of two CPU-bound processes against one: ~2 on two free cores, ~1 when the
+    two vCPUs share one core's worth of time (then the graph's nodes queue for it)."""
+    import multiprocessing as mp
+    alone = min(_busy_loop() for _ in range(2))
+    with mp.get_context("spawn").Pool(2) as pool:
+        pool.map(_busy_loop, range(2))     # warm the workers
+        pair = max(pool.map(_busy_loop, range(2)))
+    return {"one_process_s": round(alone, 3), "two_processes_s": round(pair, 3),
+            "throughput_ratio": round(2.0 * alone / pair, 2)}
+
+
+def _compute_per_cycle(table_path: Path) -> dict:
+    """The core's share of one control cycle (in-process, microseconds, best of 200): the
+    plant's physics chunk, the speed controller's update, the gait generator's trajectory;
+    the rest of each node's CPU is rclpy and DDS."""
+    from swimmer_ros.control.feedback import SwimmerFeedback
+    from swimmer_ros.control.gait_generator import GaitGenerator
+    from swimmer_ros.control.speed import FrequencyMap, SpeedController
+    from swimmer_ros.control.trajectory import Trajectory, TrajectoryFollower
+    from swimmer_ros.nodes import conversions as conv
+    from swimmer_ros.physics.simulator import Swimmer
+
+    table = GaitTable.read_yaml(table_path)
+    names = conv.joint_names("joint_", table.n_joints)
+    generator = GaitGenerator(table)
+    generator.command(0.0, 0.5, 0.8, 0.0)
+    follower = TrajectoryFollower(table.n_joints)
+    swimmer = Swimmer()
+    controller = SpeedController(FrequencyMap(table.feedforward_speeds,
+                                              table.feedforward_frequencies))
+    feedback = SwimmerFeedback()
+    clock = {"t": 0.0}
+
+    def gait() -> None:
+        msg = conv.to_joint_trajectory(
+            Trajectory.from_motion(generator.joints_at, clock["t"], 0.6, 0.2, include_start=False),
+            names)
+        follower.set_trajectory(conv.from_joint_trajectory(msg, names), clock["t"])
+
+    def plant() -> None:
+        swimmer.advance(0.005, 10, follower.sample)
+        clock["t"] = swimmer.t
+
+    def speed() -> None:
+        fb = feedback.update(clock["t"], 0.5, 0.0, 0.0, 0.8)
+        controller.update(0.6, fb.speed, clock["t"])
+
+    out = {}
+    for name, fn in (("gait_generator_trajectory", gait), ("plant_physics_chunk", plant),
+                     ("speed_controller_update", speed)):
+        best = math.inf
+        for _ in range(200):
+            t0 = time.perf_counter()
+            fn()
+            best = min(best, time.perf_counter() - t0)
+            if name == "gait_generator_trajectory":
+                plant()
+        out[name] = round(1e6 * best, 1)
+    return out
 
 
 def _plant(client: GraphClient) -> dict[str, float]:
@@ -214,9 +289,12 @@ def main(argv: list[str] | None = None) -> int:
                         help="only the separate-process graph")
     parser.add_argument("--out", type=Path, default=RESULTS)
     args = parser.parse_args(argv)
+    machine = {"parallelism": _parallelism(), "core_compute_per_cycle_us": _compute_per_cycle(_table()[0])}
+    print(f"machine: {machine}", flush=True)
     print("separate processes (one per node):", flush=True)
     separate = measure(args.quick)
     result = {**separate, "mode": "separate processes"}
+    result["machine"].update(machine)
     if not args.skip_single_process:
         print("single process (four nodes on one executor):", flush=True)
         result["single_process"] = measure(args.quick, single_process=True)

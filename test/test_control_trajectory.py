@@ -11,11 +11,11 @@ W = 2.0 * math.pi * 0.8   # rad/s
 PH = np.array([0.0, 0.7, 1.4])
 
 
-def wave(t: float) -> np.ndarray:
-    """(3, N) exact angles, rates, accelerations of a travelling wave."""
-    s = np.sin(W * t - PH)
-    c = np.cos(W * t - PH)
-    return np.array([0.4 * s, 0.4 * W * c, -0.4 * W * W * s])
+def wave(t: float | np.ndarray) -> np.ndarray:
+    """(3, N) exact angles, rates, accelerations of a travelling wave; (k, 3, N) for k times."""
+    arg = W * np.asarray(t)[..., None] - PH
+    s, c = np.sin(arg), np.cos(arg)
+    return np.stack([0.4 * s, 0.4 * W * c, -0.4 * W * W * s], axis=-2)
 
 
 def test_quintic_segment_meets_both_end_states():
@@ -127,3 +127,16 @@ def test_from_motion_without_the_start_point_joins_from_the_current_state():
     held = follower.sample(0.9)   # the first trajectory ended at 0.6: held until the switch
     np.testing.assert_allclose(held, [wave(0.6)[0], np.zeros(N), np.zeros(N)], atol=1e-12)
     np.testing.assert_allclose(follower.sample(1.4), wave(1.4), atol=1e-9)
+
+
+def test_sampling_many_times_at_once_matches_one_at_a_time_across_a_switch():
+    def follower():
+        f = TrajectoryFollower(N)
+        f.set_trajectory(Trajectory.from_motion(wave, 0.0, 0.6, 0.2), now=0.0)
+        f.set_trajectory(Trajectory.from_motion(wave, 0.5, 0.6, 0.2, include_start=False), now=0.3)
+        return f
+    times = np.linspace(0.3, 1.3, 41)     # the waiting trajectory takes over at 0.5
+    one, many = follower(), follower()
+    expected = np.array([one.sample(t) for t in times])
+    np.testing.assert_allclose(many.sample(times), expected, rtol=0, atol=1e-12)
+    assert not many.waiting

@@ -86,3 +86,12 @@ def test_zero_frequency_straightens_the_body(table):
     gen.command(0.0, 0.5, 1.0, 0.0)
     gen.command(5.0, 0.5, 0.0, 0.0)
     assert np.abs(gen.joints_at(10.0)[0]).max() < 1e-3
+
+
+def test_motion_at_many_times_matches_one_at_a_time(table):
+    gen = _busy_generator(table)
+    times = np.linspace(0.7, 2.0, 14)
+    np.testing.assert_allclose(gen.joints_at(times), np.array([gen.joints_at(t) for t in times]),
+                               rtol=0, atol=1e-14)
+    with pytest.raises(ValueError, match="before the last command"):
+        gen.joints_at(np.array([0.1, 1.0]))

@@ -168,3 +168,25 @@ def test_any_number_of_links_swims(n_links):
     row = steady_state_dicts([Serpenoid(amplitude=0.5, wavelength=1.0)], params,
                              SimSettings(max_cycles=60))[0]
     assert np.isfinite(row["speed"]) and row["power_abs"] > 0
+
+
+def test_advance_is_the_same_arithmetic_as_repeated_steps():
+    """The plant and the in-process loop step a control period in one compiled call."""
+    coef = _random_fourier(3).coefficients(PARAMS)
+    joints = lambda t: (np.array([coef.joints(x) for x in t]) if np.ndim(t)  # noqa: E731
+                        else coef.joints(t))
+    one, many = Swimmer(PARAMS), Swimmer(PARAMS)
+    for _ in range(4):
+        for _ in range(10):
+            a = one.step(0.005, coef.joints)
+        b = many.advance(0.005, 10, joints)
+        np.testing.assert_allclose(b.head, a.head, rtol=0, atol=1e-12)
+        np.testing.assert_allclose(b.torque, a.torque, rtol=0, atol=1e-12)
+        assert b.t == pytest.approx(a.t, abs=1e-12)
+    assert np.abs(a.head[:2]).max() > 1e-3    # it swam
+
+
+def test_advance_refuses_motion_of_the_wrong_shape():
+    from swimmer_ros.errors import SimulationError
+    with pytest.raises(SimulationError, match="expected"):
+        Swimmer(PARAMS).advance(0.01, 3, lambda t: np.zeros((3, PARAMS.n_joints)))

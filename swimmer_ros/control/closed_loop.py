@@ -122,8 +122,7 @@ class ClosedLoop:
                 rows[name].append(value)
             if done and stop_on_complete:
                 break
-            for _ in range(steps):
-                sample = swimmer.step(dt, generator.joints_at)
+            sample = swimmer.advance(dt, steps, generator.joints_at)
             t = swimmer.t
         return LoopRecord({k: np.array(v, dtype=float) for k, v in rows.items()},
                           None if mission is None else mission.waypoints)

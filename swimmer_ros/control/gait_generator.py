@@ -19,6 +19,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from swimmer_ros.control import _gait_kernel as K
 from swimmer_ros.errors import ParameterError, check_range
 from swimmer_ros.gaits.table import GaitTable
 
@@ -70,36 +71,6 @@ class GeneratorState:
     phase: float
 
 
-class _Smoothed:
-    """Critically damped second-order follower x'' = w^2 (r - x) - 2 w x', in closed form."""
-
-    def __init__(self, time_constant: float) -> None:
-        self.w = 1.0 / time_constant
-        self.t0, self.x0, self.v0, self.target = 0.0, 0.0, 0.0, 0.0
-
-    def retarget(self, t: float, target: float) -> None:
-        self.x0, self.v0, _ = self.at(t)
-        self.t0, self.target = t, target
-
-    def at(self, t: float) -> tuple[float, float, float]:
-        """Value, rate and acceleration at t >= t0."""
-        w, tau = self.w, t - self.t0
-        a = self.x0 - self.target
-        b = self.v0 + w * a
-        decay = math.exp(-w * tau)
-        return (self.target + (a + b * tau) * decay, (b - w * (a + b * tau)) * decay,
-                w * (w * (a + b * tau) - 2.0 * b) * decay)
-
-    def integral(self, t: float) -> float:
-        """Integral of the value from t0 to t."""
-        w, tau = self.w, t - self.t0
-        a = self.x0 - self.target
-        b = self.v0 + w * a
-        decay = math.exp(-w * tau)
-        return (self.target * tau + a * (1.0 - decay) / w
-                + b * (1.0 - decay * (1.0 + w * tau)) / (w * w))
-
-
 class GaitGenerator:
     """Turns (set point, frequency, offset) commands into exact joint motion."""
 
@@ -109,10 +80,13 @@ class GaitGenerator:
         self.table = table
         self.params = params
         self._s = link_length * np.arange(1, table.n_joints + 1)   # joint body coordinates [m]
-        self._set_point = _Smoothed(params.set_point_time_constant)
-        self._frequency = _Smoothed(params.frequency_time_constant)
-        self._offset = _Smoothed(params.offset_time_constant)
-        self._engagement = _Smoothed(params.engagement_time_constant)
+        self._pieces = table.profile_pieces()
+        self._filters = np.zeros((4, 5))   # the four command followers, see _gait_kernel
+        for row, tc in ((K.SET_POINT, params.set_point_time_constant),
+                        (K.FREQUENCY, params.frequency_time_constant),
+                        (K.OFFSET, params.offset_time_constant),
+                        (K.ENGAGEMENT, params.engagement_time_constant)):
+            self._filters[row, K.W] = 1.0 / tc
         self._t0 = 0.0
         self._phase0 = 0.0
         self.command_value = GaitCommand(0.0, 0.0, 0.0)
@@ -149,41 +123,32 @@ class GaitGenerator:
                 applied[name] = float(value)
         self._phase0 = self._phase(t)
         self._t0 = t
-        self._set_point.retarget(t, applied["set_point"])
-        self._frequency.retarget(t, applied["frequency"])
-        self._offset.retarget(t, applied["offset"])
-        self._engagement.retarget(t, 1.0 if applied["frequency"] > 0.0 else 0.0)
+        targets = ((K.SET_POINT, applied["set_point"]), (K.FREQUENCY, applied["frequency"]),
+                   (K.OFFSET, applied["offset"]),
+                   (K.ENGAGEMENT, 1.0 if applied["frequency"] > 0.0 else 0.0))
+        for row, target in targets:   # restart each follower from where it is now
+            f = self._filters[row]
+            f[K.X0], f[K.V0], _ = K.follow(f, t)
+            f[K.T0], f[K.TARGET] = t, target
         self.command_value = GaitCommand(**applied)
         return CommandResult(self.command_value, tuple(reasons))
 
     def _phase(self, t: float) -> float:
-        return self._phase0 + 2.0 * math.pi * self._frequency.integral(t)
+        return self._phase0 + 2.0 * math.pi * K.follow_integral(self._filters[K.FREQUENCY], t)
 
     def state_at(self, t: float) -> GeneratorState:
-        return GeneratorState(t, self._set_point.at(t)[0], self._frequency.at(t)[0],
-                              self._offset.at(t)[0], self._engagement.at(t)[0], self._phase(t))
+        f = self._filters
+        return GeneratorState(t, K.follow(f[K.SET_POINT], t)[0], K.follow(f[K.FREQUENCY], t)[0],
+                              K.follow(f[K.OFFSET], t)[0], K.follow(f[K.ENGAGEMENT], t)[0],
+                              self._phase(t))
 
-    def joints_at(self, t: float) -> np.ndarray:
-        """(3, n-1) joint angles [rad], rates [rad/s] and accelerations [rad/s^2] at t [s]
-        (t not earlier than the last command)."""
-        if t < self._t0 - 1e-12:
+    def joints_at(self, t: float | np.ndarray) -> np.ndarray:
+        """(3, n-1) joint angles [rad], rates [rad/s] and accelerations [rad/s^2] at t [s], or
+        (k, 3, n-1) at an array of k times; t not earlier than the last command."""
+        times = np.asarray(t, dtype=np.float64)
+        if np.any(times < self._t0 - 1e-12):
             raise ParameterError(f"GaitGenerator: t={t} s is before the last command at {self._t0} s")
-        s, ds, dds = self._set_point.at(t)
-        f, df, _ = self._frequency.at(t)
-        e, de, dde = self._engagement.at(t)
-        g0, dg0, ddg0 = self._offset.at(t)
-        (a, da, dda), (lam, dlam, ddlam) = self.table.profile_derivatives(s)
-        # p_j(s) = pi - 2 pi s_j / lambda(s) and its derivatives in s.
-        k = 2.0 * math.pi * self._s
-        p = math.pi - k / lam
-        dp = k * dlam / lam ** 2
-        ddp = k * (ddlam / lam ** 2 - 2.0 * dlam ** 2 / lam ** 3)
-        psi = self._phase(t) + p
-        dpsi = 2.0 * math.pi * f + dp * ds
-        ddpsi = 2.0 * math.pi * df + ddp * ds * ds + dp * dds
-        sn, cs = np.sin(psi), np.cos(psi)
-        g = a * sn
-        dg = da * ds * sn + a * cs * dpsi
-        ddg = ((dda * ds * ds + da * dds) * sn + 2.0 * da * ds * cs * dpsi
-               - a * sn * dpsi ** 2 + a * cs * ddpsi)
-        return np.array([e * g + g0, de * g + e * dg + dg0, dde * g + 2.0 * de * dg + e * ddg + ddg0])
+        flat = np.atleast_1d(times)
+        out = np.empty((flat.size, 3, self.n_joints))
+        K.joint_motion(flat, self._filters, self._phase0, self._s, *self._pieces, out)
+        return out[0] if times.ndim == 0 else out

@@ -25,7 +25,6 @@ Times are absolute [s] in the clock of whoever calls ``sample``; angles [rad].
 """
 from __future__ import annotations
 
-import bisect
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -120,9 +119,9 @@ class Trajectory:
         return self.start + float(self.times[-1])
 
     @classmethod
-    def from_motion(cls, motion: Callable[[float], np.ndarray], start: float, horizon: float,
+    def from_motion(cls, motion: Callable[[np.ndarray], np.ndarray], start: float, horizon: float,
                     interval: float, include_start: bool = True) -> Trajectory:
-        """Sample ``motion(t) -> (3, n)`` (angles, rates, accelerations) at ``start + i * interval``
+        """Sample ``motion(times) -> (k, 3, n)`` (angles, rates, accelerations) at ``start + i * interval``
         for i = 0 (1 without ``include_start``) .. ceil(horizon / interval): a quintic
         trajectory covering ``horizon`` [s]. Without the point at the start, a follower
         joins its current state to the first point, as a controller does with the usual
@@ -132,7 +131,7 @@ class Trajectory:
                                   f"horizon={horizon!r} s must both be > 0")
         count = int(math.ceil(horizon / interval - 1e-9)) + 1
         times = interval * np.arange(0 if include_start else 1, count)
-        q = np.array([motion(start + float(dt)) for dt in times])  # (k, 3, n)
+        q = np.asarray(motion(start + times))  # (k, 3, n)
         return cls(start, times, q[:, 0], q[:, 1], q[:, 2])
 
 
@@ -164,23 +163,30 @@ class _Pieces:
     """Piecewise polynomials over knots (m+1,) [s], coefficients (m, 6, n); held after the end."""
 
     def __init__(self, knots: np.ndarray, coefficients: np.ndarray, hold: np.ndarray) -> None:
-        self.knots = [float(t) for t in knots]
+        self.knots = np.array(knots, dtype=np.float64)
         self.coefficients = coefficients
         self.hold = hold
 
-    def sample(self, t: float) -> np.ndarray:
-        n = self.hold.size
-        out = np.zeros((3, n))
-        if not self.knots or t > self.knots[-1]:
-            out[0] = self.hold
+    @property
+    def end(self) -> float:
+        return float(self.knots[-1]) if self.knots.size else -math.inf
+
+    def sample(self, times: np.ndarray) -> np.ndarray:
+        """(k, 3, n) positions, velocities, accelerations at the times (k,)."""
+        out = np.zeros((times.size, 3, self.hold.size))
+        if not self.knots.size:
+            out[:, 0] = self.hold
             return out
-        i = min(max(bisect.bisect_right(self.knots, t) - 1, 0), len(self.knots) - 2)
-        tau = max(t - self.knots[i], 0.0)
-        c = self.coefficients[i]
-        powers = tau ** np.arange(6)
-        out[0] = powers @ c
-        out[1] = (_D1 * powers[:5]) @ c[1:]
-        out[2] = (_D2 * powers[:4]) @ c[2:]
+        i = np.clip(np.searchsorted(self.knots, times, side="right") - 1, 0, self.knots.size - 2)
+        tau = np.maximum(times - self.knots[i], 0.0)
+        c = self.coefficients[i]                      # (k, 6, n)
+        powers = tau[:, None] ** np.arange(6)         # (k, 6)
+        out[:, 0] = np.einsum("kp,kpn->kn", powers, c)
+        out[:, 1] = np.einsum("kp,kpn->kn", _D1 * powers[:, :5], c[:, 1:])
+        out[:, 2] = np.einsum("kp,kpn->kn", _D2 * powers[:, :4], c[:, 2:])
+        held = times > self.knots[-1]
+        out[held] = 0.0
+        out[held, 0] = self.hold
         return out
 
 
@@ -210,7 +216,7 @@ class TrajectoryFollower:
     def reset(self, positions: np.ndarray | None = None) -> None:
         """Drop every trajectory and hold ``positions`` (n,) [rad] (default: where the motion is now)."""
         if positions is None:
-            hold = self._active.sample(self._last_t)[0]
+            hold = self._active.sample(np.array([self._last_t]))[0, 0]
         else:
             hold = np.array(positions, dtype=np.float64)
             if hold.shape != (self.n_joints,) or not np.all(np.isfinite(hold)):
@@ -222,7 +228,7 @@ class TrajectoryFollower:
     def end(self) -> float:
         """Time from which the current motion is a hold [s] (-inf while holding)."""
         pending = self._pending[1].end if self._pending else -math.inf
-        return max(self._active.knots[-1] if self._active.knots else -math.inf, pending)
+        return max(self._active.end, pending)
 
     @property
     def waiting(self) -> bool:
@@ -252,18 +258,25 @@ class TrajectoryFollower:
             self._splice(start, switch, trajectory)
         return switch
 
-    def sample(self, t: float) -> np.ndarray:
-        """(3, n) positions [rad], velocities [rad/s], accelerations [rad/s^2] at ``t`` [s]."""
-        t = float(t)
-        if self._pending is not None and t >= self._pending[0] - _EPS:
+    def sample(self, t: float | np.ndarray) -> np.ndarray:
+        """(3, n) positions [rad], velocities [rad/s], accelerations [rad/s^2] at ``t`` [s], or
+        (k, 3, n) at an array of k non-decreasing times (a waiting trajectory takes over
+        within them at its start)."""
+        times = np.atleast_1d(np.asarray(t, dtype=np.float64))
+        out = np.empty((times.size, 3, self.n_joints))
+        done = 0
+        if self._pending is not None and times[-1] >= self._pending[0] - _EPS:
             start, trajectory = self._pending
+            done = int(np.searchsorted(times, start - _EPS, side="left"))
+            out[:done] = self._active.sample(times[:done])
             self._pending = None
             self._splice(start, start, trajectory)
-        self._last_t = max(self._last_t, t)
-        return self._active.sample(t)
+        out[done:] = self._active.sample(times[done:])
+        self._last_t = max(self._last_t, float(times[-1]))
+        return out if np.ndim(t) else out[0]
 
     def _splice(self, start: float, switch: float, trajectory: Trajectory) -> None:
-        state = self._active.sample(switch)
+        state = self._active.sample(np.array([switch]))[0]
         absolute = start + trajectory.times
         keep = np.flatnonzero(absolute > switch + _EPS)
         order = trajectory.order

@@ -114,14 +114,13 @@ class GaitTable:
         """[m]"""
         return float(self._wl(float(np.clip(set_point, 0.0, 1.0))))
 
-    def profile_derivatives(self, set_point: float) -> tuple[np.ndarray, np.ndarray]:
-        """Amplitudes (3, n-1) and wavelength (3,) with their first two derivatives in the set
-        point, for exact joint rates when the set point moves (PCHIP is C1; its second
+    def profile_pieces(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The PCHIP curves as piecewise cubics: breakpoints (m+1,) (the set points) and
+        coefficients, highest power first, of the amplitudes (4, m, n-1) and the wavelength
+        (4, m); what the gait generator's compiled motion evaluates (PCHIP is C1; its second
         derivative is piecewise continuous)."""
-        s = float(set_point)
-        amp = np.array([self._amp(s, nu) for nu in range(3)])
-        wl = np.array([float(self._wl(s, nu)) for nu in range(3)])
-        return amp, wl
+        return (np.array(self._amp.x), np.ascontiguousarray(self._amp.c),
+                np.ascontiguousarray(self._wl.c))
 
     def feedforward(self, speed: float) -> float:
         """Frequency [Hz] for a desired speed [m/s], held at the table's ends."""

@@ -255,8 +255,7 @@ class PlantNode(Node):
         dt = period / self._steps
         target = self._sim.t + period
         try:
-            for _ in range(self._steps):
-                sample = self._sim.step(dt, self._follower.sample)
+            sample = self._sim.advance(dt, self._steps, self._follower.sample)
         except SimulationError as exc:
             self.counters["simulation_errors"] += 1
             self.get_logger().error(f"simulation failed ({exc}); swimmer reset to its initial pose")

@@ -339,6 +339,30 @@ def rk4_step(state, dt, u0, F_half, F_end, p, W):
 
 
 @njit(cache=True)
+def rk4_span(state, dt, Q, p, W):
+    """Advance the head state in place by m = (len(Q) - 1) // 2 RK4 steps of dt, with the joint
+    motion Q (2m+1, 3, n-1) at t, t + dt/2, t + dt, ... (each stage's frames computed once).
+    Returns the number of steps done: m, or fewer if the state became non-finite."""
+    n = W.shape[0]
+    F0 = np.empty((n, N_FRAME))
+    Fh = np.empty((n, N_FRAME))
+    F1 = np.empty((n, N_FRAME))
+    u0 = np.empty(3)
+    joint_frames(Q[0], F0)
+    m = (Q.shape[0] - 1) // 2
+    for k in range(m):
+        u0[0], u0[1], u0[2] = head_accelerations(state, F0, p, W)
+        joint_frames(Q[2 * k + 1], Fh)
+        joint_frames(Q[2 * k + 2], F1)
+        rk4_step(state, dt, u0, Fh, F1, p, W)
+        for c in range(6):
+            if not math.isfinite(state[c]):
+                return k
+        F0, F1 = F1, F0
+    return m
+
+
+@njit(cache=True)
 def simulate_span(state, t0, dt, n_steps, amp, phase, offset, omega, t_ramp, p, rec, jpow):
     """Integrate a coefficient gait for n_steps from (state, t0), recording every node.
 

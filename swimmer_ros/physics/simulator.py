@@ -15,7 +15,8 @@ from swimmer_ros.physics import _kernel
 from swimmer_ros.physics.params import SwimmerParams
 
 JointMotion = Callable[[float], np.ndarray]
-"""t [s] -> (3, n-1) joint angles [rad], rates [rad/s], accelerations [rad/s^2]."""
+"""t [s] -> (3, n-1) joint angles [rad], rates [rad/s], accelerations [rad/s^2]; for
+:meth:`Swimmer.advance` also (k,) times -> (k, 3, n-1)."""
 
 
 @dataclass(frozen=True)
@@ -68,42 +69,52 @@ class Swimmer:
     def head(self) -> np.ndarray:
         return self._state.copy()
 
-    def _check_joints(self, q: np.ndarray, t: float) -> np.ndarray:
+    def _check_joints(self, q: np.ndarray, t: float | np.ndarray) -> np.ndarray:
+        """q (3, n-1), or (k, 3, n-1) for an array t."""
         q = np.ascontiguousarray(q, dtype=np.float64)
-        if q.shape != (3, self.params.n_joints):
+        shape = np.shape(t) + (3, self.params.n_joints)
+        if q.shape != shape:
             raise SimulationError(f"Swimmer: joint motion at t={t} has shape {q.shape}, "
-                                  f"expected (3, {self.params.n_joints})")
+                                  f"expected {shape}")
         if not np.all(np.isfinite(q)):
             raise SimulationError(f"Swimmer: joint motion at t={t} is not finite")
         return q
 
-    def _frames(self, q: np.ndarray) -> np.ndarray:
+    def _accelerations(self, q: np.ndarray) -> np.ndarray:
         F = np.empty((self.params.n_links, _kernel.N_FRAME))
         _kernel.joint_frames(q, F)
-        return F
-
-    def _accelerations(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        F = self._frames(q)
-        return F, np.array(_kernel.head_accelerations(self._state, F, self._p, self._W))
+        return np.array(_kernel.head_accelerations(self._state, F, self._p, self._W))
 
     def sample(self, joints: JointMotion) -> SwimmerSample:
         """The swimmer now, with the joints at ``joints(self.t)``."""
         q = self._check_joints(joints(self.t), self.t)
-        return self._sample(q, self._accelerations(q)[1])
+        return self._sample(q, self._accelerations(q))
 
     def step(self, dt: float, joints: JointMotion) -> SwimmerSample:
         """Advance by dt [s] with one RK4 step, the joints following ``joints``; returns the new sample."""
         check_range("Swimmer.step", "dt", dt, 0.0, 1.0, "s", low_open=True)
         t = self.t
-        q0 = self._check_joints(joints(t), t)
-        qh = self._check_joints(joints(t + 0.5 * dt), t + 0.5 * dt)
-        q1 = self._check_joints(joints(t + dt), t + dt)
-        u0 = self._accelerations(q0)[1]
-        _kernel.rk4_step(self._state, dt, u0, self._frames(qh), self._frames(q1), self._p, self._W)
-        if not np.all(np.isfinite(self._state)):
-            raise SimulationError(f"Swimmer: state became non-finite at t={t + dt}")
-        self.t = t + dt
-        return self._sample(q1, self._accelerations(q1)[1])
+        q = [self._check_joints(joints(t + h), t + h) for h in (0.0, 0.5 * dt, dt)]
+        return self._integrate(dt, np.stack(q))
+
+    def advance(self, dt: float, steps: int, joints: JointMotion) -> SwimmerSample:
+        """``steps`` RK4 steps of dt [s] in one compiled call, the same arithmetic as that many
+        ``step`` calls; ``joints`` is called once, with the array of all stage times (the
+        plant and the in-process loop step a whole control period this way). Returns the
+        sample at the end."""
+        check_range("Swimmer.advance", "dt", dt, 0.0, 1.0, "s", low_open=True)
+        check_range("Swimmer.advance", "steps", steps, 1, 10**7)
+        times = self.t + 0.5 * dt * np.arange(2 * int(steps) + 1)
+        return self._integrate(dt, self._check_joints(joints(times), times))
+
+    def _integrate(self, dt: float, q: np.ndarray) -> SwimmerSample:
+        """RK4 steps of dt over the joint motion q (2m+1, 3, n-1) at the stage times."""
+        steps = (q.shape[0] - 1) // 2
+        done = _kernel.rk4_span(self._state, dt, q, self._p, self._W)
+        if done < steps:
+            raise SimulationError(f"Swimmer: state became non-finite at t={self.t + (done + 1) * dt}")
+        self.t += steps * dt
+        return self._sample(q[-1], self._accelerations(q[-1]))
 
     def _sample(self, q: np.ndarray, u: np.ndarray) -> SwimmerSample:
         torque = np.empty(self.params.n_joints)

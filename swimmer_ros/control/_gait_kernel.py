@@ -1,0 +1,87 @@
+"""Compiled joint motion of the gait generator (eq. 5.9 over the gait table).
+
+The generator asks for angles, rates and accelerations at every trajectory point
+and, in the in-process loop, at every RK4 stage; in numpy the few dozen small-array
+operations per call cost ~0.2 ms, compiled they cost microseconds.
+
+``filters`` holds one critically damped follower x'' = w^2 (r - x) - 2 w x' per row
+(set point, frequency, offset, engagement), columns (w, t0, x0, v0, target).
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+SET_POINT, FREQUENCY, OFFSET, ENGAGEMENT = range(4)
+W, T0, X0, V0, TARGET = range(5)
+
+
+@njit(cache=True)
+def follow(f, t):
+    """Value, rate and acceleration of follower row ``f`` at t >= its t0 (closed form)."""
+    w, tau = f[W], t - f[T0]
+    a = f[X0] - f[TARGET]
+    b = f[V0] + w * a
+    decay = math.exp(-w * tau)
+    return (f[TARGET] + (a + b * tau) * decay, (b - w * (a + b * tau)) * decay,
+            w * (w * (a + b * tau) - 2.0 * b) * decay)
+
+
+@njit(cache=True)
+def follow_integral(f, t):
+    """Integral of follower row ``f``'s value from its t0 to t."""
+    w, tau = f[W], t - f[T0]
+    a = f[X0] - f[TARGET]
+    b = f[V0] + w * a
+    decay = math.exp(-w * tau)
+    return (f[TARGET] * tau + a * (1.0 - decay) / w
+            + b * (1.0 - decay * (1.0 + w * tau)) / (w * w))
+
+
+@njit(cache=True)
+def _cubic(c, i, d):
+    """Value and first two derivatives of cubic piece i (coefficients c[:, i], highest power
+    first, scipy's PPoly layout) at offset d from its breakpoint."""
+    c3, c2, c1, c0 = c[0, i], c[1, i], c[2, i], c[3, i]
+    return ((c3 * d + c2) * d + c1) * d + c0, (3.0 * c3 * d + 2.0 * c2) * d + c1, 6.0 * c3 * d + 2.0 * c2
+
+
+@njit(cache=True)
+def joint_motion(times, filters, phase0, s_joints, knots, amp_c, wl_c, out):
+    """out (k, 3, n) = angles, rates, accelerations of the n joints at the k times.
+
+    phi_j = e A_j(s) sin(theta + p_j(s)) + gamma, p_j = pi - 2 pi s_j / lambda(s), with
+    theta = phase0 + 2 pi * integral of the frequency; A (amp_c, (4, m, n)) and lambda
+    (wl_c, (4, m)) are the table's piecewise cubics in the set point over ``knots`` (m+1,),
+    extrapolated beyond the ends as scipy's PchipInterpolator does.
+    """
+    m = knots.size - 1
+    for r in range(times.size):
+        t = times[r]
+        s, ds, dds = follow(filters[SET_POINT], t)
+        f, df, _ = follow(filters[FREQUENCY], t)
+        g0, dg0, ddg0 = follow(filters[OFFSET], t)
+        e, de, dde = follow(filters[ENGAGEMENT], t)
+        phase = phase0 + 2.0 * math.pi * follow_integral(filters[FREQUENCY], t)
+        i = min(max(np.searchsorted(knots, s, side="right") - 1, 0), m - 1)
+        d = s - knots[i]
+        lam, dlam, ddlam = _cubic(wl_c, i, d)
+        for j in range(s_joints.size):
+            a, da, dda = _cubic(amp_c[:, :, j], i, d)
+            k = 2.0 * math.pi * s_joints[j]
+            p = math.pi - k / lam
+            dp = k * dlam / lam ** 2
+            ddp = k * (ddlam / lam ** 2 - 2.0 * dlam ** 2 / lam ** 3)
+            psi = phase + p
+            dpsi = 2.0 * math.pi * f + dp * ds
+            ddpsi = 2.0 * math.pi * df + ddp * ds * ds + dp * dds
+            sn, cs = math.sin(psi), math.cos(psi)
+            g = a * sn
+            dg = da * ds * sn + a * cs * dpsi
+            ddg = ((dda * ds * ds + da * dds) * sn + 2.0 * da * ds * cs * dpsi
+                   - a * sn * dpsi ** 2 + a * cs * ddpsi)
+            out[r, 0, j] = e * g + g0
+            out[r, 1, j] = de * g + e * dg + dg0
+            out[r, 2, j] = dde * g + 2.0 * de * dg + e * ddg + ddg0
