@@ -18,6 +18,10 @@ gait generator -> trajectory -> plant), then
    control period is skipped by construction) with no real-time cap: the factor achieved
    is the graph's throughput with every deadline met.
 
+All of it runs three times in one go, side by side: separate processes on the default
+EventsExecutor, separate processes on rclpy's Python SingleThreadedExecutor
+(``SWIMMER_EXECUTOR=single``), and the four nodes in one process.
+
 Before the graph starts, two figures that explain the others: the machine's parallelism
 (two CPU-bound processes against one) and the core's compute per control cycle measured
 in-process (physics chunk, speed update, trajectory), so the rest of each node's CPU is
@@ -291,17 +295,25 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
     machine = {"parallelism": _parallelism(), "core_compute_per_cycle_us": _compute_per_cycle(_table()[0])}
     print(f"machine: {machine}", flush=True)
-    print("separate processes (one per node):", flush=True)
-    separate = measure(args.quick)
-    result = {**separate, "mode": "separate processes"}
-    result["machine"].update(machine)
+    modes = [("separate", "separate processes (one per node), EventsExecutor", False, "events"),
+             ("separate_python_executor", "separate processes, rclpy SingleThreadedExecutor", False,
+              "single")]
     if not args.skip_single_process:
-        print("single process (four nodes on one executor):", flush=True)
-        result["single_process"] = measure(args.quick, single_process=True)
+        modes.append(("single_process", "single process (four nodes on one EventsExecutor)", True,
+                      "events"))
+    result: dict = {}
+    for key, title, single_process, executor in modes:
+        print(f"{title}:", flush=True)
+        os.environ["SWIMMER_EXECUTOR"] = executor   # the node processes inherit it
+        measured = {**measure(args.quick, single_process), "mode": title}
+        if not result:
+            result = measured
+            result["machine"].update(machine)
+        else:
+            result[key] = measured
     print(f"gait table: {result['gait_table']}; speed goal {result['speed_goal']:.2f} m/s")
-    _summary("separate", separate)
-    if "single_process" in result:
-        _summary("single", result["single_process"])
+    for key, *_ in modes:
+        _summary(key, result if key == "separate" else result[key])
     args.out.parent.mkdir(parents=True, exist_ok=True)
     args.out.write_text(json.dumps(result, indent=2) + "\n", encoding="utf-8")
     print(f"wrote {args.out}")

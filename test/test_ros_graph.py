@@ -281,3 +281,11 @@ def test_swimmer_launch_stops_its_nodes_on_sigterm(table_file, tmp_path):
     for pid in pids:
         with pytest.raises(ProcessLookupError):
             os.kill(pid, 0)
+
+
+def test_an_unknown_executor_is_refused_in_one_line():
+    env = {**os.environ, "SWIMMER_EXECUTOR": "threads"}
+    out = subprocess.run([sys.executable, "-m", "swimmer_ros.nodes.plant"], capture_output=True,
+                         text=True, env=env, timeout=60)
+    assert out.returncode == 2 and "SWIMMER_EXECUTOR='threads' is not one of events, single" in out.stderr
+    assert "Traceback" not in out.stderr
