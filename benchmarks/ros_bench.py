@@ -137,18 +137,14 @@ def _compute_per_cycle(table_path: Path) -> dict:
         fb = feedback.update(clock["t"], 0.5, 0.0, 0.0, 0.8)
         controller.update(0.6, fb.speed, clock["t"])
 
-    out = {}
-    for name, fn in (("gait_generator_trajectory", gait), ("plant_physics_chunk", plant),
-                     ("speed_controller_update", speed)):
-        best = math.inf
-        for _ in range(200):
+    best = {"gait_generator_trajectory": math.inf, "plant_physics_chunk": math.inf,
+            "speed_controller_update": math.inf}
+    for _ in range(200):   # one cycle after another, so the plant follows a fresh trajectory
+        for name, fn in zip(best, (gait, plant, speed)):
             t0 = time.perf_counter()
             fn()
-            best = min(best, time.perf_counter() - t0)
-            if name == "gait_generator_trajectory":
-                plant()
-        out[name] = round(1e6 * best, 1)
-    return out
+            best[name] = min(best[name], time.perf_counter() - t0)
+    return {name: round(1e6 * value, 1) for name, value in best.items()}
 
 
 def _plant(client: GraphClient) -> dict[str, float]:

@@ -140,3 +140,4 @@ def test_sampling_many_times_at_once_matches_one_at_a_time_across_a_switch():
     expected = np.array([one.sample(t) for t in times])
     np.testing.assert_allclose(many.sample(times), expected, rtol=0, atol=1e-12)
     assert not many.waiting
+    assert many.sample(np.empty(0)).shape == (0, 3, N)

@@ -289,3 +289,15 @@ def test_an_unknown_executor_is_refused_in_one_line():
                          text=True, env=env, timeout=60)
     assert out.returncode == 2 and "SWIMMER_EXECUTOR='threads' is not one of events, single" in out.stderr
     assert "Traceback" not in out.stderr
+
+
+@pytest.mark.parametrize("executor", ["events", "single"])
+def test_a_node_stops_cleanly_on_sigterm_on_either_executor(executor):
+    env = {**os.environ, "SWIMMER_EXECUTOR": executor}
+    node = subprocess.Popen([sys.executable, "-m", "swimmer_ros.nodes.plant"], env=env,
+                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    line = node.stderr.readline()          # the plant's start-up log line
+    assert "plant: 10 links" in line, line
+    time.sleep(1.0)
+    node.terminate()
+    assert node.wait(10) == 0, node.stderr.read()

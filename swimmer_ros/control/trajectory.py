@@ -264,6 +264,8 @@ class TrajectoryFollower:
         within them at its start)."""
         times = np.atleast_1d(np.asarray(t, dtype=np.float64))
         out = np.empty((times.size, 3, self.n_joints))
+        if times.size == 0:
+            return out
         done = 0
         if self._pending is not None and times[-1] >= self._pending[0] - _EPS:
             start, trajectory = self._pending

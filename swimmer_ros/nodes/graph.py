@@ -54,7 +54,12 @@ def executor_type() -> Callable[[], Executor]:
         raise SwimmerError(f"SWIMMER_EXECUTOR={choice!r} is not one of {', '.join(EXECUTORS)}")
     if choice == "single":
         return SingleThreadedExecutor
-    from rclpy.experimental import EventsExecutor
+    try:
+        from rclpy.experimental import EventsExecutor
+    except ImportError:   # an rclpy older than Jazzy's
+        print("warning: this rclpy has no EventsExecutor; using SingleThreadedExecutor",
+              file=sys.stderr)
+        return SingleThreadedExecutor
     return EventsExecutor
 
 
@@ -67,9 +72,10 @@ def run_nodes(factories: Sequence[NodeFactory], args: Sequence[str] | None = Non
         print(f"error: {exc}", file=sys.stderr)
         return 2
     nodes: list[Node] = []
-    executor = make_executor()
+    executor: Executor | None = None
     status = 0
     try:
+        executor = make_executor()   # (the EventsExecutor refuses nodes with guard conditions)
         for factory in factories:
             node = factory()
             nodes.append(node)
@@ -82,7 +88,8 @@ def run_nodes(factories: Sequence[NodeFactory], args: Sequence[str] | None = Non
         print(f"error: {exc}", file=sys.stderr)
         status = 2
     finally:
-        executor.shutdown()
+        if executor is not None:
+            executor.shutdown()
         for node in nodes:
             node.destroy_node()
         rclpy.try_shutdown()

@@ -14,7 +14,7 @@ from swimmer_ros.errors import SimulationError, check_range
 from swimmer_ros.physics import _kernel
 from swimmer_ros.physics.params import SwimmerParams
 
-JointMotion = Callable[[float], np.ndarray]
+JointMotion = Callable[[float | np.ndarray], np.ndarray]
 """t [s] -> (3, n-1) joint angles [rad], rates [rad/s], accelerations [rad/s^2]; for
 :meth:`Swimmer.advance` also (k,) times -> (k, 3, n-1)."""
 
@@ -98,11 +98,13 @@ class Swimmer:
         return self._integrate(dt, np.stack(q))
 
     def advance(self, dt: float, steps: int, joints: JointMotion) -> SwimmerSample:
-        """``steps`` RK4 steps of dt [s] in one compiled call, the same arithmetic as that many
-        ``step`` calls; ``joints`` is called once, with the array of all stage times (the
-        plant and the in-process loop step a whole control period this way). Returns the
-        sample at the end."""
+        """``steps`` RK4 steps of dt [s] in one compiled call, what that many ``step`` calls do
+        to rounding (stage times are t0 + j dt/2 rather than accumulated); ``joints`` is
+        called once, with the array of all stage times (the plant and the in-process loop
+        step a whole control period this way). Returns the sample at the end."""
         check_range("Swimmer.advance", "dt", dt, 0.0, 1.0, "s", low_open=True)
+        if not isinstance(steps, (int, np.integer)) or isinstance(steps, bool):
+            raise SimulationError(f"Swimmer.advance: steps={steps!r} must be an integer")
         check_range("Swimmer.advance", "steps", steps, 1, 10**7)
         times = self.t + 0.5 * dt * np.arange(2 * int(steps) + 1)
         return self._integrate(dt, self._check_joints(joints(times), times))
