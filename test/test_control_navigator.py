@@ -196,3 +196,16 @@ def test_mission_arrays_are_read_only_copies():
 def test_bad_navigator_gains_are_refused(kwargs, message):
     with pytest.raises(ControlParameterError, match=message):
         NavigatorGains(**kwargs)
+
+
+def test_passing_the_last_waypoint_completes_even_outside_a_tight_acceptance_radius():
+    """A radius below the turning circle must not leave the swimmer circling the end point:
+    as ArduPilot does, passing it (the along-track position reaching the path's end) counts."""
+    waypoints = [[0.0, 0.0], [6.0, 0.0], [6.0, 1.0]]
+    mission = Mission(waypoints, [0.5, 0.5, 0.0], acceptance_radius=0.01)
+    states, outputs = fly(mission, duration=120.0)
+    final = outputs[-1]
+    assert final.complete and final.waypoint_index == 2 and final.distance_to_go == 0.0
+    assert math.dist(states[-1, :2], waypoints[-1]) > 0.01   # completed by passing, not the radius
+    assert states[-1, 1] >= 1.0 - 1e-6                        # abeam of or beyond the end point
+    assert len(outputs) < int(60.0 / DT)

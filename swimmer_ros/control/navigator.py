@@ -67,7 +67,8 @@ class Mission:
     speeds: np.ndarray
     """(k,) desired speeds [m/s] >= 0: speeds[i] from waypoint i on, speeds[-1] after completion."""
     acceptance_radius: float = 0.2
-    """Distance to the last waypoint that completes the mission [m], in (0, inf)."""
+    """Distance to the last waypoint that completes the mission [m], in (0, inf); passing the
+    last waypoint (the along-track position reaching the path's end) completes it too."""
 
     def __post_init__(self) -> None:
         waypoints = finite_array("Mission", "waypoints", self.waypoints, ndim=2, error=MissionError)
@@ -151,7 +152,8 @@ class NavigatorOutput:
     cross_track_error: float
     """Signed distance from the path [m], positive when the swimmer is left of it."""
     complete: bool
-    """The last waypoint has been reached within the acceptance radius (latched until reset)."""
+    """The last waypoint has been reached within the acceptance radius, or passed (latched
+    until reset)."""
 
 
 class Navigator:
@@ -221,8 +223,13 @@ class Navigator:
         desired_heading = math.atan2(direction[1], direction[0])
         heading_error = angle_difference(psi, desired_heading)
 
+        # Complete within the acceptance radius of the last waypoint, or once past it (the
+        # along-track position at the path's end), so a radius below the turning circle
+        # cannot leave the swimmer circling it (ArduPilot's "past the finish line").
         last = self.mission.waypoints[-1]
-        if segment == len(self._directions) - 1 and math.dist(p, last) <= self.mission.acceptance_radius:
+        passed = self._s_swimmer >= self.path_length - 1e-9
+        if segment == len(self._directions) - 1 and (
+                passed or math.dist(p, last) <= self.mission.acceptance_radius):
             self._complete = True
         unlimited = 0.0 if self._complete else g.gamma_sign * g.k_gamma * heading_error
         gamma = min(max(unlimited, -g.gamma_max), g.gamma_max)

@@ -55,8 +55,8 @@ _GAIN_DOCS = {
 class NavigatorNodeSettings:
     """default_speed [m/s] for poses with z = 0; max_speed [m/s] largest accepted;
     acceptance_radius [m] completes the mission (a Path cannot carry it; default half a body
-    length, since the swimmer circles a last waypoint at about 0.6 m when its turning offset
-    saturates); progress_rate [Hz of sim time]."""
+    length; passing the last waypoint completes it as well, see Mission); progress_rate [Hz of
+    sim time]."""
 
     default_speed: float = 0.5
     max_speed: float = 1.5
