@@ -36,6 +36,7 @@ RTF = 4.0
 GOAL = 0.5          # m/s
 # ROS graph (plant in lockstep) vs the in-process closed loop (swimmer_ros.control.closed_loop):
 SPEED_TOL = 0.01    # m/s, cycle-averaged speed at 2 .. 15 s after the goal
+GOAL_TIMING = 0.05  # s, the goal time is known to one odometry period (1 / publish_rate)
 RISE_TOL = 0.2      # s, time to 90 % of the goal (the goal time is known to one odometry period)
 pytestmark = pytest.mark.timeout(120)
 # the swimmer tool's main() with only the ROS subcommands registered (the others import the
@@ -131,13 +132,18 @@ def test_speed_step_reaches_the_goal_and_matches_the_closed_loop(graph, client):
     rows = rows[rows[:, 0] >= t0]
     ros_rise = _rise_time(rows[:, 0] - t0, rows[:, 4], 0.9 * GOAL)
     ideal_rise = _rise_time(reference["t"], reference["speed"], 0.9 * GOAL)
-    series = {dt: (round(_speed_at(client, t0 + dt), 3),
-                   round(float(np.interp(dt, reference["t"], reference["speed"])), 3))
+    def ideal(dt: float) -> tuple[float, float]:
+        """The in-process speed over [dt - GOAL_TIMING, dt + GOAL_TIMING]: its lowest, highest."""
+        near = np.interp(dt + np.linspace(-GOAL_TIMING, GOAL_TIMING, 11), reference["t"],
+                         reference["speed"])
+        return round(float(near.min()), 3), round(float(near.max()), 3)
+
+    series = {dt: (round(_speed_at(client, t0 + dt), 3), ideal(dt))
               for dt in (2.0, 4.0, 6.0, 8.0, 10.0, 12.0, 15.0)}
     assert abs(ros_rise - ideal_rise) < RISE_TOL, (ros_rise, ideal_rise, series)
     for dt in series:
-        ros, ideal = series[dt]
-        assert abs(ros - ideal) < SPEED_TOL, (dt, series)
+        ros, (low, high) = series[dt]
+        assert low - SPEED_TOL < ros < high + SPEED_TOL, (dt, series)
     assert abs(series[15.0][0] - GOAL) < 0.05 * GOAL, series
     _alive(graph)
 
