@@ -19,12 +19,17 @@ W, T0, X0, V0, TARGET = range(5)
 
 
 @njit(cache=True)
-def follow(f, t):
-    """Value, rate and acceleration of follower row ``f`` at t >= its t0 (closed form)."""
+def _terms(f, t):
+    """w, tau = t - t0 and the solution's coefficients: x = target + (a + b tau) e^(-w tau)."""
     w, tau = f[W], t - f[T0]
     a = f[X0] - f[TARGET]
-    b = f[V0] + w * a
-    decay = math.exp(-w * tau)
+    return w, tau, a, f[V0] + w * a, math.exp(-w * tau)
+
+
+@njit(cache=True)
+def follow(f, t):
+    """Value, rate and acceleration of follower row ``f`` at t >= its t0 (closed form)."""
+    w, tau, a, b, decay = _terms(f, t)
     return (f[TARGET] + (a + b * tau) * decay, (b - w * (a + b * tau)) * decay,
             w * (w * (a + b * tau) - 2.0 * b) * decay)
 
@@ -32,10 +37,7 @@ def follow(f, t):
 @njit(cache=True)
 def follow_integral(f, t):
     """Integral of follower row ``f``'s value from its t0 to t."""
-    w, tau = f[W], t - f[T0]
-    a = f[X0] - f[TARGET]
-    b = f[V0] + w * a
-    decay = math.exp(-w * tau)
+    w, tau, a, b, decay = _terms(f, t)
     return (f[TARGET] * tau + a * (1.0 - decay) / w
             + b * (1.0 - decay * (1.0 + w * tau)) / (w * w))
 
