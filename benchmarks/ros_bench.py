@@ -107,7 +107,7 @@ def _compute_per_cycle(table_path: Path) -> dict:
     the rest of each node's CPU is rclpy and DDS."""
     from swimmer_ros.control.feedback import SwimmerFeedback
     from swimmer_ros.control.gait_generator import GaitGenerator
-    from swimmer_ros.control.speed import FrequencyMap, SpeedController
+    from swimmer_ros.control.speed import make_speed_controller
     from swimmer_ros.control.trajectory import Trajectory, TrajectoryFollower
     from swimmer_ros.nodes import conversions as conv
     from swimmer_ros.physics.simulator import Swimmer
@@ -118,8 +118,7 @@ def _compute_per_cycle(table_path: Path) -> dict:
     generator.command(0.0, 0.5, 0.8, 0.0)
     follower = TrajectoryFollower(table.n_joints)
     swimmer = Swimmer()
-    controller = SpeedController(FrequencyMap(table.feedforward_speeds,
-                                              table.feedforward_frequencies))
+    controller = make_speed_controller(table)
     feedback = SwimmerFeedback()
     clock = {"t": 0.0}
 

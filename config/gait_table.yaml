@@ -1,4 +1,4 @@
-# Gait table built by `swimmer table --studies out/studies` from 22 efficiency and 10 acceleration runs.
+# Gait table built by `swimmer table --studies studies` from 22 efficiency, 10 acceleration and 3 braking runs.
 # Generated: do not edit by hand; provenance of every anchor is in gait_table.provenance_*.
 /**:
   ros__parameters:
@@ -116,6 +116,18 @@
     - 0.9999966564881375
     - 0.9999991510135247
     - 0.9999991510135247
+    gait_table.brake_profile:
+    - 0.037948204328245326
+    - 0.0
+    - 0.05706253707784929
+    - 0.8165791654902328
+    - 1.4068852720744984
+    - 1.4735772765580302
+    - 1.252187767137267
+    - 1.1257333741259106
+    - 1.4772307278376626
+    gait_table.brake_wavenumber: -2.2516934175041126
+    gait_table.brake_frequency: 0.9056599966088739
     gait_table.provenance_keys:
     - anchor_0
     - anchor_1
@@ -141,6 +153,7 @@
     - runs_left_out_below_desired_speed
     - feedforward_raised_points
     - anchor_rule
+    - brake
     gait_table.provenance_values:
     - '{"run":"absolute_v0.30","command":"swimmer study efficiency --work absolute --out out/studies --no-progress  #
       run efficiency/absolute_v0.30","seed":2001,"algorithm":"pso","budget":{"population":200,"iterations":600,"evaluations":120000},"fitness":3.020127638150323,"swimmer_ros_version":"0.1.0"}'
@@ -175,7 +188,7 @@
       run efficiency/absolute_v0.90","seed":8001,"algorithm":"pso","budget":{"population":200,"iterations":600,"evaluations":120000},"fitness":0.13771511000713,"swimmer_ros_version":"0.1.0"}'
     - '{"run":"absolute_v1.00_r02","command":"swimmer optimize --speed 1.0 --work absolute --seed 9002
       --population 200 --iterations 600 --out out/studies/efficiency/absolute_v1.00_r02 --resume --no-progress","seed":9002,"algorithm":"pso","budget":{"population":200,"iterations":600,"evaluations":120000},"fitness":0.006864130700927392,"swimmer_ros_version":"0.1.0"}'
-    - swimmer table --studies out/studies
+    - swimmer table --studies studies
     - 0.1.0
     - '0'
     - absolute_v1.00_r02
@@ -183,3 +196,4 @@
     - '4'
     - '0: fastest absolute-work run below the frequency limit; middle: absolute-work runs at 0.5-1.0 m/s
       at set point v/v_accel; 1: best acceleration run at its steady speed'
+    - '{"run":"run03","command":"swimmer study braking --out studies --no-progress  # run braking/run03","seed":3,"algorithm":"pso","budget":{"population":100,"iterations":100,"evaluations":10000},"fitness":0.797166437772426,"swimmer_ros_version":"0.1.0"}'

@@ -34,18 +34,33 @@ gait_generator:
     set_point_time_constant: 0.1  # [s]
     frequency_time_constant: 0.1
     offset_time_constant: 0.2
-    engagement_time_constant: 0.3
+    engagement_time_constant: 0.12
+    brake_time_constant: 0.1      # blend into the table's braking gait [s]
     max_offset: 0.3               # [rad]
 
 speed_controller:
   ros__parameters:
+    controller: feedforward       # or thesis (Fig. 5.8 as published, with the pid.* gains)
     pid.kp: 3.0                   # [s/m]   thesis Ch. 5.4.1
     pid.ki: 1.5                   # [1/m]
     pid.kd: 0.1                   # [s^2/m]
     pid.derivative_time_constant: 0.05
     pid.output_min: 0.0
     pid.output_max: 1.0
-    frequency_rate: 0.5           # [Hz/s]
+    frequency_rate: 0.5           # [Hz/s] thesis controller only
+    feedforward.pid.kp: 5.5       # [s/m] effort around the table's efficient set point
+    feedforward.pid.ki: 0.5       # [1/m]
+    feedforward.pid.kd: 0.0
+    feedforward.pid.derivative_time_constant: 0.05
+    feedforward.pid.output_min: -2.0
+    feedforward.pid.output_max: 1.0   # 1: the acceleration gait
+    feedforward.pid.integral_limit: 0.1
+    feedforward.brake_onset: 0.3
+    feedforward.brake_span: 1.5
+    feedforward.brake_damping: 2.0    # [s^2/m]
+    feedforward.shrink_gain: 0.15
+    feedforward.prediction: 0.6
+    feedforward.slope_time_constant: 0.1  # [s]
     max_speed: 1.5                # largest accepted goal [m/s]
 
 navigator:

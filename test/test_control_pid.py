@@ -8,8 +8,8 @@ from swimmer_ros.control.filters import ControlInputError, ControlParameterError
 from swimmer_ros.control.pid import Pid, PidGains
 from swimmer_ros.control.speed import (
     FrequencyMap,
-    SpeedController,
     SpeedControllerParams,
+    ThesisSpeedController,
 )
 
 DT = 0.01  # s
@@ -169,7 +169,7 @@ def _toy_swimmer_speed(frequency: float, set_point: float) -> float:
 
 
 def test_speed_step_bursts_the_amplitude_then_settles_on_the_feedforward_frequency():
-    controller = SpeedController(TABLE, SpeedControllerParams(frequency_rate=0.5))
+    controller = ThesisSpeedController(TABLE, SpeedControllerParams(controller="thesis", frequency_rate=0.5))
     v, tau, commands = 0.0, 0.4, []
     for k in range(3000):
         cmd = controller.update(0.6, v, k * DT)
@@ -186,7 +186,7 @@ def test_speed_step_bursts_the_amplitude_then_settles_on_the_feedforward_frequen
 
 
 def test_speed_controller_refuses_negative_desired_speed_and_replays_after_reset():
-    controller = SpeedController(TABLE)
+    controller = ThesisSpeedController(TABLE)
     with pytest.raises(ControlInputError, match=r"desired_speed=-0.1 m/s is outside \[0, inf\)"):
         controller.update(-0.1, 0.0, 0.0)
     first = [controller.update(0.4, 0.01 * k, k * DT) for k in range(50)]

@@ -9,6 +9,7 @@ from swimmer_ros.errors import GaitParameterError
 from swimmer_ros.gaits import (
     GAIT_FAMILIES,
     Acceleration,
+    Braking,
     Exponential,
     Flapping,
     Fourier,
@@ -32,7 +33,16 @@ EXAMPLES = [
     SplineAP(nodes=[0.1, 0.2, 0.3, 0.2, 0.4], phase_nodes=[0, 1, 2, 3, 5]),
     SplineA(nodes=[0.1, 0.05, 0.1, 0.3, 0.5], wavelength=1.3, offset=-0.05),
     Acceleration(nodes=[0.3, 0.2, 0.5, 0.4, 0.6], wavelength=1.3, ramp_time=0.8),
+    Braking(nodes=[0.3, 0.2, 0.5, 0.4, 0.6], wavenumber=-0.8, period=1.1),
 ]
+
+
+def test_a_braking_gait_with_positive_wavenumber_is_the_spline_wave_of_wavelength_one_over_k():
+    nodes = (0.1, 0.05, 0.1, 0.3, 0.5)
+    braking = Braking(nodes=nodes, wavenumber=1 / 1.3).joint_sinusoids(PARAMS)
+    spline = SplineA(nodes=nodes, wavelength=1.3).joint_sinusoids(PARAMS)
+    for a, b in zip(braking, spline):
+        np.testing.assert_allclose(a, b, atol=1e-12)
 
 
 def test_every_family_has_an_example():

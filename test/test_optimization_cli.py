@@ -67,7 +67,7 @@ def test_resume_after_interrupt_equals_an_uninterrupted_run(tmp_path, monkeypatc
     (["optimize", "--out", "X", "--objective", "acceleration", "--speed", "0.3"],
      "does not apply"),
     (["optimize", "--out", "X", "--speed", "0.3", "--parameterisation", "acceleration"],
-     "acceleration objective goes with"),
+     "acceleration and braking objectives go with"),
     (["optimize", "--out", "X", "--speed", "0.3", "--workers", "0"], "--workers=0"),
     (["study", "efficiency", "--out", "X", "--budget", "efficiency=lots"], "POPxITERS"),
     (["study", "efficiency", "--out", "X", "--budget", "speed=10x10"], "STUDY one of"),
@@ -89,9 +89,10 @@ def test_study_skips_finished_runs_and_builds_a_table(tmp_path, capsys):
     assert "already finished" not in first and first.count("fitness") == 10 + 2 + 12 + 6
     assert main(args) == 0
     assert capsys.readouterr().out.count("already finished") == 30
-    table = tmp_path / "table.yaml"
-    assert main(["table", "--studies", str(tmp_path), "--out", str(table)]) == 0
-    assert "gait_table.provenance_values" in table.read_text()
+    # 6 x 2 runs are far from converged: their acceleration gait is slower than the efficient
+    # low-speed anchor, which no speed table can use
+    assert main(["table", "--studies", str(tmp_path), "--out", str(tmp_path / "t.yaml")]) == 2
+    assert "not faster than the low-speed anchor" in capsys.readouterr().err
     report = tmp_path / "docs" / "reproduction.md"
     assert main(["reproduce", "--studies", str(tmp_path), "--out", str(report),
                  "--figures", str(tmp_path / "docs" / "figures"), "--benchmark", "none.json"]) == 0

@@ -13,7 +13,7 @@ from swimmer_ros.optimization.parameterisations import (
 from swimmer_ros.physics.params import SwimmerParams
 
 DIMS = {"exponential": 4, "fourier": 28, "fourier-wave": 19, "flapping": 16, "spline-ap": 11,
-        "spline-a": 7, "acceleration": 7}
+        "spline-a": 7, "acceleration": 7, "braking": 7}
 
 
 def random_points(space, n, seed=0):

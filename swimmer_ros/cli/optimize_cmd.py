@@ -14,7 +14,7 @@ from swimmer_ros.cli._optimization import (
 )
 from swimmer_ros.errors import ParameterError, SwimmerError
 from swimmer_ros.optim import available_optimizers
-from swimmer_ros.optimization.objectives import OBJECTIVES, WORK_MODES
+from swimmer_ros.optimization.objectives import MANOEUVRES, OBJECTIVES, WORK_MODES
 from swimmer_ros.optimization.parameterisations import PARAMETERISATIONS
 from swimmer_ros.optimization.runs import GAIT, HISTORY, PLOT, RunSpec, optimise
 
@@ -45,9 +45,9 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 
 def _spec(args: argparse.Namespace) -> RunSpec:
     parameterisation = args.parameterisation or (
-        "acceleration" if args.objective == "acceleration" else "spline-a")
-    if args.objective == "efficiency" and args.speed is None:
-        raise SwimmerError("--speed is required with --objective efficiency")
+        args.objective if args.objective in MANOEUVRES else "spline-a")
+    if args.objective != "acceleration" and args.speed is None:
+        raise SwimmerError(f"--speed is required with --objective {args.objective}")
     if args.objective == "acceleration" and args.speed is not None:
         raise SwimmerError("--speed does not apply to --objective acceleration (T is fixed at 1 s)")
     try:
@@ -71,6 +71,11 @@ def run(args: argparse.Namespace) -> int:
                   "and --resume", file=sys.stderr)
             raise
         close()
+    if "steady" not in doc["metrics"]:   # braking
+        m = doc["metrics"]["maneuver"]
+        print(f"best fitness {doc['best_fitness']:.6g}: from {m['start_speed']:.3f} to "
+              f"{m['end_speed']:.3f} m/s in 1 s, deceleration {m['decel_avg']:.4f} m/s^2")
+        return 0
     steady = doc["metrics"]["steady"]
     print(f"best fitness {doc['best_fitness']:.6g} after {doc['provenance']['budget']['evaluations']} "
           f"evaluations; steady speed {steady['speed']:.4f} m/s, "

@@ -52,9 +52,11 @@ def _reporter(study: str):
         if doc is None:
             print(f"{study}/{name}: already finished, skipped", flush=True)
         else:
-            steady = doc["metrics"]["steady"]
-            print(f"{study}/{name}: fitness {doc['best_fitness']:.6g}, steady speed "
-                  f"{steady['speed']:.4f} m/s, {doc['provenance']['compute_seconds']:.0f} s compute, "
+            steady = doc["metrics"].get("steady")
+            what = (f"steady speed {steady['speed']:.4f} m/s" if steady else
+                    f"deceleration {doc['metrics']['maneuver']['decel_avg']:.4f} m/s^2")
+            print(f"{study}/{name}: fitness {doc['best_fitness']:.6g}, {what}, "
+                  f"{doc['provenance']['compute_seconds']:.0f} s compute, "
                   f"{time.perf_counter() - started[0]:.0f} s wall", flush=True)
         started[0] = time.perf_counter()
 

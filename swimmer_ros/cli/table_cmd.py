@@ -11,7 +11,8 @@ from swimmer_ros.optimization.tables import build_table, study_docs
 
 NAME = "table"
 HELP = ("Build config/gait_table.yaml (ROS 2 parameter file) from the efficiency and "
-        "acceleration study outputs, with provenance for every entry.")
+        "acceleration study outputs (and the braking study's, when there is one), with "
+        "provenance for every entry.")
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
@@ -24,14 +25,16 @@ def run(args: argparse.Namespace) -> int:
         raise SwimmerError(f"--studies {args.studies}: no such directory")
     efficiency = study_docs(args.studies, "efficiency")
     acceleration = study_docs(args.studies, "acceleration")
-    table = build_table(efficiency, acceleration, command=command_line())
-    header = (f"Gait table built by `{command_line()}` from {len(efficiency)} efficiency and "
-              f"{len(acceleration)} acceleration runs.\nGenerated: do not edit by hand; "
-              "provenance of every anchor is in gait_table.provenance_*.")
+    braking = study_docs(args.studies, "braking")
+    table = build_table(efficiency, acceleration, command=command_line(), braking=braking)
+    header = (f"Gait table built by `{command_line()}` from {len(efficiency)} efficiency, "
+              f"{len(acceleration)} acceleration and {len(braking)} braking runs.\nGenerated: do "
+              "not edit by hand; provenance of every anchor is in gait_table.provenance_*.")
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)
     table.write_yaml(args.out, header=header)
     GaitTable.read_yaml(args.out)   # what the controllers will load must load
     print(f"wrote {args.out}: {table.set_points.size} anchors at set points "
           f"{', '.join(f'{s:.3f}' for s in table.set_points)}; feedforward "
-          f"{table.feedforward_speeds.size} points")
+          f"{table.feedforward_speeds.size} points; "
+          f"{'a braking gait' if table.has_brake else 'no braking gait'}")
     return 0

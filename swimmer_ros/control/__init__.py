@@ -30,13 +30,20 @@ from swimmer_ros.control.navigator import (
 )
 from swimmer_ros.control.pid import Pid, PidGains, PidOutput
 from swimmer_ros.control.speed import (
+    CONTROLLERS,
+    FeedforwardParams,
+    FeedforwardSpeedController,
     FrequencyMap,
     SpeedCommand,
-    SpeedController,
     SpeedControllerParams,
+    ThesisSpeedController,
+    make_speed_controller,
 )
 
 __all__ = [
+    "CONTROLLERS",
+    "FeedforwardParams",
+    "FeedforwardSpeedController",
     "ControlInputError",
     "ControlParameterError",
     "CycleAverageFilter",
@@ -52,8 +59,9 @@ __all__ = [
     "PidOutput",
     "RateLimiter",
     "SpeedCommand",
-    "SpeedController",
     "SpeedControllerParams",
+    "ThesisSpeedController",
+    "make_speed_controller",
     "angle_difference",
     "wrap_angle",
 ]

@@ -5,7 +5,7 @@ and, in the in-process loop, at every RK4 stage; in numpy the few dozen small-ar
 operations per call cost ~0.2 ms, compiled they cost microseconds.
 
 ``filters`` holds one critically damped follower x'' = w^2 (r - x) - 2 w x' per row
-(set point, frequency, offset, engagement), columns (w, t0, x0, v0, target).
+(set point, frequency, offset, engagement, brake), columns (w, t0, x0, v0, target).
 """
 from __future__ import annotations
 
@@ -14,7 +14,7 @@ import math
 import numpy as np
 from numba import njit
 
-SET_POINT, FREQUENCY, OFFSET, ENGAGEMENT = range(4)
+SET_POINT, FREQUENCY, OFFSET, ENGAGEMENT, BRAKE = range(5)
 W, T0, X0, V0, TARGET = range(5)
 
 
@@ -51,13 +51,15 @@ def _cubic(c, i, d):
 
 
 @njit(cache=True)
-def joint_motion(times, filters, phase0, s_joints, knots, amp_c, wl_c, out):
+def joint_motion(times, filters, phase0, s_joints, knots, amp_c, wl_c, brake_amp, brake_k, out):
     """out (k, 3, n) = angles, rates, accelerations of the n joints at the k times.
 
-    phi_j = e A_j(s) sin(theta + p_j(s)) + gamma, p_j = pi - 2 pi s_j / lambda(s), with
+    phi_j = e [(1 - b) A_j(s) sin(theta + p_j(s)) + b B_j sin(theta + q_j)] + gamma,
+    p_j = pi - 2 pi s_j / lambda(s), q_j = pi - 2 pi s_j brake_k, with
     theta = phase0 + 2 pi * integral of the frequency; A (amp_c, (4, m, n)) and lambda
     (wl_c, (4, m)) are the table's piecewise cubics in the set point over ``knots`` (m+1,),
-    extrapolated beyond the ends as scipy's PchipInterpolator does.
+    extrapolated beyond the ends as scipy's PchipInterpolator does; B (brake_amp, (n,))
+    and the signed wavenumber brake_k [1/m] the braking gait, weighted by the brake follower b.
     """
     m = knots.size - 1
     for r in range(times.size):
@@ -66,7 +68,9 @@ def joint_motion(times, filters, phase0, s_joints, knots, amp_c, wl_c, out):
         f, df, _ = follow(filters[FREQUENCY], t)
         g0, dg0, ddg0 = follow(filters[OFFSET], t)
         e, de, dde = follow(filters[ENGAGEMENT], t)
+        b, db, ddb = follow(filters[BRAKE], t)
         phase = phase0 + 2.0 * math.pi * follow_integral(filters[FREQUENCY], t)
+        w, dw = 2.0 * math.pi * f, 2.0 * math.pi * df
         i = min(max(np.searchsorted(knots, s, side="right") - 1, 0), m - 1)
         d = s - knots[i]
         lam, dlam, ddlam = _cubic(wl_c, i, d)
@@ -77,13 +81,22 @@ def joint_motion(times, filters, phase0, s_joints, knots, amp_c, wl_c, out):
             dp = k * dlam / lam ** 2
             ddp = k * (ddlam / lam ** 2 - 2.0 * dlam ** 2 / lam ** 3)
             psi = phase + p
-            dpsi = 2.0 * math.pi * f + dp * ds
-            ddpsi = 2.0 * math.pi * df + ddp * ds * ds + dp * dds
+            dpsi = w + dp * ds
+            ddpsi = dw + ddp * ds * ds + dp * dds
             sn, cs = math.sin(psi), math.cos(psi)
             g = a * sn
             dg = da * ds * sn + a * cs * dpsi
             ddg = ((dda * ds * ds + da * dds) * sn + 2.0 * da * ds * cs * dpsi
                    - a * sn * dpsi ** 2 + a * cs * ddpsi)
+            if b != 0.0 or db != 0.0 or ddb != 0.0:   # blend in the braking gait
+                psb = phase + math.pi - k * brake_k
+                sb, cb = math.sin(psb), math.cos(psb)
+                h = brake_amp[j] * sb
+                dh = brake_amp[j] * cb * w
+                ddh = brake_amp[j] * (cb * dw - sb * w * w)
+                ddg = (1.0 - b) * ddg + b * ddh + 2.0 * db * (dh - dg) + ddb * (h - g)
+                dg = (1.0 - b) * dg + b * dh + db * (h - g)
+                g = (1.0 - b) * g + b * h
             out[r, 0, j] = e * g + g0
             out[r, 1, j] = de * g + e * dg + dg0
             out[r, 2, j] = dde * g + 2.0 * de * dg + e * ddg + ddg0

@@ -16,7 +16,7 @@ import numpy as np
 from swimmer_ros.control.feedback import SwimmerFeedback
 from swimmer_ros.control.gait_generator import GaitGenerator, GaitGeneratorParams
 from swimmer_ros.control.navigator import Mission, Navigator, NavigatorGains
-from swimmer_ros.control.speed import FrequencyMap, SpeedController, SpeedControllerParams
+from swimmer_ros.control.speed import SpeedControllerParams, make_speed_controller
 from swimmer_ros.errors import check_range
 from swimmer_ros.gaits.table import GaitTable
 from swimmer_ros.physics.params import SwimmerParams
@@ -47,27 +47,25 @@ class LoopConfig:
 
 
 RECORD_FIELDS = ("t", "x", "y", "vx", "vy", "head_angle", "heading", "speed", "raw_speed",
-                 "desired_speed", "set_point", "frequency", "offset", "power_abs", "power_net",
-                 "cross_track", "waypoint", "complete")
+                 "desired_speed", "set_point", "frequency", "offset", "brake", "speed_estimate",
+                 "power_abs", "power_net", "joint_power_peak", "cross_track", "waypoint",
+                 "complete")
 
 
 @dataclass(frozen=True)
 class LoopRecord:
     """One row per control tick: centre of mass x, y [m] and velocity vx, vy [m/s]; head_angle
     [rad]; heading [rad] and speed [m/s] (cycle averaged) and raw_speed; desired_speed;
-    commands (set_point, frequency [Hz], offset [rad]); power_abs / power_net [W] (sum |P_j|,
-    sum P_j, instantaneous); cross_track [m], waypoint index and complete (1/0) when a mission runs."""
+    commands (set_point, frequency [Hz], offset [rad], brake); speed_estimate [m/s] (the
+    controller's own, NaN for the thesis's); power_abs / power_net [W] (sum |P_j|, sum P_j,
+    instantaneous), joint_power_peak [W] (max_j |P_j|); cross_track [m], waypoint index and
+    complete (1/0) when a mission runs."""
 
     data: dict[str, np.ndarray]
     waypoints: np.ndarray | None = None
 
     def __getitem__(self, name: str) -> np.ndarray:
         return self.data[name]
-
-
-def efficient_set_point(table: GaitTable, speed: float) -> float:
-    """Set point of the efficient gait for a steady speed (anchors ordered by speed)."""
-    return float(np.interp(speed, table.anchor_speeds, table.set_points))
 
 
 class ClosedLoop:
@@ -91,8 +89,7 @@ class ClosedLoop:
         cfg, table = self.config, self.table
         swimmer = Swimmer(cfg.swimmer)
         generator = GaitGenerator(table, cfg.generator, cfg.swimmer.link_length)
-        controller = SpeedController(
-            FrequencyMap(table.feedforward_speeds, table.feedforward_frequencies), cfg.speed)
+        controller = make_speed_controller(table, cfg.speed)
         navigator = Navigator(mission, cfg.navigator) if mission is not None else None
         feedback = SwimmerFeedback()
         steps = int(round(cfg.settings.control_period / cfg.settings.physics_dt))
@@ -111,13 +108,15 @@ class ClosedLoop:
             else:
                 desired = float(speed_goal(t))
             cmd = controller.update(desired, fb.speed, t)
-            set_point = efficient_set_point(table, desired) if efficient_only else cmd.set_point
+            set_point = table.efficient_set_point(desired) if efficient_only else cmd.set_point
             frequency = cmd.feedforward_frequency if efficient_only else cmd.frequency
-            generator.command(t, set_point, frequency, offset)
+            brake = 0.0 if efficient_only else cmd.brake
+            generator.command(t, set_point, frequency, offset, brake)
+            power = np.abs(sample.joint_power)
             values = (t, *sample.com, *sample.com_velocity, sample.heading, fb.heading, fb.speed,
-                      float(np.hypot(*sample.com_velocity)),
-                      desired, set_point, frequency, offset, float(np.abs(sample.joint_power).sum()),
-                      float(sample.joint_power.sum()), cross, wp, done)
+                      float(np.hypot(*sample.com_velocity)), desired, set_point, frequency, offset,
+                      brake, cmd.speed_estimate, float(power.sum()), float(sample.joint_power.sum()),
+                      float(power.max()), cross, wp, done)
             for name, value in zip(RECORD_FIELDS, values):
                 rows[name].append(value)
             if done and stop_on_complete:

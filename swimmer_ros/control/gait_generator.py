@@ -4,6 +4,9 @@ phi_j(t) = e(t) A_j(s(t)) sin(theta(t) + p_j(s(t))) + gamma(t),   p_j = pi - 2 p
 
 which is eq. 5.9 with the amplitude profile A(s) and wavelength lambda(s) looked up
 in the gait table at the set point s (0 = low-speed efficient, 1 = acceleration).
+A brake command b in [0, 1] blends in the table's braking gait:
+e [(1 - b) A_j sin(theta + p_j) + b B_j sin(theta + pi - 2 pi k_b s_j)] + gamma
+(k_b: the braking gait's signed wavenumber).
 The phase is integrated, theta = 2 pi * integral of f dt, so a frequency change
 never jumps the body. The set point, frequency, offset and an engagement gain e
 (1 while swimming, 0 at rest, so the body starts and stops straight) each follow
@@ -31,12 +34,13 @@ class GaitGeneratorParams:
     set_point_time_constant: float = 0.1
     frequency_time_constant: float = 0.1
     offset_time_constant: float = 0.2
-    engagement_time_constant: float = 0.3
+    engagement_time_constant: float = 0.12
+    brake_time_constant: float = 0.1
     max_offset: float = 0.3
 
     def __post_init__(self) -> None:
         for name in ("set_point_time_constant", "frequency_time_constant",
-                     "offset_time_constant", "engagement_time_constant"):
+                     "offset_time_constant", "engagement_time_constant", "brake_time_constant"):
             check_range("GaitGeneratorParams", name, getattr(self, name), 0.0, 10.0, "s",
                         low_open=True)
         check_range("GaitGeneratorParams", "max_offset", self.max_offset, 0.0, math.pi / 2, "rad")
@@ -44,11 +48,13 @@ class GaitGeneratorParams:
 
 @dataclass(frozen=True)
 class GaitCommand:
-    """set_point [-] in [0, 1], frequency [Hz], offset (turning gamma) [rad]."""
+    """set_point [-] in [0, 1], frequency [Hz], offset (turning gamma) [rad], brake [-] in [0, 1]
+    (weight of the braking gait; 0 when the table has none)."""
 
     set_point: float
     frequency: float
     offset: float
+    brake: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -61,7 +67,8 @@ class CommandResult:
 
 @dataclass(frozen=True)
 class GeneratorState:
-    """Filtered set point, frequency [Hz], offset [rad], engagement [-] and phase [rad] at t [s]."""
+    """Filtered set point, frequency [Hz], offset [rad], engagement [-], phase [rad] and brake [-]
+    at t [s]."""
 
     t: float
     set_point: float
@@ -69,6 +76,7 @@ class GeneratorState:
     offset: float
     engagement: float
     phase: float
+    brake: float = 0.0
 
 
 class GaitGenerator:
@@ -81,11 +89,16 @@ class GaitGenerator:
         self.params = params
         self._s = link_length * np.arange(1, table.n_joints + 1)   # joint body coordinates [m]
         self._pieces = table.profile_pieces()
-        self._filters = np.zeros((4, 5))   # the four command followers, see _gait_kernel
+        if table.has_brake:
+            self._brake = (np.array(table.brake_profile), float(table.brake_wavenumber))
+        else:   # never weighted in: the brake command is clipped to 0
+            self._brake = (np.zeros(table.n_joints), 0.0)
+        self._filters = np.zeros((5, 5))   # the five command followers, see _gait_kernel
         for row, tc in ((K.SET_POINT, params.set_point_time_constant),
                         (K.FREQUENCY, params.frequency_time_constant),
                         (K.OFFSET, params.offset_time_constant),
-                        (K.ENGAGEMENT, params.engagement_time_constant)):
+                        (K.ENGAGEMENT, params.engagement_time_constant),
+                        (K.BRAKE, params.brake_time_constant)):
             self._filters[row, K.W] = 1.0 / tc
         self._t0 = 0.0
         self._phase0 = 0.0
@@ -95,19 +108,34 @@ class GaitGenerator:
     def n_joints(self) -> int:
         return self.table.n_joints
 
-    def command(self, t: float, set_point: float, frequency: float, offset: float) -> CommandResult:
+    def with_table(self, table: GaitTable) -> GaitGenerator:
+        """A generator in this one's exact state (followers, phase, last command) over another
+        table with as many joints, e.g. one with a different braking gait."""
+        if table.n_joints != self.n_joints:
+            raise ParameterError(f"GaitGenerator.with_table: the table has {table.n_joints} joints, "
+                                 f"this generator {self.n_joints}")
+        other = GaitGenerator(table, self.params, 1.0)
+        other._s = self._s
+        other._filters = self._filters.copy()
+        other._t0, other._phase0, other.command_value = self._t0, self._phase0, self.command_value
+        return other
+
+    def command(self, t: float, set_point: float, frequency: float, offset: float,
+                brake: float = 0.0) -> CommandResult:
         """Apply a new command from time t (not earlier than the previous one).
 
         Non-finite values keep the previous command for that value; out-of-range values
-        are clipped (frequency to [0, table limit], set point to [0, 1], offset to
-        +-max_offset). Each change is reported in ``reasons``.
+        are clipped (frequency to [0, table limit], set point and brake to [0, 1] -- brake
+        to 0 when the table has no braking gait --, offset to +-max_offset). Each change
+        is reported in ``reasons``.
         """
         if t < self._t0:
             raise ParameterError(f"GaitGenerator: command time t={t} s is before the previous "
                                  f"command at {self._t0} s")
         limits = {"set_point": (0.0, 1.0), "frequency": (0.0, self.table.frequency_limit),
-                  "offset": (-self.params.max_offset, self.params.max_offset)}
-        given = {"set_point": set_point, "frequency": frequency, "offset": offset}
+                  "offset": (-self.params.max_offset, self.params.max_offset),
+                  "brake": (0.0, 1.0 if self.table.has_brake else 0.0)}
+        given = {"set_point": set_point, "frequency": frequency, "offset": offset, "brake": brake}
         applied, reasons = {}, []
         for name, value in given.items():
             low, high = limits[name]
@@ -125,7 +153,8 @@ class GaitGenerator:
         self._t0 = t
         targets = ((K.SET_POINT, applied["set_point"]), (K.FREQUENCY, applied["frequency"]),
                    (K.OFFSET, applied["offset"]),
-                   (K.ENGAGEMENT, 1.0 if applied["frequency"] > 0.0 else 0.0))
+                   (K.ENGAGEMENT, 1.0 if applied["frequency"] > 0.0 else 0.0),
+                   (K.BRAKE, applied["brake"]))
         for row, target in targets:   # restart each follower from where it is now
             f = self._filters[row]
             f[K.X0], f[K.V0], _ = K.follow(f, t)
@@ -140,7 +169,7 @@ class GaitGenerator:
         f = self._filters
         return GeneratorState(t, K.follow(f[K.SET_POINT], t)[0], K.follow(f[K.FREQUENCY], t)[0],
                               K.follow(f[K.OFFSET], t)[0], K.follow(f[K.ENGAGEMENT], t)[0],
-                              self._phase(t))
+                              self._phase(t), K.follow(f[K.BRAKE], t)[0])
 
     def joints_at(self, t: float | np.ndarray) -> np.ndarray:
         """(3, n-1) joint angles [rad], rates [rad/s] and accelerations [rad/s^2] at t [s], or
@@ -150,5 +179,5 @@ class GaitGenerator:
             raise ParameterError(f"GaitGenerator: t={t} s is before the last command at {self._t0} s")
         flat = np.atleast_1d(times)
         out = np.empty((flat.size, 3, self.n_joints))
-        K.joint_motion(flat, self._filters, self._phase0, self._s, *self._pieces, out)
+        K.joint_motion(flat, self._filters, self._phase0, self._s, *self._pieces, *self._brake, out)
         return out[0] if times.ndim == 0 else out

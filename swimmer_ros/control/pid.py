@@ -11,6 +11,9 @@ Design choices:
   needs a tracking time constant T_t that interacts with K_I and the sample
   time). When the error changes sign the output leaves saturation on the
   very next step.
+* An optional clamp ``integral_limit`` bounds the integral term itself, for loops where
+  the integrator may only trim (the feedforward speed controller: it must never hold a
+  brake in steady state).
 * Derivative **on the measurement** (-K_D dy/dt), not on the error: the set
   point arrives as steps (speed steps, per-waypoint speeds), and d(error)/dt
   would turn each into a spike of the set point. For a constant set point
@@ -56,6 +59,8 @@ class PidGains:
     """Lower output limit, finite."""
     output_max: float = 1.0
     """Upper output limit, in (output_min, inf)."""
+    integral_limit: float = math.inf
+    """Bound on the integral term's magnitude [output units], in (0, inf]; inf = none."""
 
     def __post_init__(self) -> None:
         for name, unit in (("kp", "s/m"), ("ki", "1/m"), ("kd", "s^2/m"),
@@ -66,6 +71,8 @@ class PidGains:
                     low_open=True, high_open=True, error=ControlParameterError)
         check_range("PidGains", "output_max", self.output_max, self.output_min, math.inf,
                     low_open=True, high_open=True, error=ControlParameterError)
+        check_range("PidGains", "integral_limit", self.integral_limit, 0.0, math.inf,
+                    low_open=True, error=ControlParameterError)
 
 
 @dataclass(frozen=True)
@@ -133,7 +140,8 @@ class Pid:
         pushing_down = g.ki * error < 0.0
         frozen = (unlimited >= g.output_max and pushing_up) or (unlimited <= g.output_min and pushing_down)
         if dt > 0.0 and not frozen:
-            self._integral += g.ki * error * dt
+            self._integral = min(max(self._integral + g.ki * error * dt, -g.integral_limit),
+                                 g.integral_limit)
             unlimited = proportional + self._integral + derivative
         return PidOutput(
             value=min(max(unlimited, g.output_min), g.output_max),

@@ -1,4 +1,6 @@
-"""Speed controller of the thesis' Fig. 5.8: PID amplitude set point plus frequency feedforward.
+"""Speed controllers: the thesis's Fig. 5.8 (``thesis``) and the default ``feedforward`` one.
+
+``thesis`` -- :class:`ThesisSpeedController`:
 
 The speed error drives a PID whose output, limited to [0, 1], is the amplitude
 set point s of the gait look-up table (0 = low-speed efficient profile,
@@ -13,6 +15,12 @@ Feed the controller the cycle-averaged forward speed
 (:class:`~swimmer_ros.control.filters.CycleAverageFilter` over the period of
 the gait actually applied), not the raw speed, which oscillates within
 every cycle.
+
+``feedforward`` (the default) -- :class:`FeedforwardSpeedController`, see its doc
+and docs/control.md: the table's efficient set point and frequency for the
+desired speed are what it commands in steady state; a PID on the predicted speed
+error blends in the acceleration gait at the frequency limit (speeding up) or the
+braking gait, when the table has one (slowing down).
 """
 from __future__ import annotations
 
@@ -24,14 +32,17 @@ import numpy as np
 from swimmer_ros.control.filters import (
     ControlInputError,
     ControlParameterError,
+    LowPassFilter,
     RateLimiter,
     finite_array,
     require_finite,
 )
 from swimmer_ros.control.pid import Pid, PidGains
 from swimmer_ros.errors import check_range
+from swimmer_ros.gaits.table import GaitTable
 
-__all__ = ["FrequencyMap", "SpeedCommand", "SpeedController", "SpeedControllerParams"]
+__all__ = ["CONTROLLERS", "FeedforwardParams", "FeedforwardSpeedController", "FrequencyMap",
+           "SpeedCommand", "SpeedControllerParams", "ThesisSpeedController", "make_speed_controller"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -84,47 +95,123 @@ class FrequencyMap:
         return float(np.interp(speed, self.speeds, self.frequencies))
 
 
-@dataclass(frozen=True)
-class SpeedControllerParams:
-    """Tuning of :class:`SpeedController`."""
+CONTROLLERS = ("feedforward", "thesis")
+"""Names of the speed controllers; the first is the default."""
 
-    pid: PidGains = field(default_factory=PidGains)
-    """Gains of the amplitude set-point PID (thesis values by default)."""
-    frequency_rate: float = 0.5
-    """Largest rate of change of the frequency command [Hz/s], in (0, inf). A tuning placeholder."""
+
+@dataclass(frozen=True)
+class FeedforwardParams:
+    """Tuning of :class:`FeedforwardSpeedController`."""
+
+    pid: PidGains = field(default_factory=lambda: PidGains(
+        kp=5.5, ki=0.5, kd=0.0, output_min=-2.0, output_max=1.0, integral_limit=0.1))
+    """PID on the predicted speed error [m/s]; its output u is an effort [-] added to the
+    table's efficient set point for the goal (gains kp [s/m], ki [1/m], kd [s^2/m]). The
+    integral only trims (|I| <= integral_limit <= brake_onset)."""
+    brake_onset: float = 0.3
+    """Negative effort beyond which the braking gait is blended in, in [0, inf)."""
+    brake_span: float = 1.5
+    """Further negative effort over which the blend goes from 0 to 1, in (0, inf)."""
+    brake_damping: float = 2.0
+    """Effort [s^2/m] given back per m/s^2 of deceleration while the effort is negative, in
+    [0, inf): braking eases off as the swimmer slows, before the lagging speed shows it."""
+    shrink_gain: float = 0.15
+    """Largest set-point change per unit of negative effort, in (0, 1]: above s_ff = 0.5 a
+    full gain (s_ff) would make the loop far stiffer downwards than upwards (1 - s_ff)
+    and cycle near the table's top."""
+    prediction: float = 0.6
+    """Fraction of the measurement's half-period lag the slope extrapolates over, in [0, 1]:
+    1 works on the predicted speed now, 0 on the lagging cycle mean."""
+    slope_time_constant: float = 0.1
+    """Low-pass time constant [s] of the cycle-mean acceleration estimate, in [0, 5]."""
 
     def __post_init__(self) -> None:
         if not isinstance(self.pid, PidGains):
+            raise ControlParameterError(f"FeedforwardParams: pid={self.pid!r} is not a PidGains")
+        check_range("FeedforwardParams", "brake_onset", self.brake_onset, 0.0, math.inf,
+                    high_open=True, error=ControlParameterError)
+        check_range("FeedforwardParams", "brake_span", self.brake_span, 0.0, math.inf,
+                    low_open=True, high_open=True, error=ControlParameterError)
+        if self.pid.integral_limit > self.brake_onset:
             raise ControlParameterError(
-                f"SpeedControllerParams: pid={self.pid!r} is not a PidGains")
+                f"FeedforwardParams: pid.integral_limit={self.pid.integral_limit!r} must not "
+                f"exceed brake_onset={self.brake_onset!r} (the integral alone must never brake)")
+        check_range("FeedforwardParams", "brake_damping", self.brake_damping, 0.0, math.inf,
+                    "s^2/m", high_open=True, error=ControlParameterError)
+        check_range("FeedforwardParams", "shrink_gain", self.shrink_gain, 0.0, 1.0, low_open=True,
+                    error=ControlParameterError)
+        check_range("FeedforwardParams", "prediction", self.prediction, 0.0, 1.0,
+                    error=ControlParameterError)
+        check_range("FeedforwardParams", "slope_time_constant", self.slope_time_constant, 0.0, 5.0,
+                    "s", error=ControlParameterError)
+
+
+@dataclass(frozen=True)
+class SpeedControllerParams:
+    """Which speed controller runs (``controller``, one of :data:`CONTROLLERS`) and its tuning."""
+
+    controller: str = CONTROLLERS[0]
+    """``feedforward`` (default) or ``thesis`` (Fig. 5.8 as published)."""
+    pid: PidGains = field(default_factory=PidGains)
+    """thesis: gains of the amplitude set-point PID (thesis values by default)."""
+    frequency_rate: float = 0.5
+    """thesis: largest rate of change of the frequency command [Hz/s], in (0, inf). A tuning
+    placeholder (the thesis gives none)."""
+    feedforward: FeedforwardParams = field(default_factory=FeedforwardParams)
+    """feedforward: its tuning."""
+
+    def __post_init__(self) -> None:
+        if self.controller not in CONTROLLERS:
+            raise ControlParameterError(
+                f"SpeedControllerParams: controller={self.controller!r} is not one of "
+                f"{', '.join(CONTROLLERS)}")
+        for name, kind in (("pid", PidGains), ("feedforward", FeedforwardParams)):
+            if not isinstance(getattr(self, name), kind):
+                raise ControlParameterError(
+                    f"SpeedControllerParams: {name}={getattr(self, name)!r} is not a {kind.__name__}")
         check_range("SpeedControllerParams", "frequency_rate", self.frequency_rate, 0.0, math.inf,
                     "Hz/s", low_open=True, high_open=True, error=ControlParameterError)
 
 
 @dataclass(frozen=True)
 class SpeedCommand:
-    """Output of one :meth:`SpeedController.update`."""
+    """Output of one ``update`` of a speed controller."""
 
     set_point: float
     """Amplitude set point s in [0, 1] for the gait look-up table."""
     frequency: float
-    """Gait frequency command after the rate limiter [Hz]."""
+    """Gait frequency command [Hz]."""
     feedforward_frequency: float
-    """Frequency the table gives for the desired speed, before rate limiting [Hz]."""
+    """Frequency the table gives for the desired speed [Hz]."""
     error: float
     """Desired minus measured speed [m/s]."""
     set_point_saturated_low: bool
-    """The PID asked for less than s = 0."""
+    """The controller asked for less than s = 0."""
     set_point_saturated_high: bool
-    """The PID asked for more than s = 1."""
+    """The controller asked for more than s = 1."""
     frequency_rate_limited: bool
-    """The frequency command is still ramping towards the feedforward value."""
+    """The frequency command is still ramping towards the feedforward value (thesis)."""
     frequency_at_table_max: bool
     """The desired speed is at or beyond the table's last speed (frequency clipped)."""
+    brake: float = 0.0
+    """Weight of the table's braking gait in [0, 1] (0: none)."""
+    mode: str = "track"
+    """``track``, ``burst`` (acceleration gait) or ``brake``."""
+    speed_estimate: float = math.nan
+    """The controller's estimate of the cycle-mean speed now [m/s] (feedforward only)."""
 
 
-class SpeedController:
-    """Speed error -> PID -> amplitude set point; desired speed -> table -> rate limiter -> frequency.
+def _check_goal(owner: str, desired_speed: float) -> float:
+    desired_speed = require_finite(owner, "desired_speed", desired_speed)
+    if desired_speed < 0.0:
+        raise ControlInputError(
+            f"{owner}: desired_speed={desired_speed!r} m/s is outside [0, inf) m/s")
+    return desired_speed
+
+
+class ThesisSpeedController:
+    """Fig. 5.8: speed error -> PID -> amplitude set point; desired speed -> table -> rate
+    limiter -> frequency.
 
     Step-based: ``update(desired_speed, speed, t) -> SpeedCommand`` with the
     cycle-averaged measured speed [m/s] at absolute time ``t`` [s]. The
@@ -133,7 +220,7 @@ class SpeedController:
     """
 
     def __init__(self, frequency_map: FrequencyMap,
-                 params: SpeedControllerParams = SpeedControllerParams()) -> None:
+                 params: SpeedControllerParams = SpeedControllerParams(controller="thesis")) -> None:
         self.frequency_map = frequency_map
         self.params = params
         self._pid = Pid(params.pid)
@@ -150,10 +237,7 @@ class SpeedController:
     def update(self, desired_speed: float, speed: float, t: float) -> SpeedCommand:
         """The gait command for ``desired_speed`` [m/s, >= 0] given the measured ``speed`` [m/s]
         at ``t`` [s]."""
-        desired_speed = require_finite("SpeedController", "desired_speed", desired_speed)
-        if desired_speed < 0.0:
-            raise ControlInputError(
-                f"SpeedController: desired_speed={desired_speed!r} m/s is outside [0, inf) m/s")
+        desired_speed = _check_goal("SpeedController", desired_speed)
         pid = self._pid.update(desired_speed, speed, t)
         feedforward = self.frequency_map.frequency(desired_speed)
         frequency = self._frequency.update(feedforward, t)
@@ -167,3 +251,103 @@ class SpeedController:
             frequency_rate_limited=self._frequency.limiting,
             frequency_at_table_max=desired_speed >= float(self.frequency_map.speeds[-1]),
         )
+
+
+class FeedforwardSpeedController:
+    """The gait table's efficient gait for the goal, a PID effort around it, and the
+    acceleration and braking gaits at the effort's ends.
+
+    * Feedforward: for a desired speed v_d the command is the table's efficient gait --
+      its set point s_ff = :meth:`GaitTable.efficient_set_point` and frequency f_ff --
+      plus the PID's effort u: s = s_ff + u (clipped to [0, 1]). In steady state u is
+      the small integral trim, so the swimmer swims the efficient gait itself. Nothing
+      is rate limited: the gait generator's critically damped followers already bound
+      the rate and acceleration of every command.
+    * Manoeuvres at the ends: u > 0 also raises the frequency towards the limit,
+      f = f_ff + u (f_max - f_ff), so u = 1 is the acceleration gait as the thesis runs
+      it; u < 0 shrinks the gait towards the slowest one (how the thesis slows down),
+      and beyond ``brake_onset`` the table's braking gait, when it has one, is blended in
+      over ``brake_span``, its frequency with it. The integral is clamped below the onset,
+      so the swimmer never brakes in steady state. The effort's gain on the set point is
+      1 both ways, whatever s_ff.
+    * Prediction: the cycle-mean speed m lags the true mean by half a period (a
+      trailing mean over T of a ramp lags by T/2), so the PID works on
+      v_hat = m + p (T/2) dm/dt, p = ``prediction``. dm/dt = (v(t) - v(t - T))/T is
+      free of the within-cycle ripple, so the prediction adds no oscillation.
+
+    ``update(desired_speed, speed, t)`` with the cycle-averaged speed [m/s] over the
+    period of the frequency this controller commanded last.
+    """
+
+    def __init__(self, table: GaitTable, params: SpeedControllerParams = SpeedControllerParams()) -> None:
+        self.table = table
+        self.params = params
+        self.frequency_map = FrequencyMap(table.feedforward_speeds, table.feedforward_frequencies)
+        self._pid = Pid(params.feedforward.pid)
+        self._slope = LowPassFilter(params.feedforward.slope_time_constant)
+        self.reset()
+
+    def reset(self, frequency: float = 0.0) -> None:
+        """Forget the PID and the speed history; ``frequency`` [Hz] is the one the swimmer is
+        undulating at (it sets the lag of the speed measurement)."""
+        check_range("SpeedController", "frequency", frequency, 0.0, self.frequency_map.max_frequency,
+                    "Hz", error=ControlParameterError)
+        self._pid.reset()
+        self._slope.reset()
+        self._last: tuple[float, float] | None = None
+        self._frequency = float(frequency)
+
+    def _predict(self, speed: float, t: float) -> tuple[float, float]:
+        """(v_hat, slope): the cycle-mean speed now [m/s], from the lagging measurement and its
+        slope [m/s^2]."""
+        speed = require_finite("SpeedController", "speed", speed)
+        if self._last is None or t <= self._last[0]:
+            slope = self._slope.update(0.0, t) if self._last is None else self._slope.value
+        else:
+            slope = self._slope.update((speed - self._last[1]) / (t - self._last[0]), t)
+        self._last = (t, speed)
+        if self._frequency <= 0.0:
+            return speed, slope
+        return speed + self.params.feedforward.prediction * slope * 0.5 / self._frequency, slope
+
+    def update(self, desired_speed: float, speed: float, t: float) -> SpeedCommand:
+        """The gait command for ``desired_speed`` [m/s, >= 0] given the measured cycle-mean
+        ``speed`` [m/s] at ``t`` [s]."""
+        desired_speed = _check_goal("SpeedController", desired_speed)
+        p, table = self.params.feedforward, self.table
+        v_hat, slope = self._predict(speed, t)
+        pid = self._pid.update(desired_speed, v_hat, t)
+        u = pid.value + p.brake_damping * max(-slope, 0.0) if pid.value < 0.0 else pid.value
+        base = table.efficient_set_point(desired_speed)
+        feedforward = self.frequency_map.frequency(desired_speed)
+        gain = (1.0 - base) if u >= 0.0 else min(base, self.params.feedforward.shrink_gain)
+        set_point = min(max(base + gain * u, 0.0), 1.0)
+        frequency = feedforward + max(u, 0.0) * (table.frequency_limit - feedforward)
+        brake = 0.0
+        if table.has_brake:
+            brake = min(max((-u - p.brake_onset) / p.brake_span, 0.0), 1.0)
+            frequency += brake * (table.brake_frequency - frequency)
+        self._frequency = frequency
+        burst = u >= 1.0
+        return SpeedCommand(
+            set_point=set_point,
+            frequency=frequency,
+            feedforward_frequency=feedforward,
+            error=desired_speed - v_hat,
+            set_point_saturated_low=base + gain * u <= 0.0,
+            set_point_saturated_high=burst,
+            frequency_rate_limited=False,
+            frequency_at_table_max=desired_speed >= float(self.frequency_map.speeds[-1]),
+            brake=brake,
+            mode="burst" if burst else "brake" if brake > 0.0 else "track",
+            speed_estimate=v_hat,
+        )
+
+
+def make_speed_controller(table: GaitTable, params: SpeedControllerParams = SpeedControllerParams()
+                          ) -> ThesisSpeedController | FeedforwardSpeedController:
+    """The controller ``params.controller`` names, over ``table``."""
+    if params.controller == "thesis":
+        return ThesisSpeedController(
+            FrequencyMap(table.feedforward_speeds, table.feedforward_frequencies), params)
+    return FeedforwardSpeedController(table, params)

@@ -3,6 +3,7 @@ from swimmer_ros.gaits.coefficients import GaitCoefficients
 from swimmer_ros.gaits.families import (
     GAIT_FAMILIES,
     Acceleration,
+    Braking,
     Exponential,
     Flapping,
     Fourier,
@@ -15,6 +16,6 @@ from swimmer_ros.gaits.families import (
 )
 
 __all__ = [
-    "GAIT_FAMILIES", "Acceleration", "Exponential", "Flapping", "Fourier", "FourierWave", "Gait",
+    "GAIT_FAMILIES", "Acceleration", "Braking", "Exponential", "Flapping", "Fourier", "FourierWave", "Gait",
     "GaitCoefficients", "Serpenoid", "SplineA", "SplineAP", "gait_from_dict",
 ]

@@ -30,6 +30,7 @@ JOINT_AMPLITUDE_RANGE = (0.0, math.pi / 2)   # [rad] (4.2)
 PHASE_RANGE = (0.0, 2 * math.pi)     # [rad] (4.2)
 OFFSET_RANGE = (-math.pi / 2, math.pi / 2)   # [rad] (4.2), also bounds gamma
 RAMP_RANGE = (0.0, 10.0)             # [s], open at 0
+WAVENUMBER_RANGE = (-5.0, 5.0)       # [1/m] braking gait: < 0 head-ward wave, 0 in phase
 SPLINE_BCS = ("not-a-knot", "natural")
 
 
@@ -296,9 +297,34 @@ class SplineAP(Gait):
         return amp, spline_profile(self.phase_nodes, params, self.spline_bc), np.zeros_like(amp)
 
 
+@dataclass(frozen=True)
+class Braking(Gait):
+    """The braking manoeuvre's gait (beyond the thesis): phi_j = A(s_j) sin(omega t + pi -
+    2 pi k s_j), amplitude splined through ``nodes`` [rad], signed ``wavenumber`` k [1/m]:
+    k > 0 is the usual head-to-tail wave (k = 1/lambda), k < 0 a wave running from tail to
+    head (reverse thrust), k = 0 every joint in phase."""
+
+    name: ClassVar[str] = "braking"
+    nodes: tuple[float, ...] = (0.05, 0.1, 0.2, 0.35, 0.5)
+    wavenumber: float = -1.0
+    spline_bc: str = "not-a-knot"
+
+    def validate(self) -> None:
+        _check_each(self, "nodes", self.nodes, JOINT_AMPLITUDE_RANGE, "rad")
+        _check(self, "wavenumber", self.wavenumber, WAVENUMBER_RANGE, "1/m")
+        if self.spline_bc not in SPLINE_BCS:
+            raise GaitParameterError(
+                f"Braking: spline_bc={self.spline_bc!r} is not one of {', '.join(SPLINE_BCS)}")
+
+    def joint_sinusoids(self, params):
+        amp = spline_profile(self.nodes, params, self.spline_bc)
+        phase = math.pi - 2.0 * math.pi * self.wavenumber * joint_positions(params)
+        return amp, phase, np.zeros_like(amp)
+
+
 GAIT_FAMILIES: dict[str, type[Gait]] = {
     cls.name: cls for cls in (Serpenoid, Exponential, Fourier, FourierWave, Flapping, SplineAP,
-                              SplineA, Acceleration)
+                              SplineA, Acceleration, Braking)
 }
 
 

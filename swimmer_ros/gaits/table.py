@@ -6,7 +6,9 @@ the high-speed efficient profiles lie in between at set points proportional to
 their speeds. Between anchors every joint's amplitude (and the wavelength) is
 interpolated with a monotone cubic (PCHIP), so profiles change smoothly and never
 overshoot their neighbours. The frequency feedforward maps desired speed to
-gait frequency, up to the frequency limit.
+gait frequency, up to the frequency limit. Optionally the table also holds a braking
+gait (``brake_profile``, ``brake_wavenumber`` [1/m] -- negative for a wave running from
+tail to head -- and ``brake_frequency``), which the gait generator blends in on command.
 
 On disk the table is a ROS 2 parameter file (``/**: ros__parameters:``, so every
 node picks the entries it declares); parameters must be scalars or flat arrays,
@@ -14,6 +16,7 @@ so the profiles are one ``float64[]`` of ``len(set_points) * n_joints`` values.
 """
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -23,7 +26,7 @@ import yaml
 from scipy.interpolate import PchipInterpolator
 
 from swimmer_ros.errors import ParameterError
-from swimmer_ros.gaits.families import JOINT_AMPLITUDE_RANGE, WAVELENGTH_RANGE
+from swimmer_ros.gaits.families import JOINT_AMPLITUDE_RANGE, WAVELENGTH_RANGE, WAVENUMBER_RANGE
 from swimmer_ros.yaml_io import load_yaml
 
 
@@ -34,6 +37,7 @@ class GaitTableError(ParameterError):
 PREFIX = "gait_table."
 _ARRAYS = ("set_points", "profiles", "wavelengths", "anchor_speeds", "feedforward_speeds",
            "feedforward_frequencies")
+_BRAKE = ("brake_profile", "brake_wavenumber", "brake_frequency")
 
 
 def _array(name: str, value, ndim: int = 1) -> np.ndarray:
@@ -61,7 +65,9 @@ class GaitTable:
     wavelengths (K,) [m]; anchor_speeds (K,) [m/s] the speed each anchor was optimised
     for (the acceleration anchor: its steady speed); feedforward_speeds (M,) increasing
     [m/s] and feedforward_frequencies (M,) non-decreasing [Hz] up to frequency_limit [Hz];
-    provenance: free-form strings (command, seed, algorithm, budget, fitness, version)."""
+    provenance: free-form strings (command, seed, algorithm, budget, fitness, version);
+    brake_profile (n-1,) [rad], brake_wavenumber [1/m] (signed: < 0 is a head-ward wave) and
+    brake_frequency [Hz]: the optional braking gait (all three or none)."""
 
     set_points: np.ndarray
     profiles: np.ndarray
@@ -71,6 +77,9 @@ class GaitTable:
     feedforward_frequencies: np.ndarray
     frequency_limit: float
     provenance: dict[str, str] = field(default_factory=dict)
+    brake_profile: np.ndarray | None = None
+    brake_wavenumber: float = math.nan
+    brake_frequency: float = math.nan
 
     def __post_init__(self) -> None:
         for name in _ARRAYS:
@@ -99,6 +108,20 @@ class GaitTable:
                 f"gait table: frequency_limit={self.frequency_limit!r} Hz is outside (0, 10] Hz")
         _within("feedforward_frequencies", self.feedforward_frequencies, 0.0, float(self.frequency_limit))
         object.__setattr__(self, "provenance", {str(a): str(b) for a, b in dict(self.provenance).items()})
+        if np.any(np.diff(self.anchor_speeds) <= 0):
+            raise GaitTableError(f"gait table: anchor_speeds must rise strictly, got "
+                                 f"{self.anchor_speeds.tolist()}")
+        if self.brake_profile is not None:
+            brake = _array("brake_profile", self.brake_profile)
+            object.__setattr__(self, "brake_profile", brake)
+            if brake.size != self.n_joints:
+                raise GaitTableError(f"gait table: brake_profile has {brake.size} values but the "
+                                     f"profiles have {self.n_joints} joints")
+            _within("brake_profile", brake, *JOINT_AMPLITUDE_RANGE)
+            _within("brake_wavenumber", np.array([float(self.brake_wavenumber)]),
+                    *WAVENUMBER_RANGE)
+            _within("brake_frequency", np.array([float(self.brake_frequency)]), 1e-3,
+                    float(self.frequency_limit))
         object.__setattr__(self, "_amp", PchipInterpolator(self.set_points, self.profiles, axis=0))
         object.__setattr__(self, "_wl", PchipInterpolator(self.set_points, self.wavelengths))
 
@@ -122,6 +145,16 @@ class GaitTable:
         return (np.array(self._amp.x), np.ascontiguousarray(self._amp.c),
                 np.ascontiguousarray(self._wl.c))
 
+    @property
+    def has_brake(self) -> bool:
+        """True when the table holds a braking gait."""
+        return self.brake_profile is not None
+
+    def efficient_set_point(self, speed: float) -> float:
+        """Set point of the efficient gait for a steady ``speed`` [m/s] (linear between anchors,
+        held at the ends)."""
+        return float(np.interp(speed, self.anchor_speeds, self.set_points))
+
     def feedforward(self, speed: float) -> float:
         """Frequency [Hz] for a desired speed [m/s], held at the table's ends."""
         return float(np.interp(speed, self.feedforward_speeds, self.feedforward_frequencies))
@@ -133,6 +166,10 @@ class GaitTable:
         out = {PREFIX + "n_joints": self.n_joints, PREFIX + "frequency_limit": float(self.frequency_limit)}
         for name in _ARRAYS:
             out[PREFIX + name] = [float(v) for v in getattr(self, name).ravel()]
+        if self.has_brake:
+            out[PREFIX + "brake_profile"] = [float(v) for v in self.brake_profile]
+            out[PREFIX + "brake_wavenumber"] = float(self.brake_wavenumber)
+            out[PREFIX + "brake_frequency"] = float(self.brake_frequency)
         out[PREFIX + "provenance_keys"] = list(self.provenance)
         out[PREFIX + "provenance_values"] = list(self.provenance.values())
         return out
@@ -155,7 +192,14 @@ class GaitTable:
         values = list(params.get(PREFIX + "provenance_values", []) or [])
         if len(keys) != len(values):
             raise GaitTableError("gait table: provenance_keys and provenance_values differ in length")
-        return cls(set_points=get("set_points"), profiles=flat.reshape(-1, n),
+        brake = {name: params.get(PREFIX + name) for name in _BRAKE}
+        given = [name for name, value in brake.items() if value is not None]
+        if given and len(given) != len(_BRAKE):
+            raise GaitTableError(f"gait table: the braking gait needs all of "
+                                 f"{', '.join(PREFIX + b for b in _BRAKE)}; only {given} given")
+        if not given:
+            brake = {}
+        return cls(set_points=get("set_points"), profiles=flat.reshape(-1, n), **brake,
                    wavelengths=get("wavelengths"), anchor_speeds=get("anchor_speeds"),
                    feedforward_speeds=get("feedforward_speeds"),
                    feedforward_frequencies=get("feedforward_frequencies"),

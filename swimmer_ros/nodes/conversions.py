@@ -17,6 +17,10 @@ Conventions (REP 103 / REP 105):
 * ``power`` (``std_msgs/Float64MultiArray``, one dimension labelled with the
   field names): [sum P_j, sum |P_j|, P_fluid, P_1 .. P_n-1] [W], P_j =
   -torque_j * rate_j > 0 when actuator j delivers energy.
+* ``gait/speed_command`` (the same labelled layout): the speed controller's whole
+  command, ``set_point``, ``frequency`` [Hz], ``brake``, in one message, so no
+  arrival order across topics matters; a receiver takes the latest value of each
+  field it is given.
 * Missions (``nav_msgs/Path`` in frame ``odom``): the swimmer is planar, so each
   pose's ``position.z`` carries a desired speed [m/s]: on pose i < last, the
   speed from waypoint i to i+1 (0 = the navigator's ``default_speed``); on the
@@ -123,14 +127,30 @@ def odometry_motion(msg: Odometry) -> tuple[float, float, float, float, float, f
             yaw, c * u - s * v, s * u + c * v)
 
 
+def to_labelled(values: dict[str, float]) -> Float64MultiArray:
+    """A Float64MultiArray of one dimension whose label is the comma-separated field names."""
+    msg = Float64MultiArray()
+    msg.layout.dim = [MultiArrayDimension(label=",".join(values), size=len(values),
+                                          stride=len(values))]
+    msg.data = [float(v) for v in values.values()]
+    return msg
+
+
+def from_labelled(msg: Float64MultiArray) -> dict[str, float]:
+    """Inverse of ``to_labelled``; a message whose labels do not match its data raises
+    ValueError."""
+    labels = msg.layout.dim[0].label.split(",") if msg.layout.dim else []
+    if len(labels) != len(msg.data) or not all(labels):
+        raise ValueError(f"labels {labels} do not name the {len(msg.data)} values")
+    return dict(zip(labels, (float(v) for v in msg.data)))
+
+
 def to_power(sample: SwimmerSample) -> Float64MultiArray:
     """[sum P_j, sum |P_j|, P_fluid, P_1 .. P_n-1] [W]."""
     p = sample.joint_power
-    msg = Float64MultiArray()
-    labels = ",".join(POWER_FIELDS + tuple(f"joint_{j}" for j in range(1, p.size + 1)))
-    msg.layout.dim = [MultiArrayDimension(label=labels, size=p.size + 3, stride=p.size + 3)]
-    msg.data = [float(p.sum()), float(np.abs(p).sum()), float(sample.power_fluid)] + p.tolist()
-    return msg
+    values = [float(p.sum()), float(np.abs(p).sum()), float(sample.power_fluid)] + p.tolist()
+    names = POWER_FIELDS + tuple(f"joint_{j}" for j in range(1, p.size + 1))
+    return to_labelled(dict(zip(names, values)))
 
 
 def to_markers(sample: SwimmerSample, params: SwimmerParams, stamp: Time,

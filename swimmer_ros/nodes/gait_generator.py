@@ -1,31 +1,35 @@
-"""Gait generator node: set point, frequency and turning offset in, joint trajectories out.
+"""Gait generator node: the speed command and turning offset in, joint trajectories out.
 
 Wraps :class:`~swimmer_ros.control.gait_generator.GaitGenerator` (eq. 5.9 over
-the gait table). Subscribes ``gait/set_point`` [-], ``gait/frequency`` [Hz] and
-``gait/offset`` [rad] (std_msgs/Float64, reliable) and publishes
+the gait table). Subscribes ``gait/speed_command`` (std_msgs/Float64MultiArray,
+one dimension labelled with the field names: any of ``set_point`` [-],
+``frequency`` [Hz], ``brake`` [-]; the latest value of each field wins) and
+``gait/offset`` [rad] (std_msgs/Float64), both reliable, and publishes
 ``joint_trajectory`` (trajectory_msgs/JointTrajectory, reliable): the exact
 angles, rates and accelerations at ``point_interval`` steps over ``horizon``
 seconds from now (``header.stamp`` = command time; the first point one interval
 ahead, so a joint_trajectory_controller joins it from its current state), which
 it follows with quintic segments.
 
-A set point is the speed loop's fast path: it is applied and a trajectory
-published at once. Frequency and offset are stored and go out with the next
-trajectory: the next set point (the speed controller sends frequency first, so
-both travel together) or the periodic refresh, which publishes whenever no
-trajectory went out for ``1 / publish_rate`` seconds, so the horizon never runs
-out. Values out of range are clipped and NaN keeps the previous value, as the
-core does; each such correction is logged.
+A speed command is the speed loop's fast path: it is applied and a trajectory
+published at once; it carries all its fields in one message, so nothing depends on
+the order in which topics arrive. The offset is stored and goes out with the next
+trajectory: the next speed command or the periodic refresh, which publishes
+whenever no trajectory went out for ``1 / publish_rate`` seconds, so the horizon
+never runs out. Values out of range are clipped and NaN keeps the previous value,
+as the core does; each such correction is logged. A command with an unknown field
+or mismatched labels is refused whole and logged.
 """
 from __future__ import annotations
 
+import dataclasses
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
 
 from rclpy.node import Node
-from std_msgs.msg import Float64
+from std_msgs.msg import Float64, Float64MultiArray
 from trajectory_msgs.msg import JointTrajectory
 
 from swimmer_ros.control.gait_generator import GaitGenerator, GaitGeneratorParams
@@ -47,8 +51,12 @@ _GENERATOR_DOCS = {
     "frequency_time_constant": ("frequency smoothing time constant [s]", 0.0, 10.0),
     "offset_time_constant": ("offset smoothing time constant [s]", 0.0, 10.0),
     "engagement_time_constant": ("start/stop engagement time constant [s]", 0.0, 10.0),
+    "brake_time_constant": ("braking-gait blend time constant [s]", 0.0, 10.0),
     "max_offset": ("limit on the turning offset [rad]", 0.0, math.pi / 2),
 }
+
+
+SPEED_COMMAND_FIELDS = ("set_point", "frequency", "brake")
 
 
 @dataclass(frozen=True)
@@ -113,14 +121,14 @@ class GaitGeneratorNode(Node):
         cfg = self._params.config
         self._names = conv.joint_names(cfg.joint_prefix, cfg.table.n_joints)
         self._generator = self._new_generator()
-        self._command = {"set_point": 0.0, "frequency": 0.0, "offset": 0.0}
+        self._command = {"set_point": 0.0, "frequency": 0.0, "offset": 0.0, "brake": 0.0}
         self._last_publish = -math.inf
         self._pub = self.create_publisher(JointTrajectory, "joint_trajectory", qos.COMMAND,
                                           **qos.quiet_pub())
-        for name in ("frequency", "offset", "set_point"):   # set point last when all are ready
-            self.create_subscription(Float64, f"gait/{name}",
-                                     lambda msg, name=name: self._on_command(name, msg),
-                                     qos.COMMAND, **qos.quiet_sub())
+        self.create_subscription(Float64MultiArray, "gait/speed_command", self._on_speed_command,
+                                 qos.COMMAND, **qos.quiet_sub())
+        self.create_subscription(Float64, "gait/offset", self._on_offset, qos.COMMAND,
+                                 **qos.quiet_sub())
         self._timer = None
         self._reconfigure(cfg)
 
@@ -133,10 +141,23 @@ class GaitGeneratorNode(Node):
             self.destroy_timer(self._timer)
         self._timer = self.create_timer(1.0 / cfg.trajectory.publish_rate, self._refresh)
 
-    def _on_command(self, name: str, msg: Float64) -> None:
-        self._command[name] = float(msg.data)
-        if name == "set_point":
-            self.publish_trajectory()
+    def _on_speed_command(self, msg: Float64MultiArray) -> None:
+        try:
+            values = conv.from_labelled(msg)
+        except ValueError as exc:
+            self.get_logger().warning(f"speed command refused: {exc}", throttle_duration_sec=1.0)
+            return
+        unknown = sorted(set(values) - set(SPEED_COMMAND_FIELDS))
+        if unknown:
+            self.get_logger().warning(f"speed command refused: unknown field(s) {unknown}; "
+                                      f"allowed: {', '.join(SPEED_COMMAND_FIELDS)}",
+                                      throttle_duration_sec=1.0)
+            return
+        self._command.update(values)
+        self.publish_trajectory()
+
+    def _on_offset(self, msg: Float64) -> None:
+        self._command["offset"] = float(msg.data)
 
     def _refresh(self) -> None:
         period = 1.0 / self._params.config.trajectory.publish_rate
@@ -153,19 +174,17 @@ class GaitGeneratorNode(Node):
         c = self._command
         try:
             try:
-                result = self._generator.command(t, c["set_point"], c["frequency"], c["offset"])
+                result = self._generator.command(t, **c)
             except ParameterError:   # the clock went backwards (simulation restarted)
                 self.get_logger().warning(f"time went back to {t:.3f} s; gait restarted")
                 self._generator = self._new_generator()
-                result = self._generator.command(t, c["set_point"], c["frequency"], c["offset"])
+                result = self._generator.command(t, **c)
             trajectory = Trajectory.from_motion(self._generator.joints_at, t, settings.horizon,
                                                 settings.point_interval, include_start=False)
         except SwimmerError as exc:
             self.get_logger().error(f"no trajectory: {exc}", throttle_duration_sec=1.0)
             return
-        applied = result.applied
-        self._command.update(set_point=applied.set_point, frequency=applied.frequency,
-                             offset=applied.offset)
+        self._command.update(dataclasses.asdict(result.applied))
         if result.reasons:
             self.get_logger().warning("command corrected: " + "; ".join(result.reasons),
                                       throttle_duration_sec=1.0)

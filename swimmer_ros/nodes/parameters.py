@@ -88,16 +88,20 @@ def _field_default(f: dataclasses.Field) -> Any:
     raise ParameterError(f"field {f.name} has no default")
 
 
-def dataclass_specs(cls: type, prefix: str,
+def dataclass_specs(cls: Any, prefix: str,
                     docs: Mapping[str, tuple[str, float | None, float | None]],
                     read_only: bool = False) -> list[Spec]:
     """Specs for the fields of dataclass ``cls`` named in ``docs`` ({field: (description,
-    low, high)}), named ``prefix + field``, with the dataclass's defaults."""
+    low, high)}), named ``prefix + field``, with the dataclass's defaults (or, for a
+    dataclass instance, its values)."""
     found = {f.name: f for f in dataclasses.fields(cls)}
     unknown = set(docs) - set(found)
     if unknown:
-        raise ParameterError(f"{cls.__name__} has no field(s) {sorted(unknown)}")
-    return [Spec(prefix + name, _field_default(found[name]), description, low, high, read_only)
+        raise ParameterError(f"{getattr(cls, '__name__', type(cls).__name__)} has no field(s) "
+                             f"{sorted(unknown)}")
+    instance = not isinstance(cls, type)
+    return [Spec(prefix + name, getattr(cls, name) if instance else _field_default(found[name]),
+                 description, low, high, read_only)
             for name, (description, low, high) in docs.items()]
 
 
@@ -129,6 +133,12 @@ def gait_table_specs() -> list[Spec]:
              "feedforward table speeds [m/s]", None, None, True),
         Spec(p + "feedforward_frequencies", Parameter.Type.DOUBLE_ARRAY,
              "feedforward table frequencies [Hz]", None, None, True),
+        Spec(p + "brake_profile", Parameter.Type.DOUBLE_ARRAY,
+             "braking gait joint amplitudes [rad] (optional)", None, None, True),
+        Spec(p + "brake_wavenumber", Parameter.Type.DOUBLE,
+             "braking gait wavenumber [1/m], < 0 for a head-ward wave (optional)", None, None, True),
+        Spec(p + "brake_frequency", Parameter.Type.DOUBLE, "braking gait frequency [Hz] (optional)",
+             None, None, True),
         Spec(p + "provenance_keys", Parameter.Type.STRING_ARRAY, "provenance names", None, None,
              True),
         Spec(p + "provenance_values", Parameter.Type.STRING_ARRAY, "provenance values", None, None,

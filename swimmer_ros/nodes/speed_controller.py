@@ -1,17 +1,21 @@
-"""Speed controller node: odometry and a speed goal in, gait set point and frequency out.
+"""Speed controller node: odometry and a speed goal in, the gait command out.
 
-Wraps :class:`~swimmer_ros.control.speed.SpeedController` (thesis Fig. 5.8) fed
-with the cycle-averaged speed of :class:`~swimmer_ros.control.feedback.SwimmerFeedback`
+Wraps the core's speed controller named by ``controller`` (``feedforward``, the
+default, or ``thesis``: Fig. 5.8; see :mod:`swimmer_ros.control.speed`) fed with
+the cycle-averaged speed of :class:`~swimmer_ros.control.feedback.SwimmerFeedback`
 (averaging window: one period of the frequency this node commands). One update
-per ``odom`` message, at the message's stamp; each publishes ``gait/frequency``
-then ``gait/set_point`` (std_msgs/Float64, reliable; the gait generator answers
-a set point at once). The goal ``speed_goal`` (std_msgs/Float64 [m/s]) must be
+per ``odom`` message, at the message's stamp; each publishes the whole command as
+``gait/speed_command`` (std_msgs/Float64MultiArray labelled set_point, frequency,
+brake; reliable; the gait generator answers it at once), and, for observers
+(navigator, recordings), ``gait/frequency`` and ``gait/set_point``
+(std_msgs/Float64). The goal ``speed_goal`` (std_msgs/Float64 [m/s]) must be
 finite and within [0, max_speed]; anything else is refused, logged, and the
 previous goal kept. The goal is 0 until one arrives.
 
-Parameters: ``pid.*`` gains and limits, ``frequency_rate`` (changing them
-restarts the PID from the current frequency), ``max_speed``,
-``feedback_max_period``, and the read-only ``gait_table.*`` (feedforward map).
+Parameters: ``controller``, ``pid.*`` gains and limits and ``frequency_rate``
+(thesis), ``feedforward.*`` (feedforward) -- changing any restarts the controller
+from the current frequency --, ``max_speed``, ``feedback_max_period``, and the
+read-only ``gait_table.*``.
 """
 from __future__ import annotations
 
@@ -21,12 +25,17 @@ from typing import Any
 
 from nav_msgs.msg import Odometry
 from rclpy.node import Node
-from std_msgs.msg import Float64
+from std_msgs.msg import Float64, Float64MultiArray
 
 from swimmer_ros.control.feedback import SwimmerFeedback
 from swimmer_ros.control.filters import ControlInputError
 from swimmer_ros.control.pid import PidGains
-from swimmer_ros.control.speed import FrequencyMap, SpeedController, SpeedControllerParams
+from swimmer_ros.control.speed import (
+    CONTROLLERS,
+    FeedforwardParams,
+    SpeedControllerParams,
+    make_speed_controller,
+)
 from swimmer_ros.errors import ParameterError, SwimmerError, check_range
 from swimmer_ros.gaits.table import GaitTable
 from swimmer_ros.nodes import conversions as conv
@@ -47,18 +56,42 @@ _PID_DOCS = {
     "output_min": ("lowest set point [-]", 0.0, 1.0),
     "output_max": ("highest set point [-] (> output_min)", 0.0, 1.0),
 }
+_FEEDFORWARD_PID_DOCS = {
+    "kp": ("feedforward: proportional gain of the effort PID [s/m]", 0.0, 1e3),
+    "ki": ("feedforward: integral gain [1/m]", 0.0, 1e3),
+    "kd": ("feedforward: derivative gain [s^2/m]", 0.0, 1e3),
+    "derivative_time_constant": ("feedforward: derivative filter time constant [s]", 0.0, 10.0),
+    "output_min": ("feedforward: most negative effort [-]", -10.0, 0.0),
+    "output_max": ("feedforward: largest effort [-] (1: the acceleration gait)", 0.0, 10.0),
+    "integral_limit": ("feedforward: bound on the integral trim [-] (<= brake_onset)", 0.0, 10.0),
+}
+_FEEDFORWARD_DOCS = {
+    "brake_onset": ("feedforward: negative effort where braking begins [-]", 0.0, 10.0),
+    "brake_span": ("feedforward: effort over which braking blends in fully [-]", 0.0, 10.0),
+    "brake_damping": ("feedforward: effort given back per m/s^2 of deceleration [s^2/m]", 0.0,
+                      100.0),
+    "shrink_gain": ("feedforward: set-point change per unit of negative effort [-]", 0.0, 1.0),
+    "prediction": ("feedforward: share of the half-period lag the speed is predicted over [-]",
+                   0.0, 1.0),
+    "slope_time_constant": ("feedforward: filter time constant of the speed slope [s]", 0.0, 5.0),
+}
 
 
 @dataclass(frozen=True)
 class SpeedControllerConfig:
     controller: SpeedControllerParams
-    frequency_map: FrequencyMap
+    table: GaitTable
     max_speed: float
     feedback_max_period: float
 
 
 def _specs() -> list[Spec]:
-    specs = dataclass_specs(PidGains, "pid.", _PID_DOCS)
+    feedforward = FeedforwardParams()
+    specs = [Spec("controller", SpeedControllerParams.controller,
+                  f"speed controller: {' or '.join(CONTROLLERS)}")]
+    specs += dataclass_specs(PidGains, "pid.", _PID_DOCS)
+    specs += dataclass_specs(feedforward.pid, "feedforward.pid.", _FEEDFORWARD_PID_DOCS)
+    specs += dataclass_specs(feedforward, "feedforward.", _FEEDFORWARD_DOCS)
     specs.append(Spec("frequency_rate", SpeedControllerParams.frequency_rate,
                       "frequency rate limit [Hz/s]", 1e-6, 100.0))
     specs.append(Spec("max_speed", 1.5, "largest speed goal accepted [m/s]", 0.0, 10.0))
@@ -71,13 +104,16 @@ def _specs() -> list[Spec]:
 def speed_controller_config(values: Mapping[str, Any]) -> SpeedControllerConfig:
     """The ROS parameters -> the core's SpeedControllerParams and FrequencyMap."""
     table = GaitTable.from_parameters(values)
-    params = SpeedControllerParams(pid=build_dataclass(PidGains, values, "pid."),
-                                   frequency_rate=values["frequency_rate"])
+    feedforward = build_dataclass(
+        FeedforwardParams, values, "feedforward.",
+        pid=build_dataclass(PidGains, values, "feedforward.pid."))
+    params = SpeedControllerParams(controller=values["controller"],
+                                   pid=build_dataclass(PidGains, values, "pid."),
+                                   frequency_rate=values["frequency_rate"],
+                                   feedforward=feedforward)
     check_range("speed_controller", "max_speed", values["max_speed"], 0.0, 10.0, "m/s",
                 low_open=True)
-    return SpeedControllerConfig(
-        params, FrequencyMap(table.feedforward_speeds, table.feedforward_frequencies),
-        values["max_speed"], values["feedback_max_period"])
+    return SpeedControllerConfig(params, table, values["max_speed"], values["feedback_max_period"])
 
 
 class SpeedControllerNode(Node):
@@ -87,11 +123,13 @@ class SpeedControllerNode(Node):
         super().__init__("speed_controller", **kwargs)
         self._params = ParameterBinding(self, _specs(), speed_controller_config, self._reconfigure)
         cfg = self._params.config
-        self._controller = SpeedController(cfg.frequency_map, cfg.controller)
+        self._controller = make_speed_controller(cfg.table, cfg.controller)
         self._feedback = SwimmerFeedback(cfg.feedback_max_period)
         self._goal = 0.0
         self._frequency = 0.0
         self.last_command = None
+        self._pub_command = self.create_publisher(Float64MultiArray, "gait/speed_command",
+                                                  qos.COMMAND, **qos.quiet_pub())
         self._pub_set_point = self.create_publisher(Float64, "gait/set_point", qos.COMMAND,
                                                     **qos.quiet_pub())
         self._pub_frequency = self.create_publisher(Float64, "gait/frequency", qos.COMMAND,
@@ -104,9 +142,10 @@ class SpeedControllerNode(Node):
         return self._goal
 
     def _reconfigure(self, cfg: SpeedControllerConfig) -> None:
-        self._controller = SpeedController(cfg.frequency_map, cfg.controller)
-        self._controller.reset(min(self._frequency, cfg.frequency_map.max_frequency))
-        self.get_logger().info("speed controller retuned; PID restarted")
+        self._controller = make_speed_controller(cfg.table, cfg.controller)
+        self._controller.reset(min(self._frequency, cfg.table.frequency_limit))
+        self.get_logger().info(f"speed controller {cfg.controller.controller!r} retuned; "
+                               "restarted")
 
     def _on_goal(self, msg: Float64) -> None:
         try:
@@ -136,6 +175,9 @@ class SpeedControllerNode(Node):
             return
         self._frequency = command.frequency
         self.last_command = command
+        self._pub_command.publish(conv.to_labelled(
+            {"set_point": command.set_point, "frequency": command.frequency,
+             "brake": command.brake}))
         self._pub_frequency.publish(conv.to_float64(command.frequency))
         self._pub_set_point.publish(conv.to_float64(command.set_point))
 

@@ -84,9 +84,9 @@ class EfficiencyObjective:
             raise ParameterError(f"EfficiencyObjective: work={self.work!r} is not one of "
                                  f"{', '.join(WORK_MODES)}")
         space = _space(self.parameterisation, self.params)
-        if space.name == "acceleration":
-            raise ParameterError("EfficiencyObjective: the acceleration parameterisation "
-                                 "belongs to the acceleration objective")
+        if space.name in MANOEUVRES:
+            raise ParameterError(f"EfficiencyObjective: the {space.name} parameterisation "
+                                 f"belongs to the {space.name} objective")
 
     @property
     def space(self) -> Parameterisation:
@@ -149,18 +149,26 @@ class AccelerationObjective:
         return self.fitness_from(self.details(x))
 
 
-OBJECTIVES = ("efficiency", "acceleration")
+OBJECTIVES = ("efficiency", "acceleration", "braking")
+MANOEUVRES = ("acceleration", "braking")
+"""Objectives with a parameterisation of their own (of the same name)."""
 
 
 def make_objective(objective: str, parameterisation: str, *, desired_speed: float | None = None,
                    work: str = "absolute", params: SwimmerParams = SwimmerParams(),
-                   settings: SimSettings = SimSettings()
-                   ) -> EfficiencyObjective | AccelerationObjective:
-    """Build an objective by name; efficiency needs ``desired_speed``."""
+                   settings: SimSettings = SimSettings()):
+    """Build an objective by name; efficiency needs ``desired_speed``, braking takes it as the
+    speed it brakes from."""
     if objective == "efficiency":
         if desired_speed is None:
             raise ParameterError("the efficiency objective needs a desired speed")
         return EfficiencyObjective(parameterisation, float(desired_speed), work, params, settings)
     if objective == "acceleration":
         return AccelerationObjective(params, settings.steps_per_cycle, parameterisation)
+    if objective == "braking":
+        from swimmer_ros.optimization.braking import BrakingObjective  # it imports this module
+        if desired_speed is None:
+            raise ParameterError("the braking objective needs the speed it brakes from")
+        return BrakingObjective(float(desired_speed), params=params,
+                                parameterisation=parameterisation)
     raise ParameterError(f"objective={objective!r} is not one of {', '.join(OBJECTIVES)}")

@@ -14,6 +14,7 @@ gait object for one row and ``vector(gait)`` is its inverse.
 | spline-ap | (4.5) | A nodes 1..5, alpha nodes 1..5, T |
 | spline-a | (4.6) | A nodes 1..5, lambda, T |
 | acceleration | (5.1) | A nodes 1..5, lambda, ramp time (T fixed at 1 s) |
+| braking | beyond the thesis | A nodes 1..5, signed wavenumber k, T (1 to 1.25 s) |
 
 Joint counts follow ``SwimmerParams.n_joints`` (9 for the thesis swimmer). The ramp time
 of (5.1) is bounded to (0, 1] s by the thesis; the search box starts at
@@ -35,7 +36,9 @@ from swimmer_ros.gaits.families import (
     PERIOD_RANGE,
     PHASE_RANGE,
     WAVELENGTH_RANGE,
+    WAVENUMBER_RANGE,
     Acceleration,
+    Braking,
     Exponential,
     Flapping,
     Fourier,
@@ -54,6 +57,8 @@ N_NODES = 5                  # spline nodes of (4.5), (4.6), (5.1)
 ACCEL_PERIOD = 1.0           # [s] T of (5.1)
 ACCEL_RAMP_MIN = 0.05        # [s] lower end of the ramp-time search box, see module docstring
 EFFICIENCY_RAMP = 1.0        # [s] start ramp of the efficiency gaits (the gaits' default)
+BRAKE_PERIOD_RANGE = (1.0, 1.25)   # [s] the speed feedback averages over one period: a slow
+#                                    braking gait would blind the controller while it brakes
 EXPONENTIAL_BOUNDS = {"exponent": (0.0, 10.0), "amplitude": (0.0, 0.5)}   # (3.3)
 
 
@@ -275,6 +280,27 @@ def _spline_wave(params: SwimmerParams, acceleration: bool) -> Parameterisation:
         lambda g: list(g.nodes) + [g.wavelength, g.ramp_time if acceleration else g.period])
 
 
+def _braking(params: SwimmerParams) -> Parameterisation:
+    """The braking gait: spline nodes, signed wavenumber k [1/m] (phase pi - 2 pi k s), T in
+    ``BRAKE_PERIOD_RANGE``."""
+    m = _spline_matrix(params)
+
+    def batch(x, params_):
+        amp = _splined(x[:, :N_NODES], m)
+        phase = math.pi - 2.0 * math.pi * x[:, N_NODES, None] * joint_positions(params_)[None, :]
+        return (amp, phase, np.zeros_like(amp), _omega(x[:, N_NODES + 1]),
+                np.full(len(x), EFFICIENCY_RAMP))
+
+    return Parameterisation(
+        "braking", "beyond the thesis", _node_names("A") + ("wavenumber", "T"),
+        (JOINT_AMPLITUDE_RANGE[0],) * N_NODES + (WAVENUMBER_RANGE[0], BRAKE_PERIOD_RANGE[0]),
+        (JOINT_AMPLITUDE_RANGE[1],) * N_NODES + (WAVENUMBER_RANGE[1], BRAKE_PERIOD_RANGE[1]),
+        Braking.name, batch,
+        lambda r: Braking(nodes=tuple(r[:N_NODES]), wavenumber=r[N_NODES], period=r[N_NODES + 1],
+                          ramp_time=EFFICIENCY_RAMP),
+        lambda g: list(g.nodes) + [g.wavenumber, g.period])
+
+
 _FACTORIES: dict[str, Callable[[SwimmerParams], Parameterisation]] = {
     "exponential": lambda params: _exponential(),
     "fourier": _fourier_like("fourier", "(4.1), bounds (4.2)", lambda p: p.n_joints, True,
@@ -285,6 +311,7 @@ _FACTORIES: dict[str, Callable[[SwimmerParams], Parameterisation]] = {
     "spline-ap": _spline_ap,
     "spline-a": lambda params: _spline_wave(params, acceleration=False),
     "acceleration": lambda params: _spline_wave(params, acceleration=True),
+    "braking": _braking,
 }
 PARAMETERISATIONS: tuple[str, ...] = tuple(_FACTORIES)
 

@@ -32,7 +32,7 @@ from swimmer_ros.physics.params import SwimmerParams
 
 _THESIS_BUDGET = {"efficiency": "200 x 600", "acceleration": "200 x 600, 10 runs",
                   "algorithms": "100 x 300, 10 runs per algorithm and speed",
-                  "parameterisations": "not stated"}
+                  "parameterisations": "not stated", "braking": "none (not in the thesis)"}
 
 
 def _fmt(value: float, digits: int = 3) -> str:

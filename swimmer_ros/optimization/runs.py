@@ -40,6 +40,7 @@ from swimmer_ros.optim import (
 )
 from swimmer_ros.optimization import plots
 from swimmer_ros.optimization.objectives import (
+    MANOEUVRES,
     OBJECTIVES,
     WORK_MODES,
     AccelerationObjective,
@@ -60,8 +61,9 @@ class RunError(SwimmerError):
 
 @dataclass(frozen=True)
 class RunSpec:
-    """objective: "efficiency" | "acceleration"; parameterisation: a PARAMETERISATIONS name;
-    algorithm: "pso" | "ga" | "cmaes"; desired_speed [m/s] (efficiency only, else None);
+    """objective: "efficiency" | "acceleration" | "braking"; parameterisation: a PARAMETERISATIONS
+    name; algorithm: "pso" | "ga" | "cmaes"; desired_speed [m/s] (efficiency; braking: the
+    speed it brakes from; acceleration: None);
     work: "absolute" | "net" (efficiency); population and iterations: the budget; seed."""
 
     objective: str
@@ -79,17 +81,19 @@ class RunSpec:
             if getattr(self, name) not in allowed:
                 raise ParameterError(f"RunSpec: {name}={getattr(self, name)!r} is not one of "
                                      f"{', '.join(allowed)}")
-        if (self.objective == "acceleration") != (self.parameterisation == "acceleration"):
-            raise ParameterError("RunSpec: the acceleration objective goes with the acceleration "
-                                 f"parameterisation, got objective={self.objective!r}, "
-                                 f"parameterisation={self.parameterisation!r}")
-        if self.objective == "efficiency":
+        own = self.objective if self.objective in MANOEUVRES else None
+        if own != (self.parameterisation if self.parameterisation in MANOEUVRES else None):
+            raise ParameterError("RunSpec: the acceleration and braking objectives go with the "
+                                 f"parameterisations of their names, got objective="
+                                 f"{self.objective!r}, parameterisation={self.parameterisation!r}")
+        if self.objective != "acceleration":
             if self.desired_speed is None:
-                raise ParameterError("RunSpec: the efficiency objective needs desired_speed")
+                raise ParameterError(f"RunSpec: the {self.objective} objective needs desired_speed")
             check_range("RunSpec", "desired_speed", self.desired_speed, 0.0, 5.0, "m/s",
                         low_open=True)
         elif self.desired_speed is not None:
-            raise ParameterError("RunSpec: desired_speed applies to the efficiency objective only")
+            raise ParameterError("RunSpec: desired_speed does not apply to the acceleration "
+                                 "objective")
         for name, low in (("population", 2), ("iterations", 1), ("seed", 0)):
             value = getattr(self, name)
             if not isinstance(value, int) or isinstance(value, bool):
@@ -148,9 +152,11 @@ def _prepare(spec: RunSpec, directory: Path, resume: bool) -> Optimizer:
 
 
 def gait_metrics(spec: RunSpec, best_x: np.ndarray) -> dict:
-    """Metrics of the best gait: steady state (efficiency) or the manoeuvre plus the steady
-    state reached by continuing the gait (acceleration)."""
+    """Metrics of the best gait: steady state (efficiency), the manoeuvre plus the steady
+    state reached by continuing the gait (acceleration), or the manoeuvre (braking)."""
     objective = spec.objective_fn()
+    if spec.objective == "braking":
+        return {"maneuver": objective.details(best_x[None, :])[0]}
     gait = objective.space.gait(best_x)
     steady = steady_state_dicts([gait])[0]
     steady["frequency"] = 1.0 / gait.period
@@ -185,8 +191,8 @@ def write_outputs(spec: RunSpec, result: OptimizationResult, directory: Path, co
 
 
 def _title(spec: RunSpec) -> str:
-    where = (f" at {spec.desired_speed:g} m/s, {spec.work} work"
-             if spec.objective == "efficiency" else "")
+    where = (f" at {spec.desired_speed:g} m/s, {spec.work} work" if spec.objective == "efficiency"
+             else f" from {spec.desired_speed:g} m/s" if spec.objective == "braking" else "")
     return f"{spec.algorithm} {spec.parameterisation} {spec.objective}{where}, seed {spec.seed}"
 
 

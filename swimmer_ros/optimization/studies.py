@@ -10,6 +10,7 @@ continues where it stopped; a larger iteration budget extends finished runs.
 | acceleration | Ch. 5.3 | acceleration gait (5.1), PSO, 10 runs (200 x 600) |
 | algorithms | Ch. 3.4 | 4-parameter gait, PSO/GA/CMA-ES, 10 runs each at 0.3 and 0.7 m/s (100 x 300) |
 | parameterisations | Ch. 4.1 | Fourier-wave, flapping, spline-AP, spline-A at 0.2/0.5/0.8 m/s (200 x 300) |
+| braking | ours | braking gait from the table's efficient 0.8 m/s gait, PSO, 3 runs (100 x 100) |
 """
 from __future__ import annotations
 
@@ -59,11 +60,15 @@ DEFAULT_BUDGETS = {
     "acceleration": Budget(200, 600, 10),    # thesis Ch. 5.3.1
     "algorithms": Budget(100, 300, 10),      # thesis Ch. 3.2.3, 3.3.3
     "parameterisations": Budget(200, 300),   # thesis: not stated
+    "braking": Budget(100, 100, 3),          # ours: ~6 ms an evaluation, about 1 min a run
 }
+BRAKING_SPEED = 0.8   # [m/s] braking starts from the efficient gait of the fastest mission leg
 STUDIES = tuple(DEFAULT_BUDGETS)
 ALL_ORDER = (("efficiency", "absolute"), ("acceleration", None), ("efficiency", "net"),
              ("algorithms", None), ("parameterisations", None))
-"""``study all``: the gait table's inputs first (absolute-work efficiency, acceleration)."""
+"""``study all``: the gait table's inputs first (absolute-work efficiency, acceleration).
+Braking is not in it: it starts from a table's efficient gait, so it runs after
+``swimmer table`` (then ``swimmer table`` again adds the braking gait)."""
 
 
 def _speed_tag(v: float) -> str:
@@ -82,9 +87,9 @@ def plan(study: str, budget: Budget, seed: int = 1,
     if study == "efficiency":
         groups = [(f"{work}_{_speed_tag(v)}", dict(desired_speed=v, work=work))
                   for work in WORK_MODES for v in EFFICIENCY_SPEEDS]
-    elif study == "acceleration":
-        groups = [("run", dict(objective="acceleration", parameterisation="acceleration",
-                               desired_speed=None))]
+    elif study in ("acceleration", "braking"):
+        groups = [("run", dict(objective=study, parameterisation=study,
+                               desired_speed=None if study == "acceleration" else BRAKING_SPEED))]
     elif study == "algorithms":
         groups = [(f"{algorithm}_{_speed_tag(v)}", dict(parameterisation="exponential",
                                                        algorithm=algorithm, desired_speed=v))
@@ -92,15 +97,16 @@ def plan(study: str, budget: Budget, seed: int = 1,
     else:
         groups = [(f"{name}_{_speed_tag(v)}", dict(parameterisation=name, desired_speed=v))
                   for name in COMPARED_PARAMETERISATIONS for v in PARAMETERISATION_SPEEDS]
-    repeats = budget.runs if study in ("acceleration", "algorithms") else 1
+    repeats = budget.runs if study in ("acceleration", "braking", "algorithms") else 1
     runs = []
     for g, (label, changes) in enumerate(groups):
         spec = replace(base, **changes)
         if spec.objective == "efficiency" and spec.work not in works:
             continue
         for r in range(repeats):
-            name = label if repeats == 1 and study != "acceleration" else (
-                f"{label}{'' if study == 'acceleration' else '_r'}{r + 1:02d}")
+            manoeuvre = study in ("acceleration", "braking")
+            name = label if repeats == 1 and not manoeuvre else (
+                f"{label}{'' if manoeuvre else '_r'}{r + 1:02d}")
             runs.append((name, replace(spec, seed=seed + 1000 * g + r)))
     return runs
 

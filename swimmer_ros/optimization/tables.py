@@ -23,11 +23,15 @@ non-decreasing (a frequency below an earlier one, from a stochastic optimum, is 
 it; the provenance counts how many were). Profiles are the joint amplitudes of each gait;
 a spline may overshoot its node bounds between nodes, so values outside [0, pi/2] rad are
 clipped and counted in the provenance.
+
+Optionally the fittest braking run (beyond the thesis, ``swimmer study braking``) becomes the
+table's braking gait, clipped the same way.
 """
 from __future__ import annotations
 
 import json
 from collections.abc import Sequence
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -35,6 +39,7 @@ import numpy as np
 from swimmer_ros import __version__
 from swimmer_ros.gaits.families import JOINT_AMPLITUDE_RANGE, gait_from_dict
 from swimmer_ros.gaits.table import GaitTable, GaitTableError
+from swimmer_ros.optimization.braking import with_brake
 from swimmer_ros.optimization.runs import HISTORY, read_history
 from swimmer_ros.physics.params import SwimmerParams
 
@@ -81,9 +86,11 @@ def _provenance(name: str, doc: dict) -> str:
 
 def build_table(efficiency: dict[str, dict], acceleration: dict[str, dict], *,
                 command: str, params: SwimmerParams = SwimmerParams(),
-                high_speeds: Sequence[float] = HIGH_SPEEDS) -> GaitTable:
+                high_speeds: Sequence[float] = HIGH_SPEEDS,
+                braking: dict[str, dict] | None = None) -> GaitTable:
     """The gait table from run documents (``study_docs`` of the efficiency and acceleration
-    studies); refuses, naming what is missing, when the inputs cannot make a table."""
+    studies, and optionally of the braking study); refuses, naming what is missing, when the
+    inputs cannot make a table."""
     finished = best_per_speed(efficiency, "absolute")
     runs = [(n, d) for n, d in finished if d["best_fitness"] >= 0]   # reached V_d
     if not runs:
@@ -97,6 +104,11 @@ def build_table(efficiency: dict[str, dict], acceleration: dict[str, dict], *,
              if d["metrics"]["steady"]["frequency"] < _AT_LIMIT * FREQUENCY_LIMIT]
     low_name, low = below[-1] if below else runs[0]
     v_low = low["spec"]["desired_speed"]
+    if v_accel <= v_low:
+        raise GaitTableError(
+            f"gait table: the acceleration gait ({accel_name}) swims {v_accel:.3g} m/s, not faster "
+            f"than the low-speed anchor ({low_name}, {v_low:g} m/s); the set points would not "
+            "rise with speed (are the runs converged?)")
     te_accel = accel["metrics"]["steady"]["te_abs"]
     high = [(n, d) for n, d in runs
             if any(abs(d["spec"]["desired_speed"] - v) < 1e-9 for v in high_speeds)
@@ -129,9 +141,14 @@ def build_table(efficiency: dict[str, dict], acceleration: dict[str, dict], *,
         "anchor_rule": "0: fastest absolute-work run below the frequency limit; middle: "
                        "absolute-work runs at 0.5-1.0 m/s at set point v/v_accel; 1: best "
                        "acceleration run at its steady speed"})
-    return GaitTable(
+    table = GaitTable(
         set_points=[a[2] for a in anchors], profiles=np.array(profiles),
         wavelengths=[gait_from_dict(a[1]["gait"]).wavelength for a in anchors],
         anchor_speeds=[a[3] for a in anchors], feedforward_speeds=speeds,
         feedforward_frequencies=frequencies, frequency_limit=FREQUENCY_LIMIT,
         provenance=provenance)
+    if not braking:
+        return table
+    brake_name, brake = max(braking.items(), key=lambda item: item[1]["best_fitness"])
+    table = replace(table, provenance={**table.provenance, "brake": _provenance(brake_name, brake)})
+    return with_brake(table, gait_from_dict(brake["gait"]), params)
