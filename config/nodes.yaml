@@ -50,8 +50,10 @@ speed_controller:
 
 navigator:
   ros__parameters:
-    lead_distance: 1.0            # R* [m]
-    k_gamma: 0.15                 # thesis
+    turning: anticipate           # R* = max(lead_distance, lead_time * speed); thesis: fixed R*
+    lead_distance: 1.0            # R* [m] (anticipate: its floor)
+    lead_time: 2.5                # [s], anticipate only
+    k_gamma: 0.25                 # thesis: 0.15 (with turning: thesis)
     gamma_max: 0.2                # [rad]
     gamma_sign: 1
     max_speed_ratio: 3.0

@@ -118,7 +118,8 @@ def test_heading_error_wraps_across_plus_minus_pi():
     out = Navigator(mission).update(0.0, 0.0, 3.1, 0.0, 0.0)
     assert out.desired_heading == pytest.approx(-math.pi + math.atan2(0.05, 1.0), abs=1e-3)
     assert out.heading_error == pytest.approx(angle_difference(3.1, out.desired_heading))
-    assert abs(out.heading_error) < 0.1 and abs(out.gamma) < 0.015
+    assert abs(out.heading_error) < 0.1
+    assert out.gamma == pytest.approx(NavigatorGains().k_gamma * out.heading_error)  # unsaturated
 
 
 def test_westward_mission_across_pi_completes_without_spurious_turns():

@@ -7,6 +7,18 @@ The swimmer steers straight at it, psi_desired = atan2(R_y, R_x) (eq. 5.8), by a
 joint offset gamma = K_gamma wrap(psi - psi_desired) (eq. 5.10), limited to
 +-gamma_max, that the gait generator adds to every joint angle (eq. 5.9).
 
+Anticipating turns
+------------------
+``turning="thesis"`` keeps R* fixed at ``lead_distance``, as eq. 5.7 is written.
+The default ``turning="anticipate"`` schedules it with the swimmer's speed,
+R* = max(lead_distance, lead_time * V): the virtual swimmer rounds a corner
+``lead_time`` seconds before the swimmer reaches it, whatever the speed, so the
+turn starts as far ahead as the loop's lags (cycle-averaged heading, offset
+filter, the body bending into its C) need at that speed. The longer lead also
+damps the path loop, which is what lets it carry a stiffer heading gain. The
+thesis's configuration is ``NavigatorGains.thesis()`` (fixed R*, K_gamma = 0.15);
+docs/control.md ("Waypoint navigation") gives the design and the measurements.
+
 Sign convention for gamma
 -------------------------
 Links are numbered head (1) to tail (n); theta_i is the absolute angle of link
@@ -48,10 +60,11 @@ from swimmer_ros.control.filters import (
 )
 from swimmer_ros.errors import check_range
 
-__all__ = ["Mission", "MissionError", "Navigator", "NavigatorGains", "NavigatorOutput"]
+__all__ = ["TURNING", "Mission", "MissionError", "Navigator", "NavigatorGains", "NavigatorOutput"]
 
 _MIN_SEGMENT = 1e-6  # m; consecutive waypoints closer than this count as duplicates
 _MIN_LEAD = 1e-9     # m; below this the virtual swimmer is "on" the swimmer
+TURNING = ("anticipate", "thesis")  # NavigatorGains.turning: R* scheduled with speed, or fixed
 
 
 class MissionError(ControlParameterError):
@@ -98,12 +111,16 @@ class Mission:
 
 @dataclass(frozen=True)
 class NavigatorGains:
-    """Tuning of :class:`Navigator`."""
+    """Tuning of :class:`Navigator`; :meth:`thesis` gives the thesis's navigator."""
 
+    turning: str = "anticipate"
+    """How R* is set: "anticipate", scheduled with speed (see :meth:`lead`); "thesis", fixed."""
     lead_distance: float = 1.0
-    """R*, the distance the virtual swimmer keeps ahead [m], in (0, inf); default one body length."""
-    k_gamma: float = 0.15
-    """Heading gain K_gamma [rad/rad], in [0, inf) (thesis: 0.15)."""
+    """R* [m], in (0, inf): the fixed lead ("thesis") or its floor ("anticipate"); one body length."""
+    lead_time: float = 2.5
+    """"anticipate" only: R* = max(lead_distance, lead_time * V) [s], in (0, inf)."""
+    k_gamma: float = 0.25
+    """Heading gain K_gamma [rad/rad], in [0, inf); the thesis uses 0.15 with its fixed R*."""
     gamma_max: float = 0.2
     """Limit on |gamma| [rad], in (0, pi/2]. A tuning placeholder."""
     gamma_sign: int = 1
@@ -113,7 +130,12 @@ class NavigatorGains:
 
     def __post_init__(self) -> None:
         owner = "NavigatorGains"
+        if self.turning not in TURNING:
+            raise ControlParameterError(f"{owner}: turning={self.turning!r} is not one of "
+                                        f"{', '.join(TURNING)}")
         check_range(owner, "lead_distance", self.lead_distance, 0.0, math.inf, "m",
+                    low_open=True, high_open=True, error=ControlParameterError)
+        check_range(owner, "lead_time", self.lead_time, 0.0, math.inf, "s",
                     low_open=True, high_open=True, error=ControlParameterError)
         check_range(owner, "k_gamma", self.k_gamma, 0.0, math.inf, "rad/rad",
                     high_open=True, error=ControlParameterError)
@@ -123,6 +145,17 @@ class NavigatorGains:
             raise ControlParameterError(f"{owner}: gamma_sign={self.gamma_sign!r} is not +1 or -1")
         check_range(owner, "max_speed_ratio", self.max_speed_ratio, 1.0, math.inf,
                     high_open=True, error=ControlParameterError)
+
+    @classmethod
+    def thesis(cls) -> NavigatorGains:
+        """The thesis's navigator (Ch. 5.4.2): fixed R* = lead_distance, K_gamma = 0.15."""
+        return cls(turning="thesis", k_gamma=0.15)
+
+    def lead(self, speed: float) -> float:
+        """R* [m] for the swimmer's speed [m/s] (negative counts as 0)."""
+        if self.turning == "thesis":
+            return self.lead_distance
+        return max(self.lead_distance, self.lead_time * max(speed, 0.0))
 
 
 @dataclass(frozen=True)
@@ -207,10 +240,10 @@ class Navigator:
         g = self.gains
         if self._s_virtual is None:
             self._s_swimmer, _ = self._project(p, 0.0, self.path_length)
-            self._s_virtual = min(self._s_swimmer + g.lead_distance, self.path_length)
+            self._s_virtual = min(self._s_swimmer + g.lead(speed), self.path_length)
         else:
             lead = float(np.hypot(*(self._point(self._s_virtual) - p)))
-            ratio = g.max_speed_ratio if lead < _MIN_LEAD else min(g.lead_distance / lead,
+            ratio = g.max_speed_ratio if lead < _MIN_LEAD else min(g.lead(speed) / lead,
                                                                    g.max_speed_ratio)
             self._s_virtual = min(self._s_virtual + max(speed, 0.0) * ratio * dt, self.path_length)
         self._s_swimmer, cross_track = self._project(p, self._s_swimmer, self._s_virtual)

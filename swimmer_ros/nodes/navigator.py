@@ -3,7 +3,9 @@
 Wraps :class:`~swimmer_ros.control.navigator.Navigator` (virtual swimmer, thesis
 Ch. 5.4.2), fed with the centre-of-mass position from ``odom`` and the
 cycle-averaged heading and speed of :class:`~swimmer_ros.control.feedback.SwimmerFeedback`
-(window: one period of ``gait/frequency``). A mission is a ``mission``
+(window: one period of ``gait/frequency``); parameter ``turning`` picks how the
+lead R* is set (``anticipate``, scheduled with speed, or ``thesis``, fixed; see
+:class:`~swimmer_ros.control.navigator.NavigatorGains`). A mission is a ``mission``
 nav_msgs/Path in frame ``odom`` (or no frame); each pose's ``position.z`` is a
 desired speed [m/s] (see :mod:`swimmer_ros.nodes.conversions`: 0 on a pose
 before the last = ``default_speed``; on the last pose, the speed after
@@ -43,7 +45,11 @@ from swimmer_ros.nodes import qos
 from swimmer_ros.nodes.parameters import ParameterBinding, Spec, build_dataclass, dataclass_specs
 
 _GAIN_DOCS = {
-    "lead_distance": ("R*, distance the virtual swimmer keeps ahead [m]", 0.0, 100.0),
+    "turning": ("R*: anticipate (scheduled with speed) or thesis (fixed lead_distance)", None,
+                None),
+    "lead_distance": ("R*, distance the virtual swimmer keeps ahead (anticipate: at least) [m]",
+                      0.0, 100.0),
+    "lead_time": ("anticipate: R* = max(lead_distance, lead_time * speed) [s]", 0.0, 60.0),
     "k_gamma": ("heading gain K_gamma [rad/rad]", 0.0, 100.0),
     "gamma_max": ("limit on the turning offset [rad]", 0.0, math.pi / 2),
     "gamma_sign": ("+1 thesis sign of gamma, -1 flipped", -1, 1),
