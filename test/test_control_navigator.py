@@ -81,6 +81,30 @@ def test_virtual_swimmer_settles_lead_distance_ahead_on_a_straight_path():
     assert outputs[-1].complete
 
 
+def test_lead_is_fixed_for_the_thesis_and_scheduled_with_speed_when_anticipating():
+    anticipate = NavigatorGains(lead_distance=1.0, lead_time=2.5)
+    thesis = NavigatorGains.thesis()
+    assert (thesis.turning, thesis.k_gamma, thesis.lead_distance) == ("thesis", 0.15, 1.0)
+    speeds = [-0.3, 0.0, 0.2, 0.4, 0.6, 0.8]
+    assert [anticipate.lead(v) for v in speeds] == pytest.approx([1.0, 1.0, 1.0, 1.0, 1.5, 2.0])
+    assert [thesis.lead(v) for v in speeds] == [1.0] * len(speeds)
+
+
+@pytest.mark.parametrize("turning, speed, ahead", [
+    ("anticipate", 0.3, 1.0), ("anticipate", 0.6, 1.5), ("anticipate", 0.8, 2.0),
+    ("thesis", 0.3, 1.0), ("thesis", 0.8, 1.0),
+])
+def test_turn_starts_the_scheduled_lead_before_the_corner(turning, speed, ahead):
+    """On the path at a constant speed, the desired heading first leaves the leg when the
+    virtual swimmer rounds the corner: R* before it, i.e. lead_time ahead when anticipating."""
+    mission = Mission([[0.0, 0.0], [10.0, 0.0], [10.0, 10.0]], [speed, speed, 0.0])
+    gains = NavigatorGains(turning=turning, lead_distance=1.0, lead_time=2.5)
+    states, outputs = fly(mission, gains, speed=speed, duration=40.0, follow_heading=True)
+    first = next(i for i, o in enumerate(outputs) if abs(o.desired_heading) > 1e-9)
+    assert 10.0 - states[first, 0] == pytest.approx(ahead, abs=speed * DT + 1e-9)
+    assert outputs[first - 1].lead == pytest.approx(ahead + speed * DT, rel=1e-3)
+
+
 def test_unicycle_turns_at_a_corner_and_completes():
     mission = Mission([[0.0, 0.0], [6.0, 0.0], [6.0, 6.0]], [0.5, 0.5, 0.0], acceptance_radius=0.3)
     states, outputs = fly(mission)
@@ -189,6 +213,8 @@ def test_mission_arrays_are_read_only_copies():
 
 @pytest.mark.parametrize("kwargs, message", [
     ({"lead_distance": 0.0}, r"lead_distance=0.0 m is outside \(0(\.0)?, inf\)"),
+    ({"lead_time": 0.0}, r"lead_time=0.0 s is outside \(0(\.0)?, inf\)"),
+    ({"turning": "sideways"}, r"turning='sideways' is not one of anticipate, thesis"),
     ({"k_gamma": -0.1}, r"k_gamma=-0.1 rad/rad is outside \[0(\.0)?, inf\)"),
     ({"gamma_max": 2.0}, r"gamma_max=2.0 rad is outside \(0(\.0)?, 1.57"),
     ({"gamma_sign": 0}, r"gamma_sign=0 is not \+1 or -1"),

@@ -1,0 +1,54 @@
+"""The navigator node's turning parameters: declared from NavigatorGains, refused with the core's
+reason, handed to a running mission, and config/nodes.yaml in step with the defaults."""
+from __future__ import annotations
+
+import dataclasses
+from pathlib import Path
+
+import pytest
+import yaml
+
+rclpy = pytest.importorskip("rclpy")
+
+from rclpy.parameter import Parameter  # noqa: E402
+
+from swimmer_ros.control.navigator import NavigatorGains  # noqa: E402
+from swimmer_ros.nodes import conversions as conv  # noqa: E402
+from swimmer_ros.nodes.navigator import NavigatorNode, _specs  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+@pytest.fixture
+def node():
+    ctx = rclpy.Context()
+    rclpy.init(context=ctx)
+    n = NavigatorNode(context=ctx)
+    yield n
+    n.destroy_node()
+    rclpy.try_shutdown(context=ctx)
+
+
+def test_nodes_yaml_navigator_section_matches_the_declared_defaults():
+    section = yaml.safe_load((ROOT / "config" / "nodes.yaml").read_text())["navigator"][
+        "ros__parameters"]
+    defaults = {s.name: s.default for s in _specs()}
+    assert set(section) <= set(defaults)
+    assert {f.name for f in dataclasses.fields(NavigatorGains)} <= set(section)
+    assert {name: defaults[name] for name in section} == section
+
+
+def test_turning_parameter_is_refused_with_the_reason_and_reaches_a_running_mission(node):
+    assert node.get_parameter("turning").value == "anticipate"
+    assert node.describe_parameter("turning").type == Parameter.Type.STRING.value
+    bad = node.set_parameters([Parameter("turning", value="sideways")])[0]
+    assert not bad.successful
+    assert "turning='sideways' is not one of anticipate, thesis" in bad.reason
+    bad = node.set_parameters([Parameter("lead_time", value=0.0)])[0]
+    assert not bad.successful and "lead_time=0.0 s is outside (0" in bad.reason
+    node._on_mission(conv.to_path([(0.0, 0.0, 0.4), (5.0, 0.0, 0.0)]))
+    assert node.active and node._navigator.gains == NavigatorGains()
+    good = node.set_parameters([Parameter("turning", value="thesis"),
+                                Parameter("lead_time", value=4.0)])
+    assert all(r.successful for r in good)
+    assert node._navigator.gains == NavigatorGains(turning="thesis", lead_time=4.0)
