@@ -38,15 +38,15 @@ from std_srvs.srv import Trigger
 
 from swimmer_ros.control.feedback import SwimmerFeedback
 from swimmer_ros.control.filters import ControlInputError
-from swimmer_ros.control.navigator import Mission, Navigator, NavigatorGains
+from swimmer_ros.control.navigator import TURNING, Mission, Navigator, NavigatorGains
 from swimmer_ros.errors import ParameterError, SwimmerError, check_range
 from swimmer_ros.nodes import conversions as conv
 from swimmer_ros.nodes import qos
 from swimmer_ros.nodes.parameters import ParameterBinding, Spec, build_dataclass, dataclass_specs
 
 _GAIN_DOCS = {
-    "turning": ("R*: anticipate (scheduled with speed) or thesis (fixed lead_distance)", None,
-                None),
+    "turning": (f"how R* is set, one of {', '.join(TURNING)}: anticipate scales it with "
+                f"speed (lead_time), thesis keeps lead_distance", None, None),
     "lead_distance": ("R*, distance the virtual swimmer keeps ahead (anticipate: at least) [m]",
                       0.0, 100.0),
     "lead_time": ("anticipate: R* = max(lead_distance, lead_time * speed) [s]", 0.0, 60.0),
