@@ -148,7 +148,8 @@ class NavigatorGains:
 
     @classmethod
     def thesis(cls) -> NavigatorGains:
-        """The thesis's navigator (Ch. 5.4.2): fixed R* = lead_distance, K_gamma = 0.15."""
+        """The thesis's navigator (Ch. 5.4.2): fixed R* = lead_distance (the thesis gives no
+        value; 1 m is ours), K_gamma = 0.15."""
         return cls(turning="thesis", k_gamma=0.15)
 
     def lead(self, speed: float) -> float:
