@@ -28,7 +28,7 @@ gait_generator:
   ros__parameters:
     publish_rate: 10.0            # refresh when no set point arrives [Hz of sim time]
     horizon: 0.6                  # [s] (also the slack for late deliveries)
-    point_interval: 0.2           # [s] (quintic: < 1e-3 of the amplitude at 1.5 Hz)
+    point_interval: 0.05          # [s] (quintic between points: the 0.1 s command followers need < 0.1 s)
     link_length: 0.1              # must match the plant's swimmer.link_length [m]
     joint_prefix: joint_
     set_point_time_constant: 0.1  # [s]

@@ -66,7 +66,7 @@ class TrajectorySettings:
 
     publish_rate: float = 10.0
     horizon: float = 0.6
-    point_interval: float = 0.2
+    point_interval: float = 0.05
 
     def __post_init__(self) -> None:
         o = "TrajectorySettings"
