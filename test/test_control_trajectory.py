@@ -141,3 +141,27 @@ def test_sampling_many_times_at_once_matches_one_at_a_time_across_a_switch():
     np.testing.assert_allclose(many.sample(times), expected, rtol=0, atol=1e-12)
     assert not many.waiting
     assert many.sample(np.empty(0)).shape == (0, 3, N)
+
+
+def test_the_default_trajectory_follows_a_burst_and_a_brake_of_the_committed_table():
+    """The gait generator node's default point interval must resolve its own 0.1 s command
+    followers: with 0.2 s points the quintic pieces were 0.15 rad off after a burst-to-brake
+    switch, and through the graph the start overshot and burst twice."""
+    pytest.importorskip("rclpy")
+    from swimmer_ros.control.gait_generator import GaitGenerator
+    from swimmer_ros.gaits.table import GaitTable
+    from swimmer_ros.nodes.gait_generator import TrajectorySettings
+    from swimmer_ros.resources import config_path
+
+    table = GaitTable.read_yaml(config_path("gait_table.yaml"))
+    settings = TrajectorySettings()
+    generator, follower = GaitGenerator(table), TrajectoryFollower(table.n_joints)
+    for t0, command in ((0.0, (1.0, 1.0, 0.0, 0.0)), (0.5, (0.0, 0.8, 0.0, 1.0)),
+                        (1.0, (0.3, 0.9, 0.1, 0.0))):
+        generator.command(t0, *command)
+        follower.set_trajectory(Trajectory.from_motion(generator.joints_at, t0, settings.horizon,
+                                                       settings.point_interval,
+                                                       include_start=False), t0)
+        times = np.linspace(t0, t0 + 0.5, 101)[1:]
+        error = np.abs(follower.sample(times)[:, 0] - generator.joints_at(times)[:, 0]).max()
+        assert error < 0.02, (t0, error)
