@@ -1,6 +1,4 @@
 """Pure parts of the recording core: schema text, QoS, CDR peeks, metadata.yaml."""
-import struct
-
 import pytest
 import yaml
 
@@ -12,7 +10,6 @@ from swimmer_ros.recording import (
     RecordingError,
     RecordingOptionError,
 )
-from swimmer_ros.recording.cdr import header_stamp_ns
 from swimmer_ros.recording.metadata import (
     FileStats,
     TopicInfo,
@@ -74,7 +71,6 @@ def test_schema_from_explicit_search_path(tmp_path):
         "# gait\nfloat64 amplitude  # [rad]\nPhase[] phases\nuint8 MODE_A=1\n"
         f"\n{SEPARATOR}\nMSG: eel_msgs/Phase\nfloat64 value\n")
     assert defs.type_hash("eel_msgs/msg/Gait") == ""
-    assert not defs.has_header("eel_msgs/msg/Gait")
 
 
 def test_missing_definition_names_type_and_places(tmp_path):
@@ -92,24 +88,10 @@ def test_bad_type_name_is_refused():
     assert normalise_type_name("sensor_msgs/JointState") == "sensor_msgs/msg/JointState"
 
 
-def test_type_hash_and_header_detection():
+def test_type_hash():
     defs = MessageDefinitions()
     assert defs.type_hash("sensor_msgs/msg/JointState").startswith("RIHS01_")
     assert defs.type_hash("std_msgs/msg/String") != defs.type_hash("sensor_msgs/msg/JointState")
-    assert defs.has_header("nav_msgs/msg/Odometry")
-    assert not defs.has_header("geometry_msgs/msg/Twist")
-
-
-@pytest.mark.parametrize("order,encap", [("<", b"\x00\x01\x00\x00"), (">", b"\x00\x00\x00\x00")])
-def test_header_stamp_read_in_either_byte_order(order, encap):
-    data = encap + struct.pack(f"{order}iI", 12, 345) + b"\x00" * 8
-    assert header_stamp_ns(data) == 12_000_000_345
-
-
-def test_header_stamp_absent_for_unset_or_foreign_encodings():
-    assert header_stamp_ns(b"\x00\x01\x00\x00" + b"\x00" * 8) is None
-    assert header_stamp_ns(b"\x00\x09\x00\x00" + struct.pack("<iI", 1, 2)) is None
-    assert header_stamp_ns(b"\x00\x01\x00") is None
 
 
 def test_qos_round_trip_through_channel_yaml():

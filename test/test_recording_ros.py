@@ -17,6 +17,7 @@ import pytest
 import rclpy
 from rclpy.executors import SingleThreadedExecutor
 from rosbags.typesys import Stores, get_typestore
+from test_recording_roundtrip import stored_log_times
 
 from swimmer_ros.recording import (
     BagWriter,
@@ -134,20 +135,29 @@ def _decoded(reader, topic):
 def test_every_published_message_is_recorded(tmp_path, js_rate, odom_rate, seconds):
     recorder = _start_recorder(tmp_path, "/joint_states", "/odom", "--flush-interval", "0.1")
     n_js, n_odom = int(js_rate * seconds), int(odom_rate * seconds)
+    before = time.time_ns()
     _publish(tmp_path, [[{"name": "/joint_states", "kind": "js", "rate": js_rate, "count": n_js,
                 "depth": 1000},
                {"name": "/odom", "kind": "odom", "rate": odom_rate, "count": n_odom,
                 "reliability": "RELIABLE", "depth": 100}]])
     assert _stop(recorder) == 0, _log(tmp_path)
     assert f"recorded {n_js + n_odom} messages" in _log(tmp_path)
+    after = time.time_ns()
+    for path in (tmp_path / "bag").glob("*.mcap"):
+        for log_times in stored_log_times(path.read_bytes()):
+            assert log_times == sorted(log_times)
     with RecordingReader(tmp_path / "bag") as reader:
         assert not reader.recovered
         assert reader.message_counts == {"/joint_states": n_js, "/odom": n_odom}
         for topic in ("/joint_states", "/odom"):
             decoded = _decoded(reader, topic)
             assert [int(d.header.frame_id) for _, d in decoded] == list(range(len(decoded)))
-            assert [m.publish_time_ns for m, _ in decoded] == [
-                1_000_000_000 + i for i in range(len(decoded))]
+            # publish time: the send time on the system clock, as rosbag2 stores it (the
+            # header stamps, 1 s + i ns, are another clock).
+            sent = np.array([m.publish_time_ns for m, _ in decoded])
+            lag = np.array([m.log_time_ns for m, _ in decoded]) - sent
+            assert before <= sent.min() and sent.max() <= after, (before, sent.min(), after)
+            assert np.all(np.diff(sent) >= 0) and np.all(lag >= 0) and lag.max() < 5e9
         js = [d for _, d in _decoded(reader, "/joint_states")]
         assert [list(d.position) for d in js[:3]] == [[0.0, 1.0], [0.5, 1.0], [1.0, 1.0]]
         # What the graph tells of a publisher's QoS (history and depth are not discovered).

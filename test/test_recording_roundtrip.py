@@ -7,12 +7,13 @@ import argparse
 import hashlib
 import io
 import threading
-import time
 
 import numpy as np
 import pytest
 import yaml
 from mcap.reader import make_reader
+from mcap.records import Chunk, Message
+from mcap.stream_reader import StreamReader, breakup_chunk
 from rclpy.serialization import deserialize_message
 from rosbags.rosbag2 import Reader as RosbagsReader
 from rosbags.typesys import Stores, get_typestore
@@ -88,6 +89,23 @@ def write_sample(writer, messages):
         writer.write(topic, TS.serialize_cdr(msg, typ), log_t, pub_t, sequence=k)
 
 
+def stored_log_times(data: bytes) -> list[list[int]]:
+    """Log times in the order the file stores them: one list per chunk, and one per run of
+    unchunked messages."""
+    groups: list[list[int]] = []
+    loose = False  # the last record was an unchunked message
+    for record in StreamReader(io.BytesIO(data), emit_chunks=True).records:
+        if isinstance(record, Chunk):
+            groups.append([m.log_time for m in breakup_chunk(record)
+                           if isinstance(m, Message)])
+        elif isinstance(record, Message):
+            if not loose:
+                groups.append([])
+            groups[-1].append(record.log_time)
+        loose = isinstance(record, Message)
+    return groups
+
+
 MODES = [(c, s) for c in ("zstd", "lz4", "none") for s in (1 << 20, 600, None)]
 
 
@@ -110,6 +128,28 @@ def test_stream_round_trip_every_mode(compression, chunk_size):
         assert canonical(TS.deserialize_cdr(rec.data, typ)) == canonical(msg)
     first = deserialize_message(got[0].data, RclpyJointState)
     assert canonical(first) == canonical(messages[0][2])
+
+
+@pytest.mark.parametrize("chunk_size", [1 << 20, 600, None])
+def test_each_chunk_is_stored_in_log_time_order(chunk_size):
+    """Messages handed over out of order (a recorder drains one topic's queue, then the
+    next) are stored in log-time order within each chunk; equal times keep their order."""
+    rng = np.random.default_rng(3)
+    messages = sample()
+    order = np.argsort(np.arange(len(messages)) + rng.uniform(0, 12, len(messages)))
+    shuffled = [messages[k] for k in order]
+    shuffled[5:5] = [shuffled[4]]  # a duplicate of the same log time
+    buf = io.BytesIO()
+    with McapWriter(buf, chunk_size=chunk_size) as writer:
+        write_sample(writer, shuffled)
+    groups = stored_log_times(buf.getvalue())
+    assert sum(map(len, groups)) == len(shuffled)
+    assert len(groups) > 10 if chunk_size == 600 else len(groups) == 1
+    for log_times in groups:
+        assert log_times == sorted(log_times)
+    with RecordingReader(io.BytesIO(buf.getvalue())) as reader:
+        stored = [(m.log_time_ns, m.sequence) for m in reader.messages()]
+    assert stored == sorted((m[3], k) for k, m in enumerate(shuffled))  # ties: arrival order
 
 
 @pytest.mark.parametrize("compression,chunk_size", [("zstd", 1 << 20), ("lz4", 600),
@@ -234,24 +274,93 @@ def _recorded_bytes(tmp_path):
     return tmp_path / "play.mcap"
 
 
+class FakeClock:
+    """Monotonic time [ns] that moves only when the player waits: timing without load."""
+
+    def __init__(self, t0=5_000_000_000):
+        self.t = t0
+
+    def now_ns(self):
+        return self.t
+
+    def wait(self, stop, timeout_s):
+        self.t += round(timeout_s * 1e9)
+        return stop.is_set()
+
+
 def test_player_keeps_relative_timing_at_rate(tmp_path):
     path = _recorded_bytes(tmp_path)
     digest = hashlib.sha256(path.read_bytes()).hexdigest()
+    fake = FakeClock()
     seen = []
     clock = []
     with RecordingReader(path) as reader:
-        player = Player(reader, PlaybackOptions(rate=4.0, clock_hz=200.0),
-                        lambda m: seen.append((time.monotonic_ns(), m)),
-                        publish_clock=clock.append)
-        assert player.run() == 40
+        player = Player(reader, PlaybackOptions(rate=4.0, clock_hz=200.0, delay_s=0.5),
+                        lambda m: seen.append((fake.now_ns(), m)),
+                        publish_clock=lambda t: clock.append((fake.now_ns(), t)),
+                        now_ns=fake.now_ns, wait=fake.wait)
+        assert player.run() == 40 and player.clock_source == "generated"
     assert hashlib.sha256(path.read_bytes()).hexdigest() == digest
-    wall = np.array([w for w, _ in seen], dtype=float)
-    bag = np.array([m.log_time_ns for _, m in seen], dtype=float)
-    error = (wall - wall[0]) - (bag - bag[0]) / 4.0
-    assert np.median(np.abs(error)) < 2e6 and np.max(np.abs(error)) < 20e6  # [ns]
-    assert (wall[-1] - wall[0]) == pytest.approx(290e6 / 4, abs=20e6)
-    assert clock == sorted(clock) and clock[0] >= T0 and clock[-1] <= T0 + 300_000_000
-    assert len(clock) == pytest.approx(0.0725 * 200, abs=6)
+    wall = np.array([w for w, _ in seen])
+    bag = np.array([m.log_time_ns for _, m in seen])
+    assert wall[0] == 5_500_000_000  # after the delay
+    assert np.abs((wall - wall[0]) - (bag - bag[0]) / 4.0).max() <= 1  # [ns]
+    # Every 5 ms of wall time, the bag time at 4x, up to the last message (290 ms of bag).
+    assert [w - wall[0] for w, _ in clock] == [5_000_000 * k for k in range(len(clock))]
+    assert [t for _, t in clock] == [T0 + 20_000_000 * k for k in range(len(clock))]
+    assert len(clock) == 290 // 20 + 1
+
+
+def _clock_bag(path, *, with_clock):
+    """/odom at 50 Hz of log time (wall) and, with ``with_clock``, /clock at 100 Hz carrying
+    the sim time, which starts at 0 as a plant's does."""
+    clock_type = "rosgraph_msgs/msg/Clock"
+    with BagWriter(path) as bag:
+        bag.add_topic("/odom", ODOM)
+        if with_clock:
+            bag.add_topic("/clock", clock_type)
+        for i in range(100):
+            if with_clock:
+                sim = T["builtin_interfaces/msg/Time"](sec=i // 100, nanosec=i % 100 * 10**7)
+                bag.write("/clock", TS.serialize_cdr(T[clock_type](clock=sim), clock_type),
+                          T0 + i * 10_000_000)
+            if i % 2 == 0:
+                bag.write("/odom", TS.serialize_cdr(odometry(i), ODOM), T0 + i * 10_000_000 + 1)
+
+
+@pytest.mark.parametrize("topics", [None, ["/odom"]])
+def test_player_replays_the_recorded_clock_and_no_other(tmp_path, topics):
+    """A recording that holds /clock gives one clock on replay, the recorded one, also when
+    only other topics are asked for; a second, generated clock would interleave with it."""
+    _clock_bag(tmp_path / "sim", with_clock=True)
+    fake = FakeClock()
+    seen, generated = [], []
+    with RecordingReader(tmp_path / "sim") as reader:
+        player = Player(reader, PlaybackOptions(rate=2.0, clock_hz=40.0), seen.append,
+                        publish_clock=generated.append, topics=topics,
+                        now_ns=fake.now_ns, wait=fake.wait)
+        assert player.clock_source == "recorded" and player.topics == ["/clock", "/odom"]
+        assert player.run() == 150
+    assert generated == []
+    clock = [TS.deserialize_cdr(m.data, m.type).clock for m in seen if m.topic == "/clock"]
+    assert [c.sec * 10**9 + c.nanosec for c in clock] == [i * 10_000_000 for i in range(100)]
+    with RecordingReader(tmp_path / "sim") as reader:
+        player = Player(reader, PlaybackOptions(), seen.append, publish_clock=generated.append,
+                        topics=["/odom"])
+        assert player.clock_source is None and player.topics == ["/odom"]
+
+
+def test_player_generates_a_clock_for_a_recording_without_one(tmp_path):
+    _clock_bag(tmp_path / "wall", with_clock=False)
+    fake = FakeClock()
+    generated = []
+    with RecordingReader(tmp_path / "wall") as reader:
+        player = Player(reader, PlaybackOptions(rate=2.0, clock_hz=40.0), lambda m: None,
+                        publish_clock=generated.append, now_ns=fake.now_ns, wait=fake.wait)
+        assert player.clock_source == "generated" and player.topics == ["/odom"]
+        assert player.run() == 50
+    # 25 ms of wall time per tick, 50 ms of bag time at 2x, over the bag's 980 ms.
+    assert generated == [T0 + 1 + 50_000_000 * k for k in range(980 // 50 + 1)]
 
 
 def test_player_start_offset_topics_and_loop(tmp_path):

@@ -21,7 +21,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("-m", "--remap", action="append", default=[], metavar="FROM:=TO",
                         help="publish topic FROM as TO (repeatable)")
     parser.add_argument("--clock", nargs="?", type=float, const=40.0, default=0.0, metavar="HZ",
-                        help="publish /clock from the recording (default 40 Hz when given)")
+                        help="publish one /clock: the recorded one when the recording holds "
+                             "/clock, else the bag time at HZ (default 40 Hz when given)")
     parser.add_argument("--delay", type=float, default=0.0, metavar="SECONDS",
                         help="wait this long after creating publishers before playing")
     parser.add_argument("--wait-for-subscribers", type=float, default=0.0, metavar="SECONDS",

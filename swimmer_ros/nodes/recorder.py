@@ -1,7 +1,8 @@
 """Recorder node: raw CDR subscriptions written to a bag by :class:`BagWriter`.
 
 The node only finds topics, subscribes with ``raw=True`` and hands each message
-with its receive time (log time) and header stamp or source time (publish time)
+with its receive time (log time) and the rmw send time (publish time, as
+rosbag2 stores it: ``ros2 bag play --message-order sent`` and PlotJuggler use it)
 to the writer. Topics are looked for every polling interval, so topics that
 appear later are recorded too; a topic whose type has no definition or cannot
 be imported is logged once and listed in :attr:`RecorderNode.unrecorded`.
@@ -37,7 +38,6 @@ from rclpy.topic_or_service_is_hidden import topic_or_service_is_hidden
 
 from swimmer_ros.cli import record_cmd
 from swimmer_ros.recording.bag import BagWriter
-from swimmer_ros.recording.cdr import header_stamp_ns
 from swimmer_ros.recording.errors import RecordingError, RecordingOptionError
 from swimmer_ros.recording.qos import QosProfile, request_profile
 
@@ -119,16 +119,15 @@ def stop_on_signals() -> tuple[threading.Event, Callable[[], None]]:
 class _TopicSink:
     """Subscription callback of one topic: writes the message and drains the queue."""
 
-    def __init__(self, node: RecorderNode, topic: str, has_header: bool, msg_type: type) -> None:
+    def __init__(self, node: RecorderNode, topic: str, msg_type: type) -> None:
         self.node = node
         self.topic = topic
-        self.has_header = has_header
         self.msg_type = msg_type
         self.subscription: Subscription | None = None
         self.request: QosProfile | None = None
 
     def __call__(self, data: bytes, info: MessageInfo) -> None:
-        self.node.write(self.topic, data, info, self.has_header)
+        self.node.write(self.topic, data, info)
         sub = self.subscription
         if sub is None:
             return
@@ -139,7 +138,7 @@ class _TopicSink:
                 taken = sub.handle.take_message(sub.msg_type, True)
                 if taken is None:
                     break
-                self.node.write(self.topic, taken[0], taken[1], self.has_header)
+                self.node.write(self.topic, taken[0], taken[1])
 
 
 class RecorderNode(Node):
@@ -209,11 +208,10 @@ class RecorderNode(Node):
                 cls = message_class(types[0])
                 self.writer.add_topic(topic, types[0], offered_qos=[
                     from_rclpy_qos(p.qos_profile) for p in publishers])
-                has_header = self.writer.definitions.has_header(types[0])
             except (ImportError, RecordingError) as exc:
                 self._refuse(topic, str(exc))
                 continue
-            sink = _TopicSink(self, topic, has_header, cls)
+            sink = _TopicSink(self, topic, cls)
             sink.request = request_profile(self.writer.topics[topic].offered_qos, self._depth)
             sink.subscription = self.create_subscription(cls, topic, sink,
                                                          to_rclpy_qos(sink.request), raw=True)
@@ -239,15 +237,15 @@ class RecorderNode(Node):
         self.get_logger().info(f"{topic}: a publisher offers {request.reliability}/"
                                f"{request.durability}; subscribed again to match it")
 
-    def write(self, topic: str, data: bytes, info: MessageInfo, has_header: bool) -> None:
-        """Write one received message: log time = receive time, publish time = header stamp."""
+    def write(self, topic: str, data: bytes, info: MessageInfo) -> None:
+        """Write one received message: log time = receive time (on the node's clock, so sim
+        time under ``use_sim_time``), publish time = the rmw send time [ns since epoch]."""
+        received = info.get("received_timestamp") or time.time_ns()
         clock = self.get_clock()
-        if clock.ros_time_is_active:
-            log_time = clock.now().nanoseconds
-        else:
-            log_time = info.get("received_timestamp") or time.time_ns()
-        publish_time = (header_stamp_ns(data) if has_header else None) or info.get(
-            "source_timestamp") or log_time
+        log_time = clock.now().nanoseconds if clock.ros_time_is_active else received
+        # rmw gives 0 where the middleware does not tell the send time (rosbag2 then stores
+        # 0); the system receive time is the closest value on the same clock.
+        publish_time = info.get("source_timestamp") or received
         self.writer.write(topic, data, log_time, publish_time,
                           info.get("publication_sequence_number") or 0)
 

@@ -2,9 +2,10 @@
 
 One publisher per replayed topic (remappable), with the QoS the recorded
 publishers offered (rosbag2's choice, :func:`playback_profile`); raw CDR is
-published as recorded, never re-serialised. ``/clock`` carries the bag time
-when asked, so nodes with ``use_sim_time`` follow the recording. Playback runs
-in its own thread; the file is only read.
+published as recorded, never re-serialised. With ``--clock``, ``/clock`` carries
+the recorded clock when the bag holds one, else the bag time at the rate asked
+(:class:`Player`), so nodes with ``use_sim_time`` follow the recording. Playback
+runs in its own thread; the file is only read.
 """
 from __future__ import annotations
 
@@ -31,7 +32,7 @@ from swimmer_ros.nodes.recorder import (
     to_rclpy_qos,
 )
 from swimmer_ros.recording.errors import RecordingError, RecordingOptionError
-from swimmer_ros.recording.playback import PlaybackOptions, Player
+from swimmer_ros.recording.playback import CLOCK_TOPIC, PlaybackOptions, Player
 from swimmer_ros.recording.qos import playback_profile
 from swimmer_ros.recording.reader import RecordedMessage, RecordingReader
 
@@ -61,8 +62,10 @@ class ReplayerNode(Node):
             if name not in reader.topics:
                 raise RecordingOptionError(f"topic {name} is not in the recording; it has "
                                            f"{sorted(reader.topics)}")
+        self.player = Player(reader, options, self._publish, publish_clock=self._publish_clock,
+                             topics=selected)
         self._topic_pubs = {}
-        for name in selected:
+        for name in self.player.topics:
             info = reader.topics[name]
             try:
                 cls = message_class(info.type)
@@ -70,10 +73,8 @@ class ReplayerNode(Node):
                 raise RecordingError(f"cannot replay {name}: {exc}") from None
             self._topic_pubs[name] = self.create_publisher(
                 cls, remap.get(name, name), to_rclpy_qos(playback_profile(info.offered_qos)))
-        self._clock_pub = (self.create_publisher(Clock, "/clock", CLOCK_QOS)
-                           if options.clock_hz > 0 else None)
-        self.player = Player(reader, options, self._publish, publish_clock=self._publish_clock,
-                             topics=selected)
+        self._clock_pub = (self.create_publisher(Clock, CLOCK_TOPIC, CLOCK_QOS)
+                           if self.player.clock_source == "generated" else None)
         self._stop = threading.Event()
         self._thread = threading.Thread(target=self._play, name="replay", daemon=True)
         self.error: Exception | None = None
@@ -133,6 +134,9 @@ def run_replayer(args: argparse.Namespace, ros_args: list[str] | None = None) ->
         try:
             node = ReplayerNode(reader, options, topics=args.topics, remap=remap,
                                 wait_for_subscribers_s=args.wait_for_subscribers)
+            if args.clock and node.player.clock_source == "recorded":
+                print(f"{CLOCK_TOPIC}: replaying the recorded clock (the rate "
+                      f"{args.clock:g} Hz applies to recordings without one)", file=sys.stderr)
             executor = SingleThreadedExecutor()
             executor.add_node(node)
             node.start()

@@ -1,9 +1,15 @@
 """Timing of a replay: when each recorded message is due, and the bag time in between.
 
 A message logged at ``t`` is due ``(t - t0) / rate`` after the play started,
-where ``t0`` is the first log time plus the start offset. The bag clock (for
-``/clock``) reads ``t0 + rate * elapsed``. The player only calls the functions
-it is given, so it runs without ROS; the replayer node hands it publishers.
+where ``t0`` is the first log time plus the start offset. The player only calls
+the functions it is given (publishers, a clock, a wait), so it runs without ROS
+and with a fake clock; the replayer node hands it publishers.
+
+One clock on ``/clock``: a recording that holds ``/clock`` (a sim-time graph
+records the plant's clock) replays it as recorded, in its place among the
+other messages; only a recording without one gets a generated bag clock,
+``t0 + rate * elapsed`` at ``clock_hz``. Publishing both would interleave two
+clocks, the sim time and the log time, and make time jump back and forth.
 """
 from __future__ import annotations
 
@@ -11,10 +17,13 @@ import threading
 import time
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass
+from typing import Literal
 
 from swimmer_ros.errors import check_range
 from swimmer_ros.recording.errors import RecordingOptionError
 from swimmer_ros.recording.reader import RecordedMessage, RecordingReader
+
+CLOCK_TOPIC = "/clock"
 
 
 @dataclass(frozen=True)
@@ -24,7 +33,8 @@ class PlaybackOptions:
     :param rate: speed factor (2.0 plays twice as fast), in (0, 1000].
     :param start_offset_s: skip this much of the recording's start [s], >= 0.
     :param loop: start over at the end until stopped.
-    :param clock_hz: publish the bag time at this rate [Hz]; 0 publishes none.
+    :param clock_hz: publish a clock: the recorded ``/clock`` when there is one, else the
+        bag time at this rate [Hz]; 0 publishes none.
     :param delay_s: wait this long before the first message [s], e.g. for subscribers to match.
     """
 
@@ -45,28 +55,44 @@ class PlaybackOptions:
                     error=RecordingOptionError)
 
 
+def _wait_on_event(stop: threading.Event, timeout_s: float) -> bool:
+    return stop.wait(timeout_s)
+
+
 class Player:
     """Calls ``publish`` for each message when it is due, and ``publish_clock`` with bag time.
 
     :param reader: the recording (messages are read lazily, in log-time order).
     :param options: timing options.
     :param publish: called with each due message.
-    :param publish_clock: called with the bag time [ns] at ``options.clock_hz``.
-    :param topics: topics to replay (default all).
+    :param publish_clock: called with the bag time [ns] at ``options.clock_hz`` when the
+        clock is generated (see :attr:`clock_source`).
+    :param topics: topics to replay (default all); with ``clock_hz`` a recorded ``/clock``
+        is replayed too.
     :param now_ns: monotonic clock [ns].
+    :param wait: ``wait(stop, timeout_s)`` sleeps up to ``timeout_s`` [s] and returns whether
+        ``stop`` is set; default ``stop.wait``.
     """
 
     def __init__(self, reader: RecordingReader, options: PlaybackOptions,
                  publish: Callable[[RecordedMessage], None], *,
                  publish_clock: Callable[[int], None] | None = None,
                  topics: Iterable[str] | None = None,
-                 now_ns: Callable[[], int] = time.monotonic_ns) -> None:
+                 now_ns: Callable[[], int] = time.monotonic_ns,
+                 wait: Callable[[threading.Event, float], bool] = _wait_on_event) -> None:
         self._reader = reader
         self._options = options
         self._publish = publish
-        self._publish_clock = publish_clock if options.clock_hz > 0 else None
-        self._topics = None if topics is None else sorted(set(topics))
+        selected = set(reader.topics) if topics is None else set(topics)
+        if options.clock_hz > 0 and CLOCK_TOPIC in reader.topics:
+            selected.add(CLOCK_TOPIC)
+        self.topics = sorted(selected)
+        self.clock_source: Literal["recorded", "generated"] | None = (
+            "recorded" if CLOCK_TOPIC in selected
+            else "generated" if options.clock_hz > 0 else None)
+        self._publish_clock = publish_clock if self.clock_source == "generated" else None
         self._now = now_ns
+        self._wait = wait
         self._clock_period_ns = int(1e9 / options.clock_hz) if options.clock_hz > 0 else 0
         self.bag_start_ns = reader.start_ns + int(options.start_offset_s * 1e9)
         self.published = 0
@@ -74,7 +100,7 @@ class Player:
     def run(self, stop: threading.Event | None = None) -> int:
         """Play (every loop) until the end or ``stop`` is set; returns messages published."""
         stop = stop or threading.Event()
-        if self._options.delay_s and stop.wait(self._options.delay_s):
+        if self._options.delay_s and self._wait(stop, self._options.delay_s):
             return self.published
         while not stop.is_set():
             self._play_once(stop)
@@ -86,7 +112,7 @@ class Player:
         rate = self._options.rate
         wall0 = self._now()
         next_clock = wall0
-        messages = self._reader.messages(self._topics, start_ns=self.bag_start_ns)
+        messages = self._reader.messages(self.topics, start_ns=self.bag_start_ns)
         for message in messages:
             due = wall0 + int((message.log_time_ns - self.bag_start_ns) / rate)
             while True:
@@ -98,7 +124,7 @@ class Player:
                 wake = due if self._publish_clock is None else min(due, next_clock)
                 if now >= due:
                     break
-                if stop.wait(max(0, wake - now) / 1e9):
+                if self._wait(stop, max(0, wake - now) / 1e9):
                     return
             if stop.is_set():
                 return

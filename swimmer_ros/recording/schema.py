@@ -58,19 +58,6 @@ def _dependencies(text: str, package: str) -> list[str]:
     return sorted(found)
 
 
-def _first_field_type(text: str, package: str) -> str | None:
-    """Type of the first (non-constant) field of a ``.msg`` text, package-qualified."""
-    for line in text.splitlines():
-        words = line.split("#", 1)[0].split(None, 1)
-        if len(words) < 2 or "=" in words[1]:
-            continue  # blank, comment or constant
-        field_type = words[0].split("[", 1)[0]
-        if field_type in PRIMITIVE_TYPES or "/" in field_type:
-            return field_type
-        return f"{package}/{field_type}"
-    return None
-
-
 class MessageDefinitions:
     """Finds and caches message definitions in a list of share directories.
 
@@ -132,9 +119,3 @@ class MessageDefinitions:
             return next((h["hash_string"] for h in hashes if h["type_name"] == wanted), "")
         except (ValueError, KeyError, TypeError):
             return ""
-
-    def has_header(self, type_name: str) -> bool:
-        """Whether the type's first field is a ``std_msgs/Header``."""
-        package, _ = split_type_name(type_name)
-        return _first_field_type(self._text(type_name), package) in (
-            "std_msgs/Header", "std_msgs/msg/Header")

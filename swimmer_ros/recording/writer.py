@@ -6,6 +6,11 @@ channel metadata ``offered_qos_profiles`` (YAML) and ``topic_type_hash``; a
 ``rosbag2`` metadata record at the end. The writer is given every timestamp,
 so it runs as well on a ``BytesIO`` as on a file.
 
+Order: the messages of one chunk are written in log-time order, whatever order
+they were handed over in (a recorder takes topics one queue at a time), so a
+reader without the index (a file cut short, a streaming reader) meets them in
+time order too.
+
 Crash safety: a chunk is closed, and the stream flushed, once it holds
 ``chunk_size`` bytes or on :meth:`McapWriter.flush`; a writer killed at any
 moment leaves every closed chunk readable (``RecordingReader(recover=True)``).
@@ -42,6 +47,8 @@ DEFAULT_CHUNK_SIZE = 1 << 20
 LIBRARY = f"swimmer_ros-{__version__}"
 # Bytes of a Message record besides its data: opcode, length, channel, sequence, two times.
 _MESSAGE_OVERHEAD = 1 + 8 + 2 + 4 + 8 + 8
+# log time, arrival number, channel, publish time, sequence, data: a message not yet written.
+_Pending = tuple[int, int, int, int, int, bytes]
 
 
 def check_writer_options(compression: str, chunk_size: int | None) -> None:
@@ -60,7 +67,7 @@ class McapWriter:
         seekable binary stream (left open).
     :param compression: chunk compression, one of ``zstd``, ``lz4``, ``none``.
     :param chunk_size: uncompressed chunk size [B] at which a chunk is closed;
-        ``None`` writes messages unchunked (buffered until :meth:`flush`).
+        ``None`` writes messages unchunked (held, and sorted, until :meth:`flush`).
     :param definitions: where message definitions are looked up.
     :param ros_distro: stored in the ``rosbag2`` metadata record.
     """
@@ -83,7 +90,8 @@ class McapWriter:
         self._chunk_size = chunk_size
         self._definitions = definitions if definitions is not None else MessageDefinitions()
         self._ros_distro = ros_distro
-        # Chunks are closed here (see _pending), never by the mcap writer itself.
+        # Chunks are closed here, never by the mcap writer itself: sorting a chunk by log
+        # time needs all of its messages before the first is written (see _pending).
         self._mcap = Writer(self._stream, chunk_size=sys.maxsize,
                             compression=COMPRESSIONS[compression],
                             use_chunking=chunk_size is not None)
@@ -94,7 +102,8 @@ class McapWriter:
         self.message_counts: dict[str, int] = {}
         self.start_ns: int | None = None
         self.end_ns: int | None = None
-        self._pending = 0  # uncompressed bytes in the open chunk
+        self._pending: list[_Pending] = []  # the open chunk, in arrival order
+        self._pending_bytes = 0  # its uncompressed size [B]
         self._closed = False
 
     def __enter__(self) -> Self:
@@ -112,7 +121,7 @@ class McapWriter:
     @property
     def size_bytes(self) -> int:
         """Bytes written to the stream plus the (uncompressed) open chunk [B]."""
-        return self._stream.tell() + self._pending
+        return self._stream.tell() + self._pending_bytes
 
     def add_topic(self, name: str, type_name: str, *, offered_qos: Sequence[QosProfile] = (),
                   type_hash: str | None = None) -> TopicInfo:
@@ -147,7 +156,7 @@ class McapWriter:
 
     def write(self, topic: str, data: bytes, log_time_ns: int, publish_time_ns: int | None = None,
               sequence: int = 0) -> None:
-        """Append one CDR message.
+        """Append one CDR message to the open chunk.
 
         :param log_time_ns: receive time [ns since epoch, or the clock recorded].
         :param publish_time_ns: send time [ns]; default ``log_time_ns``.
@@ -159,23 +168,29 @@ class McapWriter:
             raise RecordingError(f"topic {topic} was not added before writing to it")
         if log_time_ns < 0:
             raise RecordingError(f"topic {topic}: log time {log_time_ns} ns is negative")
-        self._mcap.add_message(channel, log_time=log_time_ns, data=data,
-                               publish_time=log_time_ns if publish_time_ns is None
-                               else publish_time_ns,
-                               sequence=sequence & 0xFFFFFFFF)
+        self._pending.append((log_time_ns, len(self._pending), channel,
+                              log_time_ns if publish_time_ns is None else publish_time_ns,
+                              sequence & 0xFFFFFFFF, data))
+        self._pending_bytes += _MESSAGE_OVERHEAD + len(data)
         self.message_counts[topic] += 1
         self.start_ns = log_time_ns if self.start_ns is None else min(self.start_ns, log_time_ns)
         self.end_ns = log_time_ns if self.end_ns is None else max(self.end_ns, log_time_ns)
-        if self._chunk_size is not None:
-            self._pending += _MESSAGE_OVERHEAD + len(data)
-            if self._pending >= self._chunk_size:
-                self.flush()
+        if self._chunk_size is not None and self._pending_bytes >= self._chunk_size:
+            self.flush()
 
     def flush(self) -> None:
-        """Close the open chunk (if it holds messages) and flush the stream."""
+        """Write the open chunk (if it holds messages) in log-time order and flush the stream."""
         self._check_open()
+        self._write_pending()
+
+    def _write_pending(self) -> None:
+        self._pending.sort()  # by log time, then arrival: equal times keep their order
+        for log_time, _, channel, publish_time, sequence, data in self._pending:
+            self._mcap.add_message(channel, log_time=log_time, data=data,
+                                   publish_time=publish_time, sequence=sequence)
+        self._pending.clear()
+        self._pending_bytes = 0
         self._mcap.flush()
-        self._pending = 0
 
     def stats(self, relative_path: str) -> FileStats:
         """This file's entry in the bag's ``metadata.yaml``."""
@@ -188,6 +203,7 @@ class McapWriter:
             return
         self._closed = True
         try:
+            self._write_pending()
             info = bag_metadata(list(self.topics.values()), self.message_counts,
                                 [self.stats(Path(self.name).name)], ros_distro=self._ros_distro)
             self._mcap.add_metadata("rosbag2", {"serialized_metadata": yaml.safe_dump(
