@@ -40,7 +40,8 @@ def recording(n=200, chunk_size=1500) -> bytes:
 def swimmer(monkeypatch, capsys):
     """Run ``swimmer`` through the real main() with this part's subcommands."""
     monkeypatch.setattr(cli_main, "_SUBCOMMANDS", (
-        "swimmer_ros.cli.info_cmd", "swimmer_ros.cli.replay_cmd", "swimmer_ros.cli.record_cmd"))
+        "swimmer_ros.cli.info_cmd", "swimmer_ros.cli.replay_cmd", "swimmer_ros.cli.record_cmd",
+        "swimmer_ros.cli.report_cmd", "swimmer_ros.cli.reindex_cmd"))
 
     def run(*argv):
         code = cli_main.main([str(a) for a in argv])
@@ -48,12 +49,12 @@ def swimmer(monkeypatch, capsys):
     return run
 
 
-def _check_refused(swimmer, path, *words):
+def _check_refused(swimmer, path, *words, commands=("info", "replay", "report", "reindex")):
     with pytest.raises(RecordingFileError) as info:
         RecordingReader(path)
     for word in (str(path), *words):
         assert word in str(info.value)
-    for command in ("info", "replay"):
+    for command in commands:
         code, out = swimmer(command, path)
         assert code == 2
         assert out.err.count("\n") == 1 and "Traceback" not in out.err
@@ -77,9 +78,14 @@ def test_random_bytes(tmp_path, swimmer):
 def test_truncated_file(tmp_path, swimmer):
     data = recording()
     (tmp_path / "cut.mcap").write_bytes(data[: len(data) // 2])
-    _check_refused(swimmer, tmp_path / "cut.mcap", "truncated", "--recover")
+    _check_refused(swimmer, tmp_path / "cut.mcap", "truncated", "--recover",
+                   commands=("info", "replay", "report"))
     code, out = swimmer("info", "--recover", tmp_path / "cut.mcap")
     assert code == 0 and "Recovered:" in out.out
+    code, out = swimmer("reindex", tmp_path / "cut.mcap")
+    assert code == 0 and "cut.mcap: rewrote" in out.out
+    code, out = swimmer("info", tmp_path / "cut.mcap")
+    assert code == 0 and "Recovered:" not in out.out
 
 
 def test_not_ros2_profile(tmp_path, swimmer):
@@ -120,7 +126,11 @@ def test_bag_directories(tmp_path, swimmer):
         "rosbag2_bagfile_information:\n  storage_identifier: mcap\n"
         "  relative_file_paths: [bag_0.mcap, bag_1.mcap]\n"
         "  starting_time: {nanoseconds_since_epoch: 0}\n  duration: {nanoseconds: 0}\n")
-    _check_refused(swimmer, bag, "bag_1.mcap", "missing")
+    _check_refused(swimmer, bag, "bag_1.mcap", "missing", commands=("info", "replay", "report"))
+    code, out = swimmer("reindex", bag)  # as ros2 bag reindex: metadata.yaml from the files
+    assert code == 0 and "bag_0.mcap: complete (10 messages)" in out.out
+    code, out = swimmer("info", bag)
+    assert code == 0 and "Messages:          10" in out.out
 
 
 @pytest.mark.parametrize("args,words", [

@@ -16,6 +16,7 @@ import numpy as np
 import pytest
 import rclpy
 from rclpy.executors import SingleThreadedExecutor
+from rosbags.rosbag2 import Reader as RosbagsReader
 from rosbags.typesys import Stores, get_typestore
 from test_recording_roundtrip import stored_log_times
 
@@ -182,7 +183,7 @@ def test_all_topics_picks_up_late_topics_and_sigterm_finalises(tmp_path):
         assert reader.topics["/late"].type == "sensor_msgs/msg/JointState"
 
 
-def test_sigkilled_recorder_leaves_every_flushed_chunk(tmp_path):
+def test_sigkilled_recorder_leaves_every_flushed_chunk_and_reindex_makes_it_whole(tmp_path):
     recorder = _start_recorder(tmp_path, "/n", "--chunk-size", "3000",
                                "--flush-interval", "0.2")
     _publish(tmp_path, [[{"name": "/n", "kind": "str", "rate": 1000, "count": 400}]])
@@ -194,6 +195,13 @@ def test_sigkilled_recorder_leaves_every_flushed_chunk(tmp_path):
     with RecordingReader(tmp_path / "bag", recover=True) as reader:
         assert reader.recovered
         assert [d.data for _, d in _decoded(reader, "/n")] == [str(i) for i in range(400)]
+    reindexed = subprocess.run([PY, "-m", "swimmer_ros.cli.main", "reindex",
+                                str(tmp_path / "bag")], capture_output=True, text=True,
+                               timeout=60, check=False)
+    assert reindexed.returncode == 0 and "rewrote 400 messages" in reindexed.stdout, reindexed
+    with RosbagsReader(tmp_path / "bag") as indexed:  # metadata.yaml and the MCAP summary
+        assert [TS.deserialize_cdr(raw, c.msgtype).data for c, _, raw in indexed.messages()] == [
+            str(i) for i in range(400)]
 
 
 def test_topics_without_definitions_are_reported(tmp_path):
@@ -289,6 +297,34 @@ def test_replay_then_record_keeps_messages_order_timing_and_qos(tmp_path):
                             for m, d in _decoded(on_bag_time, "/b")]) / 1e6  # [ms]
         assert len(lag) >= 0.9 * len(sent)
         assert np.median(np.abs(lag)) < 25 and np.mean(np.abs(lag) < 45) > 0.9, lag
+
+
+def test_replay_of_a_sim_time_bag_publishes_one_monotonic_clock(tmp_path):
+    """``--clock`` on a bag holding /clock (sim time from 0) publishes the recorded clock
+    alone: a clock generated from the log time (wall, ~1.7e9 s) beside it would jump."""
+    clock_type = "rosgraph_msgs/msg/Clock"
+    t = time.time_ns()
+    with BagWriter(tmp_path / "sim_run") as bag:
+        bag.add_topic("/clock", clock_type, offered_qos=[QosProfile()])
+        bag.add_topic("/b", TYPES["str"], offered_qos=[QosProfile()])
+        for i in range(60):
+            sim = TS.types["builtin_interfaces/msg/Time"](sec=i // 10, nanosec=i % 10 * 10**8)
+            bag.write("/clock", TS.serialize_cdr(TS.types[clock_type](clock=sim), clock_type),
+                      t + i * 10_000_000)
+            bag.write("/b", TS.serialize_cdr(TS.types[TYPES["str"]](data=str(i)), TYPES["str"]),
+                      t + i * 10_000_000 + 1)
+    recorder = _start_recorder(tmp_path, "/clock", "/b")
+    play = subprocess.run([PY, "-m", "swimmer_ros.nodes.replayer", str(tmp_path / "sim_run"),
+                           "--topics", "/b", "--clock", "100", "--wait-for-subscribers", "20",
+                           "--delay", "0.5", "--wait-for-all-acked", "5000"],
+                          check=False, capture_output=True, text=True, timeout=60)
+    assert play.returncode == 0 and "replayed 120 messages" in play.stderr, play.stderr
+    assert "replaying the recorded clock" in play.stderr
+    assert _stop(recorder) == 0, _log(tmp_path)
+    with RecordingReader(tmp_path / "bag") as copy:
+        clock = [d.clock.sec * 10**9 + d.clock.nanosec for _, d in _decoded(copy, "/clock")]
+        assert len(copy.topics["/clock"].offered_qos) == 1  # one publisher of /clock
+    assert clock == [i * 100_000_000 for i in range(60)]
 
 
 if __name__ == "__main__":

@@ -18,7 +18,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="read the completed chunks of a file whose recorder was killed")
 
 
-def _size(n: float) -> str:
+def format_size(n: float) -> str:
+    """``n`` bytes for people: ``512 B``, ``1.5 KiB``, ``3.2 MiB``."""
     units = ("B", "KiB", "MiB", "GiB")
     i = 0
     while n >= 1024 and i < len(units) - 1:
@@ -38,7 +39,7 @@ def format_info(reader: RecordingReader) -> str:
     names = [Path(f.name).name for f in reader.files]
     pad = " " * 19
     lines = [f"Files:             {names[0]}", *(pad + n for n in names[1:]),
-             f"Bag size:          {_size(reader.size_bytes)}",
+             f"Bag size:          {format_size(reader.size_bytes)}",
              "Storage id:        mcap",
              f"ROS Distro:        {reader.ros_distro or 'unknown'}",
              f"Duration:          {reader.duration_ns / 1e9:.9f}s",

@@ -32,6 +32,7 @@ _SUBCOMMANDS = (
     "swimmer_ros.cli.record_cmd",
     "swimmer_ros.cli.replay_cmd",
     "swimmer_ros.cli.info_cmd",
+    "swimmer_ros.cli.reindex_cmd",
     "swimmer_ros.cli.report_cmd",
     "swimmer_ros.cli.demo_cmd",
 )

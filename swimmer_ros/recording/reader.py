@@ -4,9 +4,10 @@ Every file is checked when it is opened: a missing path, an empty file, a file
 that is not MCAP or not of the ``ros2`` profile, a corrupt summary, and a file
 cut short (no footer, as a killed recorder leaves it) are refused with a
 :class:`RecordingFileError` naming the file. With ``recover=True`` a file cut
-short is read by scanning it record by record: every chunk that was completely
-written (and passes its CRC) is read, the rest is ignored. Files are only ever
-opened for reading.
+short is read by scanning it record by record (mcap's ``StreamReader`` with CRC
+checks): every chunk that was completely written and passes its CRC is read,
+everything from the first incomplete or damaged record on is ignored. Files are
+only ever opened for reading.
 """
 from __future__ import annotations
 
@@ -22,12 +23,11 @@ from typing import TYPE_CHECKING, BinaryIO
 
 import yaml
 import zstandard
-from mcap.data_stream import ReadDataStream
 from mcap.exceptions import McapError
 from mcap.opcode import Opcode
 from mcap.reader import SeekingReader
-from mcap.records import Channel, Chunk, Header, Message, Schema
-from mcap.stream_reader import breakup_chunk
+from mcap.records import Channel, Header, Message, Schema
+from mcap.stream_reader import StreamReader
 
 from swimmer_ros.recording.errors import (
     RecordingError,
@@ -78,7 +78,6 @@ class _McapFile:
             raise TruncatedRecordingError(
                 f"{name}: recording is truncated ({self.size} B, no MCAP footer; its writer "
                 f"was probably killed); use --recover (recover=True) to read its completed chunks")
-        self._valid_end = self.size
         try:
             if self.recovered:
                 self._scan()
@@ -101,8 +100,9 @@ class _McapFile:
         if start != MAGIC:
             raise RecordingFileError(f"{self.name}: not an MCAP file (starts with {start[:8]!r}, "
                                      f"not the MCAP magic {MAGIC!r})")
+        self._stream.seek(0)
         try:
-            header = next(self._walk(len(MAGIC), self.size), (0, [None]))[1][0]
+            header = next(iter(StreamReader(self._stream).records), None)
         except _DECODE_ERRORS as exc:
             raise RecordingFileError(f"{self.name}: corrupt MCAP header: {exc!r}") from None
         if not isinstance(header, Header):
@@ -117,28 +117,17 @@ class _McapFile:
         tail = self._stream.read(_FOOTER_SIZE + len(MAGIC))
         return tail[-len(MAGIC):] == MAGIC and tail[:9] == struct.pack("<BQ", Opcode.FOOTER, 20)
 
-    def _walk(self, offset: int, end: int) -> Iterator[tuple[int, list[object]]]:
-        """Top-level records from ``offset`` up to the first incomplete one or ``end``.
-
-        Yields the offset after each record and what it holds (a chunk's inner records).
-        """
-        while offset + 9 <= end:
-            self._stream.seek(offset)
-            opcode, length = struct.unpack("<BQ", self._stream.read(9))
-            if opcode in (Opcode.DATA_END, Opcode.FOOTER) or offset + 9 + length > end:
+    def _records(self) -> Iterator[object]:
+        """The records of a file cut short, chunks broken up, up to the first incomplete or
+        damaged one (a record cut by the crash, a chunk failing its CRC)."""
+        self._stream.seek(0)
+        records = iter(StreamReader(self._stream, validate_crcs=True).records)
+        while True:
+            try:
+                record = next(records)
+            except (StopIteration, *_DECODE_ERRORS):
                 return
-            body = ReadDataStream(io.BytesIO(self._stream.read(length)))
-            offset += 9 + length
-            if opcode == Opcode.HEADER:
-                yield offset, [Header.read(body)]
-            elif opcode == Opcode.CHUNK:
-                yield offset, breakup_chunk(Chunk.read(body), validate_crc=True)
-            elif opcode == Opcode.SCHEMA:
-                yield offset, [Schema.read(body)]
-            elif opcode == Opcode.CHANNEL:
-                yield offset, [Channel.read(body)]
-            elif opcode == Opcode.MESSAGE:
-                yield offset, [Message.read(body, length)]
+            yield record
 
     def _count(self, message: Message) -> None:
         self.counts[message.channel_id] = self.counts.get(message.channel_id, 0) + 1
@@ -148,22 +137,13 @@ class _McapFile:
 
     def _scan(self) -> None:
         """Collect schemas, channels and counts from every complete, intact record."""
-        self._valid_end = len(MAGIC)
-        records = self._walk(len(MAGIC), self.size)
-        while True:
-            try:
-                self._valid_end, contents = next(records)
-            except StopIteration:
-                break
-            except _DECODE_ERRORS:
-                break  # a chunk cut or damaged by the crash: keep what came before it
-            for record in contents:
-                if isinstance(record, Schema):
-                    self.schemas[record.id] = record
-                elif isinstance(record, Channel):
-                    self.channels[record.id] = record
-                elif isinstance(record, Message):
-                    self._count(record)
+        for record in self._records():
+            if isinstance(record, Schema):
+                self.schemas[record.id] = record
+            elif isinstance(record, Channel):
+                self.channels[record.id] = record
+            elif isinstance(record, Message):
+                self._count(record)
 
     def _read_summary(self) -> None:
         self._stream.seek(0)
@@ -201,9 +181,7 @@ class _McapFile:
         wanted = {cid for cid, c in self.channels.items() if topics is None or c.topic in topics}
         try:
             if self.recovered:
-                source: Iterable[object] = (
-                    r for _, contents in self._walk(len(MAGIC), self._valid_end)
-                    for r in contents)
+                source: Iterable[object] = self._records()
             else:
                 source = (m for _, _, m in self._reader.iter_messages(
                     log_time_order=True, starting_at=start_ns))
@@ -227,6 +205,11 @@ def _split_index(path: Path) -> tuple[int, str]:
     return (int(match.group(1)) if match else -1, path.name)
 
 
+def mcap_files(directory: Path) -> list[Path]:
+    """The ``.mcap`` files of a directory in split order (``bag_0``, ``bag_1``, ... ``bag_10``)."""
+    return sorted(directory.glob("*.mcap"), key=_split_index)
+
+
 def _bag_files(directory: Path) -> tuple[list[Path], str]:
     """The MCAP files of a bag directory, in order, and the ROS distro its metadata names."""
     meta_path = directory / METADATA_FILE
@@ -237,7 +220,7 @@ def _bag_files(directory: Path) -> tuple[list[Path], str]:
             if not path.is_file():
                 raise RecordingFileError(f"{meta_path}: lists {path.name}, which is missing")
         return files, meta.ros_distro
-    files = sorted(directory.glob("*.mcap"), key=_split_index)
+    files = mcap_files(directory)
     if not files:
         raise RecordingFileError(f"{directory}: directory holds no .mcap file and no "
                                  f"{METADATA_FILE}")

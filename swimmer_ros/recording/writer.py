@@ -124,11 +124,12 @@ class McapWriter:
         return self._stream.tell() + self._pending_bytes
 
     def add_topic(self, name: str, type_name: str, *, offered_qos: Sequence[QosProfile] = (),
-                  type_hash: str | None = None) -> TopicInfo:
+                  type_hash: str | None = None, definition: str | None = None) -> TopicInfo:
         """Register topic ``name`` of ``type_name`` before writing to it.
 
         :param offered_qos: the QoS of each publisher, stored for playback.
         :param type_hash: ``RIHS01_...``; default: from the type description file.
+        :param definition: the ``ros2msg`` schema text; default: looked up in ``definitions``.
         :raises DefinitionNotFoundError: no ``.msg`` definition for the type.
         """
         self._check_open()
@@ -139,7 +140,8 @@ class McapWriter:
                                      f"{self.topics[name].type}, not {type_name}")
             return self.topics[name]
         if type_name not in self._schemas:
-            text = self._definitions.definition(type_name)
+            text = definition if definition is not None else self._definitions.definition(
+                type_name)
             self._schemas[type_name] = self._mcap.register_schema(
                 type_name, SchemaEncoding.ROS2, text.encode("utf-8"))
         if type_hash is None:

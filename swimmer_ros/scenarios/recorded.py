@@ -67,9 +67,10 @@ def _held(times: np.ndarray, values: np.ndarray, at: np.ndarray, before) -> np.n
     return out
 
 
-def load_run(path: str | Path) -> RecordedRun:
-    """Read a recording (file or bag directory); refuse one without odometry."""
-    with RecordingReader(path) as reader:
+def load_run(path: str | Path, *, recover: bool = False) -> RecordedRun:
+    """Read a recording (file or bag directory; ``recover``: also one cut short); refuse one
+    without odometry."""
+    with RecordingReader(path, recover=recover) as reader:
         topics = {name: info.type for name, info in reader.topics.items()}
         odom = _find(topics, "nav_msgs/msg/Odometry", "odom")
         if odom is None:

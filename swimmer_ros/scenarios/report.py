@@ -12,9 +12,10 @@ from swimmer_ros.scenarios.recorded import load_run
 from swimmer_ros.scenarios.runner import clean_json
 
 
-def report(recording: str | Path, out: Path) -> dict:
-    """Write ``metrics.json``, ``signals.png`` and ``path.png`` (a mission) or ``speed.png``."""
-    run = load_run(recording)
+def report(recording: str | Path, out: Path, *, recover: bool = False) -> dict:
+    """Write ``metrics.json``, ``signals.png`` and ``path.png`` (a mission) or ``speed.png``;
+    ``recover`` reads the completed chunks of a file cut short."""
+    run = load_run(recording, recover=recover)
     r = run.data
     out.mkdir(parents=True, exist_ok=True)
     valid = ~np.isnan(r["power_abs"])
