@@ -48,9 +48,9 @@ setup(
         "matplotlib>=3.8,<4",
         "tqdm>=4.66,<5",
         "cma>=3.3,<5",
-        "mcap>=1.2,<2",
+        "mcap>=1.6,<2",              # the floor tested: Writer.flush(), StreamReader CRCs
         "zstandard>=0.22,<1",
-        "rosbags>=0.10,<1",          # ROS-free CDR decoding for offline analysis of recordings
+        "rosbags>=0.11.9,<1",        # CDR decoding, .msg parsing and type hashes (tested floor)
     ],
     extras_require={
         "ros": ROS_WHEELS,

@@ -1,4 +1,6 @@
 """Pure parts of the recording core: schema text, QoS, CDR peeks, metadata.yaml."""
+import json
+
 import pytest
 import yaml
 
@@ -63,14 +65,20 @@ def test_odometry_schema_lists_each_dependency_once_depth_first():
 def test_schema_from_explicit_search_path(tmp_path):
     pkg = tmp_path / "eel_msgs" / "msg"
     pkg.mkdir(parents=True)
-    (pkg / "Gait.msg").write_text("# gait\nfloat64 amplitude  # [rad]\nPhase[] phases\n"
-                                  "uint8 MODE_A=1\n")
+    gait = ("# gait\nfloat64 amplitude  # [rad]\nPhase[] phases\nuint8 MODE_A=1\n"
+            "string<=8 label\nbuiltin_interfaces/Time[2] window\n")
+    (pkg / "Gait.msg").write_text(gait)
     (pkg / "Phase.msg").write_text("float64 value\n")
-    defs = MessageDefinitions([tmp_path])
+    share = SHARE[0]
+    defs = MessageDefinitions([tmp_path, share])
     assert defs.definition("eel_msgs/msg/Gait") == (
-        "# gait\nfloat64 amplitude  # [rad]\nPhase[] phases\nuint8 MODE_A=1\n"
-        f"\n{SEPARATOR}\nMSG: eel_msgs/Phase\nfloat64 value\n")
-    assert defs.type_hash("eel_msgs/msg/Gait") == ""
+        gait + f"\n{SEPARATOR}\nMSG: builtin_interfaces/Time\n" + _msg("builtin_interfaces", "Time")
+        + f"\n{SEPARATOR}\nMSG: eel_msgs/Phase\nfloat64 value\n")
+    # A type without a type description file still gets its hash, from the definitions.
+    assert defs.type_hash("eel_msgs/msg/Gait").startswith("RIHS01_")
+    (pkg / "Broken.msg").write_text("float64[ x\n")
+    with pytest.raises(RecordingError, match="eel_msgs/msg/Broken cannot be parsed"):
+        defs.definition("eel_msgs/msg/Broken")
 
 
 def test_missing_definition_names_type_and_places(tmp_path):
@@ -88,10 +96,20 @@ def test_bad_type_name_is_refused():
     assert normalise_type_name("sensor_msgs/JointState") == "sensor_msgs/msg/JointState"
 
 
-def test_type_hash():
-    defs = MessageDefinitions()
-    assert defs.type_hash("sensor_msgs/msg/JointState").startswith("RIHS01_")
-    assert defs.type_hash("std_msgs/msg/String") != defs.type_hash("sensor_msgs/msg/JointState")
+@pytest.mark.parametrize("type_name", [
+    "sensor_msgs/msg/JointState", "nav_msgs/msg/Odometry", "nav_msgs/msg/Path",
+    "std_msgs/msg/Float64MultiArray", "std_msgs/msg/String", "rosgraph_msgs/msg/Clock",
+    "diagnostic_msgs/msg/DiagnosticArray", "visualization_msgs/msg/MarkerArray"])
+def test_type_hash_equals_rosidls(type_name):
+    """The hash computed from the definitions is the one rosidl wrote at build time."""
+    package, _, name = type_name.split("/")
+    path = next((share / package / "msg" / f"{name}.json" for share in SHARE
+                 if (share / package / "msg" / f"{name}.json").is_file()), None)
+    if path is None:
+        pytest.skip(f"{type_name} is not installed")
+    hashes = json.loads(path.read_text())["type_hashes"]
+    expected = next(h["hash_string"] for h in hashes if h["type_name"] == type_name)
+    assert MessageDefinitions().type_hash(type_name) == expected
 
 
 def test_qos_round_trip_through_channel_yaml():
