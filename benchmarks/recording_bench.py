@@ -7,8 +7,12 @@
    process; the highest rate at which every message is in the file ("before any
    message is dropped"), per message type, with the recorder's CPU use.
 3. Recorder CPU at a nominal graph load (joint states, odometry, gait commands).
+   Every recorder run also reports the stored order (backward log-time steps within
+   chunks and in file order) and publish time -> log time (send -> receive) lags.
 4. Replay jitter: a recorded bag replayed by the replayer process and recorded
    again; jitter = receive-time offset minus its median, median and 99th percentile.
+5. Reindex: a file cut after its last chunk (what a SIGKILL leaves) rewritten whole,
+   beside reading it by recovery and, afterwards, through its index.
 """
 from __future__ import annotations
 
@@ -28,8 +32,12 @@ import numpy as np
 os.environ.setdefault("ROS_DOMAIN_ID", str(1 + os.getpid() % 100))
 os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
 
+from mcap.records import Chunk, Message
+from mcap.stream_reader import StreamReader, breakup_chunk
+
 from swimmer_ros import __version__
 from swimmer_ros.recording import BagWriter, McapWriter, RecordingReader
+from swimmer_ros.recording.reindex import reindex
 
 PY = sys.executable
 TYPES = {"js": "sensor_msgs/msg/JointState", "odom": "nav_msgs/msg/Odometry",
@@ -107,6 +115,29 @@ def _live_counts(bag: Path) -> dict[str, int]:
         return live.message_counts
 
 
+def _stored_order(bag: Path) -> dict:
+    """Backward log-time steps as stored (within each chunk, and over the file order), and
+    the publish -> log time lag [ms]."""
+    within = across = 0
+    worst = 0
+    lags = []
+    for path in sorted(bag.glob("*.mcap")):
+        with open(path, "rb") as f:
+            chunks = [[m for m in breakup_chunk(c) if isinstance(m, Message)]
+                      for c in StreamReader(f, emit_chunks=True).records if isinstance(c, Chunk)]
+        times = np.array([m.log_time for c in chunks for m in c], dtype=np.int64)
+        within += sum(int((np.diff([m.log_time for m in c]) < 0).sum()) for c in chunks)
+        steps = np.diff(times)
+        across += int((steps < 0).sum())
+        worst = max(worst, int(-steps.min()) if steps.size and steps.min() < 0 else 0)
+        lags.extend(m.log_time - m.publish_time for c in chunks for m in c)
+    lag = np.array(lags, dtype=float) / 1e6
+    return {"backward_steps_within_chunks": within, "backward_steps_in_file_order": across,
+            "worst_backward_step_ms": worst / 1e6,
+            "publish_to_log_ms_median": float(np.median(lag)) if lag.size else None,
+            "publish_to_log_ms_p99": float(np.percentile(lag, 99)) if lag.size else None}
+
+
 def _record_run(spec: list[dict], work: Path) -> dict:
     """Record one publisher run; counts what arrived and the recorder's CPU while publishing."""
     bag = work / f"bag_{time.monotonic_ns()}"
@@ -140,7 +171,7 @@ def _record_run(spec: list[dict], work: Path) -> dict:
     return {"sent": expected, "recorded": sum(counts.get(t, 0) for t in topics),
             "publish_s": elapsed, "achieved_msgs_per_s": expected / elapsed,
             "payload_mb_per_s": payload / elapsed / 1e6, "file_bytes": size,
-            "recorder_cpu_fraction": (cpu1 - cpu0) / (wall1 - wall0)}
+            "recorder_cpu_fraction": (cpu1 - cpu0) / (wall1 - wall0), **_stored_order(bag)}
 
 
 def bench_writer(n: int) -> dict:
@@ -237,6 +268,39 @@ def bench_replay(seconds: float, work: Path) -> dict:
                            "less the median offset"}
 
 
+def bench_reindex(n: int) -> dict:
+    """Reindex a JointState file cut where its summary began, against reading it by recovery
+    and through its index afterwards."""
+    with tempfile.TemporaryDirectory() as tmp:
+        path = Path(tmp) / "cut.mcap"
+        data = _serialized("js", 1000)
+        with McapWriter(path) as writer:
+            writer.add_topic("/t", TYPES["js"])
+            for i in range(n):
+                writer.write("/t", data[i % 1000], 1_000_000 * i)
+        raw = path.read_bytes()
+        footer = len(raw) - 8 - 29  # magic 8 B, footer record 29 B
+        summary_start = int.from_bytes(raw[footer + 9: footer + 17], "little")
+        path.write_bytes(raw[:summary_start])
+
+        def read_all(recover: bool) -> float:
+            t0 = time.perf_counter()
+            with RecordingReader(path, recover=recover) as reader:
+                assert sum(1 for _ in reader.messages()) == n
+            return time.perf_counter() - t0
+
+        recovered_s = read_all(True)
+        t0 = time.perf_counter()
+        [done] = reindex(path)
+        reindex_s = time.perf_counter() - t0
+        indexed_s = read_all(False)
+    assert done.rewritten and done.message_count == n
+    return {"messages": n, "message_bytes": len(data[0]), "reindex_s": reindex_s,
+            "reindex_msgs_per_s": n / reindex_s,
+            "reindex_mb_per_s": n * len(data[0]) / reindex_s / 1e6,
+            "read_by_recovery_s": recovered_s, "read_indexed_s": indexed_s}
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", default="benchmarks/results/recording.json")
@@ -259,11 +323,13 @@ def main() -> None:
         nominal = bench_nominal(5.0, work)
         print("replay ...", flush=True)
         replay = bench_replay(3.0, work)
+    print("reindex ...", flush=True)
+    reindexed = bench_reindex(args.writer_messages)
     result = {"swimmer_ros": __version__, "machine": platform.machine(), "cpus": os.cpu_count(),
               "python": platform.python_version(), "joints": N_JOINTS,
               "load_average_1min_at_end": os.getloadavg()[0],
               "writer_core": writer, "recorder": recorder, "nominal_graph": nominal,
-              "replay": replay}
+              "replay": replay, "reindex": reindexed}
     out = Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(json.dumps(result, indent=2) + "\n")
@@ -276,8 +342,17 @@ def main() -> None:
     print(f"nominal graph {nominal['topics_hz']}: recorder CPU "
           f"{100 * nominal['recorder_cpu_fraction']:.1f} % of a core, "
           f"{nominal['recorded']}/{nominal['sent']} recorded")
+    print(f"  stored order: {nominal['backward_steps_within_chunks']} backward steps within "
+          f"chunks, {nominal['backward_steps_in_file_order']} in file order (worst "
+          f"{nominal['worst_backward_step_ms']:.3f} ms); publish -> log median "
+          f"{nominal['publish_to_log_ms_median']:.3f} ms, p99 "
+          f"{nominal['publish_to_log_ms_p99']:.3f} ms")
     print(f"replay jitter: median {replay['jitter_ms_median']:.3f} ms, p99 "
           f"{replay['jitter_ms_p99']:.3f} ms (max {replay['jitter_ms_max']:.3f} ms)")
+    print(f"reindex {reindexed['messages']} messages: {reindexed['reindex_s']:.2f} s "
+          f"({reindexed['reindex_msgs_per_s']:.0f} msg/s, {reindexed['reindex_mb_per_s']:.1f} "
+          f"MB/s); reading them by recovery {reindexed['read_by_recovery_s']:.2f} s, through "
+          f"the index {reindexed['read_indexed_s']:.2f} s")
     print(f"written to {out}")
 
 
