@@ -264,6 +264,7 @@ def test_replay_then_record_keeps_messages_order_timing_and_qos(tmp_path):
     files = sorted(source.iterdir())
     before = {p: (hashlib.sha256(p.read_bytes()).hexdigest(), p.stat().st_mtime_ns)
               for p in files}
+    started = time.time_ns()
     recorder = _start_recorder(tmp_path, "/a_re", "/b", "/clock")
     # A node on the bag's time: the recorder itself, with use_sim_time and /clock.
     sim = _start_recorder(tmp_path, "/b", "--ros-args", "-p", "use_sim_time:=true", bag="sim")
@@ -295,6 +296,8 @@ def test_replay_then_record_keeps_messages_order_timing_and_qos(tmp_path):
         with RecordingReader(tmp_path / "sim") as on_bag_time:
             lag = np.array([m.log_time_ns - sent[d.data]
                             for m, d in _decoded(on_bag_time, "/b")]) / 1e6  # [ms]
+            # Log time on the bag's clock (2001), publish time the send time (now).
+            assert all(m.publish_time_ns >= started for m in on_bag_time.messages(["/b"]))
         assert len(lag) >= 0.9 * len(sent)
         assert np.median(np.abs(lag)) < 25 and np.mean(np.abs(lag) < 45) > 0.9, lag
 

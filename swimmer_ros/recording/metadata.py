@@ -94,7 +94,8 @@ def bag_metadata(topics: Sequence[TopicInfo], counts: Mapping[str, int],
 
 
 def dump_metadata(info: Mapping[str, Any]) -> str:
-    """YAML text of a ``rosbag2_bagfile_information`` mapping (without the root key)."""
+    """YAML text of bag metadata in its key order, block style, as rosbag2 writes it (the
+    ``rosbag2`` record in each file holds the mapping without the root key)."""
     return yaml.safe_dump(dict(info), sort_keys=False, default_flow_style=False)
 
 
@@ -102,8 +103,7 @@ def write_metadata(directory: str | os.PathLike[str], info: Mapping[str, Any]) -
     """Write ``directory/metadata.yaml`` atomically (temporary file, then rename)."""
     path = Path(directory) / METADATA_FILE
     tmp = path.with_suffix(".yaml.tmp")
-    tmp.write_text(yaml.safe_dump({_ROOT: dict(info)}, sort_keys=False,
-                                  default_flow_style=False), encoding="utf-8")
+    tmp.write_text(dump_metadata({_ROOT: dict(info)}), encoding="utf-8")
     tmp.replace(path)
     return path
 

@@ -24,7 +24,6 @@ from pathlib import Path
 from types import TracebackType
 from typing import TYPE_CHECKING, BinaryIO
 
-import yaml
 from mcap.well_known import MessageEncoding, Profile, SchemaEncoding
 from mcap.writer import CompressionType, Writer
 
@@ -34,7 +33,7 @@ from swimmer_ros.recording.errors import (
     RecordingFileError,
     RecordingOptionError,
 )
-from swimmer_ros.recording.metadata import FileStats, TopicInfo, bag_metadata
+from swimmer_ros.recording.metadata import FileStats, TopicInfo, bag_metadata, dump_metadata
 from swimmer_ros.recording.qos import QosProfile, dump_profiles
 from swimmer_ros.recording.schema import MessageDefinitions, normalise_type_name
 
@@ -128,7 +127,7 @@ class McapWriter:
         """Register topic ``name`` of ``type_name`` before writing to it.
 
         :param offered_qos: the QoS of each publisher, stored for playback.
-        :param type_hash: ``RIHS01_...``; default: from the type description file.
+        :param type_hash: ``RIHS01_...``; default: computed from the definitions.
         :param definition: the ``ros2msg`` schema text; default: looked up in ``definitions``.
         :raises DefinitionNotFoundError: no ``.msg`` definition for the type.
         """
@@ -208,8 +207,7 @@ class McapWriter:
             self._write_pending()
             info = bag_metadata(list(self.topics.values()), self.message_counts,
                                 [self.stats(Path(self.name).name)], ros_distro=self._ros_distro)
-            self._mcap.add_metadata("rosbag2", {"serialized_metadata": yaml.safe_dump(
-                info, sort_keys=False, default_flow_style=False)})
+            self._mcap.add_metadata("rosbag2", {"serialized_metadata": dump_metadata(info)})
             self._mcap.finish()
             self._stream.flush()
         finally:
