@@ -16,7 +16,9 @@ import numpy as np
 import pytest
 import rclpy
 from rclpy.executors import SingleThreadedExecutor
+from rosbags.rosbag2 import Reader as RosbagsReader
 from rosbags.typesys import Stores, get_typestore
+from test_recording_roundtrip import stored_log_times
 
 from swimmer_ros.recording import (
     BagWriter,
@@ -134,20 +136,29 @@ def _decoded(reader, topic):
 def test_every_published_message_is_recorded(tmp_path, js_rate, odom_rate, seconds):
     recorder = _start_recorder(tmp_path, "/joint_states", "/odom", "--flush-interval", "0.1")
     n_js, n_odom = int(js_rate * seconds), int(odom_rate * seconds)
+    before = time.time_ns()
     _publish(tmp_path, [[{"name": "/joint_states", "kind": "js", "rate": js_rate, "count": n_js,
                 "depth": 1000},
                {"name": "/odom", "kind": "odom", "rate": odom_rate, "count": n_odom,
                 "reliability": "RELIABLE", "depth": 100}]])
     assert _stop(recorder) == 0, _log(tmp_path)
     assert f"recorded {n_js + n_odom} messages" in _log(tmp_path)
+    after = time.time_ns()
+    for path in (tmp_path / "bag").glob("*.mcap"):
+        for log_times in stored_log_times(path.read_bytes()):
+            assert log_times == sorted(log_times)
     with RecordingReader(tmp_path / "bag") as reader:
         assert not reader.recovered
         assert reader.message_counts == {"/joint_states": n_js, "/odom": n_odom}
         for topic in ("/joint_states", "/odom"):
             decoded = _decoded(reader, topic)
             assert [int(d.header.frame_id) for _, d in decoded] == list(range(len(decoded)))
-            assert [m.publish_time_ns for m, _ in decoded] == [
-                1_000_000_000 + i for i in range(len(decoded))]
+            # publish time: the send time on the system clock, as rosbag2 stores it (the
+            # header stamps, 1 s + i ns, are another clock).
+            sent = np.array([m.publish_time_ns for m, _ in decoded])
+            lag = np.array([m.log_time_ns for m, _ in decoded]) - sent
+            assert before <= sent.min() and sent.max() <= after, (before, sent.min(), after)
+            assert np.all(np.diff(sent) >= 0) and np.all(lag >= 0) and lag.max() < 5e9
         js = [d for _, d in _decoded(reader, "/joint_states")]
         assert [list(d.position) for d in js[:3]] == [[0.0, 1.0], [0.5, 1.0], [1.0, 1.0]]
         # What the graph tells of a publisher's QoS (history and depth are not discovered).
@@ -172,7 +183,7 @@ def test_all_topics_picks_up_late_topics_and_sigterm_finalises(tmp_path):
         assert reader.topics["/late"].type == "sensor_msgs/msg/JointState"
 
 
-def test_sigkilled_recorder_leaves_every_flushed_chunk(tmp_path):
+def test_sigkilled_recorder_leaves_every_flushed_chunk_and_reindex_makes_it_whole(tmp_path):
     recorder = _start_recorder(tmp_path, "/n", "--chunk-size", "3000",
                                "--flush-interval", "0.2")
     _publish(tmp_path, [[{"name": "/n", "kind": "str", "rate": 1000, "count": 400}]])
@@ -184,6 +195,13 @@ def test_sigkilled_recorder_leaves_every_flushed_chunk(tmp_path):
     with RecordingReader(tmp_path / "bag", recover=True) as reader:
         assert reader.recovered
         assert [d.data for _, d in _decoded(reader, "/n")] == [str(i) for i in range(400)]
+    reindexed = subprocess.run([PY, "-m", "swimmer_ros.cli.main", "reindex",
+                                str(tmp_path / "bag")], capture_output=True, text=True,
+                               timeout=60, check=False)
+    assert reindexed.returncode == 0 and "rewrote 400 messages" in reindexed.stdout, reindexed
+    with RosbagsReader(tmp_path / "bag") as indexed:  # metadata.yaml and the MCAP summary
+        assert [TS.deserialize_cdr(raw, c.msgtype).data for c, _, raw in indexed.messages()] == [
+            str(i) for i in range(400)]
 
 
 def test_topics_without_definitions_are_reported(tmp_path):
@@ -246,6 +264,7 @@ def test_replay_then_record_keeps_messages_order_timing_and_qos(tmp_path):
     files = sorted(source.iterdir())
     before = {p: (hashlib.sha256(p.read_bytes()).hexdigest(), p.stat().st_mtime_ns)
               for p in files}
+    started = time.time_ns()
     recorder = _start_recorder(tmp_path, "/a_re", "/b", "/clock")
     # A node on the bag's time: the recorder itself, with use_sim_time and /clock.
     sim = _start_recorder(tmp_path, "/b", "--ros-args", "-p", "use_sim_time:=true", bag="sim")
@@ -277,8 +296,38 @@ def test_replay_then_record_keeps_messages_order_timing_and_qos(tmp_path):
         with RecordingReader(tmp_path / "sim") as on_bag_time:
             lag = np.array([m.log_time_ns - sent[d.data]
                             for m, d in _decoded(on_bag_time, "/b")]) / 1e6  # [ms]
+            # Log time on the bag's clock (2001), publish time the send time (now).
+            assert all(m.publish_time_ns >= started for m in on_bag_time.messages(["/b"]))
         assert len(lag) >= 0.9 * len(sent)
         assert np.median(np.abs(lag)) < 25 and np.mean(np.abs(lag) < 45) > 0.9, lag
+
+
+def test_replay_of_a_sim_time_bag_publishes_one_monotonic_clock(tmp_path):
+    """``--clock`` on a bag holding /clock (sim time from 0) publishes the recorded clock
+    alone: a clock generated from the log time (wall, ~1.7e9 s) beside it would jump."""
+    clock_type = "rosgraph_msgs/msg/Clock"
+    t = time.time_ns()
+    with BagWriter(tmp_path / "sim_run") as bag:
+        bag.add_topic("/clock", clock_type, offered_qos=[QosProfile()])
+        bag.add_topic("/b", TYPES["str"], offered_qos=[QosProfile()])
+        for i in range(60):
+            sim = TS.types["builtin_interfaces/msg/Time"](sec=i // 10, nanosec=i % 10 * 10**8)
+            bag.write("/clock", TS.serialize_cdr(TS.types[clock_type](clock=sim), clock_type),
+                      t + i * 10_000_000)
+            bag.write("/b", TS.serialize_cdr(TS.types[TYPES["str"]](data=str(i)), TYPES["str"]),
+                      t + i * 10_000_000 + 1)
+    recorder = _start_recorder(tmp_path, "/clock", "/b")
+    play = subprocess.run([PY, "-m", "swimmer_ros.nodes.replayer", str(tmp_path / "sim_run"),
+                           "--topics", "/b", "--clock", "100", "--wait-for-subscribers", "20",
+                           "--delay", "0.5", "--wait-for-all-acked", "5000"],
+                          check=False, capture_output=True, text=True, timeout=60)
+    assert play.returncode == 0 and "replayed 120 messages" in play.stderr, play.stderr
+    assert "replaying the recorded clock" in play.stderr
+    assert _stop(recorder) == 0, _log(tmp_path)
+    with RecordingReader(tmp_path / "bag") as copy:
+        clock = [d.clock.sec * 10**9 + d.clock.nanosec for _, d in _decoded(copy, "/clock")]
+        assert len(copy.topics["/clock"].offered_qos) == 1  # one publisher of /clock
+    assert clock == [i * 100_000_000 for i in range(60)]
 
 
 if __name__ == "__main__":
