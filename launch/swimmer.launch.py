@@ -1,36 +1,51 @@
 """ros2 launch swimmer_ros swimmer.launch.py [real_time_factor:=5.0] [gait_table:=/path.yaml]
+[network:=true]
 
 The swimmer's four nodes, each in its own process, on simulated time from the
 plant's /clock. (Without the ros2 CLI: ``swimmer launch``, the same graph.)
-"""
-import os
 
-from ament_index_python.packages import get_package_share_directory
-from launch.actions import DeclareLaunchArgument
+The parameter files and the environment are those of ``swimmer launch``
+(swimmer_ros.nodes.launching): the launch arguments go into an overrides file
+keyed by node, passed last, so they beat config/nodes.yaml (a dict in
+``parameters=`` would be written under ``/**`` by launch_ros and lose to the
+file's node-specific entries). Discovery stays on this machine unless
+``network:=true``.
+"""
+import tempfile
+from pathlib import Path
+
+from launch.actions import DeclareLaunchArgument, OpaqueFunction
 from launch.substitutions import LaunchConfiguration
 from launch_ros.actions import Node
-from launch_ros.parameter_descriptions import ParameterValue
 
 from launch import LaunchDescription
+from swimmer_ros.nodes.isolation import graph_environment
+from swimmer_ros.nodes.launching import NODE_NAMES, GraphOptions, parameter_files
+from swimmer_ros.resources import config_path
+
+
+def _nodes(context):
+    value = LaunchConfiguration("real_time_factor").perform(context)
+    try:
+        rtf = float(value)
+    except ValueError:
+        raise ValueError(f"real_time_factor:={value!r} is not a number") from None
+    options = GraphOptions(real_time_factor=rtf,
+                           gait_table=LaunchConfiguration("gait_table").perform(context))
+    files = [str(f) for f in parameter_files(options, Path(tempfile.mkdtemp(prefix="swimmer_")))]
+    network = LaunchConfiguration("network").perform(context).lower() in ("true", "1")
+    env = graph_environment(network=network)
+    return [Node(package="swimmer_ros", executable=name, name=name, output="screen",
+                 parameters=files, additional_env=env) for name in NODE_NAMES]
 
 
 def generate_launch_description():
-    config = os.path.join(get_package_share_directory("swimmer_ros"), "config")
-    rtf = LaunchConfiguration("real_time_factor")
-    table = LaunchConfiguration("gait_table")
-    nodes_file = os.path.join(config, "nodes.yaml")
-    common = {"use_sim_time": True}
-    nodes = []
-    for name in ("plant", "gait_generator", "speed_controller", "navigator"):
-        params = [nodes_file, table, common]
-        if name == "plant":
-            params.append({"real_time_factor": ParameterValue(rtf, value_type=float)})
-        nodes.append(Node(package="swimmer_ros", executable=name, name=name, output="screen",
-                          parameters=params))
     return LaunchDescription([
         DeclareLaunchArgument("real_time_factor", default_value="1.0",
                               description="simulated seconds per wall second"),
-        DeclareLaunchArgument("gait_table", default_value=os.path.join(config, "gait_table.yaml"),
+        DeclareLaunchArgument("gait_table", default_value=str(config_path("gait_table.yaml")),
                               description="gait table parameter file (the optimiser's output)"),
-        *nodes,
+        DeclareLaunchArgument("network", default_value="false",
+                              description="let hosts on the network discover the nodes"),
+        OpaqueFunction(function=_nodes),
     ])

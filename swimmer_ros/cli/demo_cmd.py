@@ -4,11 +4,16 @@ The four nodes run as separate ROS 2 processes (``swimmer launch``), a recorder
 records every topic to an MCAP bag, the thesis's Fig. 5.13 mission is sent to the
 navigator, and once it completes (or times out) everything is stopped cleanly and
 the bag is analysed offline (``swimmer report``): summary printed, plots written.
+
+The run is isolated: a free ROS domain id of its own and localhost-only discovery
+(both printed, to attach ``swimmer status`` or ``ros2 topic echo`` to it), so two
+demos at once, or a demo beside another ROS 2 graph, never mix.
 """
 from __future__ import annotations
 
 import argparse
 import json
+import os
 import signal
 import subprocess
 import sys
@@ -36,9 +41,17 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    from swimmer_ros.nodes.isolation import claim_free_domain
+
+    with claim_free_domain() as claim:
+        return _run(args, claim.domain_id)
+
+
+def _run(args: argparse.Namespace, domain_id: int) -> int:
     import rclpy
 
     from swimmer_ros.nodes.client import GraphClient, wait_for_mission
+    from swimmer_ros.nodes.isolation import describe, graph_environment
     from swimmer_ros.nodes.launching import GraphOptions, GraphProcesses
 
     mission_file = args.mission or config_path("mission_fig513.yaml")
@@ -51,9 +64,14 @@ def run(args: argparse.Namespace) -> int:
     # Lockstep: the plant waits for the answer to each odometry message, so the run is the
     # same whatever the machine's load (and matches the in-process closed loop).
     options = GraphOptions(real_time_factor=args.real_time_factor, gait_table=args.gait_table,
-                           log_dir=logs, parameters={"plant": {"lockstep": True}})
+                           log_dir=logs, parameters={"plant": {"lockstep": True}},
+                           domain_id=domain_id)
+    # this process's client and the recorder join the graph's domain (read at rclpy.init)
+    env = graph_environment(domain_id)
+    os.environ.update(env)
     print(f"swimmer demo: mission {mission_file}, real-time factor {args.real_time_factor:g}, "
           f"output {run_dir}/", flush=True)
+    print(f"swimmer demo: {describe(env)}", flush=True)
     with open(logs / "recorder.log", "w", encoding="utf-8") as rec_log, GraphProcesses(options):
         recorder = subprocess.Popen([sys.executable, "-m", "swimmer_ros.nodes.recorder", "--all",
                                      "-o", str(bag)], stdout=rec_log, stderr=subprocess.STDOUT)

@@ -3,13 +3,17 @@ swimmer.launch.py``)."""
 from __future__ import annotations
 
 import argparse
+import contextlib
 import signal
 import sys
+import time
 
+from swimmer_ros.nodes.isolation import claim_free_domain, describe
 from swimmer_ros.nodes.launching import NODE_NAMES, GraphOptions, GraphProcesses
 
 NAME = "launch"
-HELP = "Start the plant, gait generator, speed controller and navigator; Ctrl-C stops them all."
+HELP = ("Start the plant, gait generator, speed controller and navigator; a node that exits "
+        "leaves the others running (--respawn restarts it); Ctrl-C stops them all.")
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
@@ -29,15 +33,32 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    help="all four nodes in one process on one executor")
     p.add_argument("--log-dir", metavar="DIR", help="write <node>.log files there instead of "
                    "printing the nodes' output")
+    p.add_argument("--respawn", action="store_true",
+                   help="restart a node that exits (as ros2 launch's respawn=True)")
+    p.add_argument("--respawn-delay", type=float, default=1.0, metavar="S",
+                   help="seconds between a node's exit and its restart (default 1)")
+    p.add_argument("--isolated", action="store_true",
+                   help="run on a free ROS domain id of its own (printed) instead of "
+                        "ROS_DOMAIN_ID")
+    p.add_argument("--network", action="store_true",
+                   help="let hosts on the network discover the nodes (default: this machine "
+                        "only; see docs/ros_graph.md, Isolation and exposure)")
 
 
 def run(args: argparse.Namespace) -> int:
-    options = GraphOptions(real_time_factor=args.real_time_factor, gait_table=args.gait_table,
-                           params_files=args.params_file, nodes=args.nodes,
-                           namespace=args.namespace, log_dir=args.log_dir,
-                           single_process=args.single_process,
-                           parameters={"plant": {"lockstep": True}} if args.lockstep else {})
-    graph = GraphProcesses(options)
+    with contextlib.ExitStack() as stack:
+        domain = stack.enter_context(claim_free_domain()).domain_id if args.isolated else None
+        options = GraphOptions(real_time_factor=args.real_time_factor, gait_table=args.gait_table,
+                               params_files=args.params_file, nodes=args.nodes,
+                               namespace=args.namespace, log_dir=args.log_dir,
+                               single_process=args.single_process, respawn=args.respawn,
+                               respawn_delay=args.respawn_delay, domain_id=domain,
+                               network=args.network,
+                               parameters={"plant": {"lockstep": True}} if args.lockstep else {})
+        return _supervise(GraphProcesses(options), args)
+
+
+def _supervise(graph: GraphProcesses, args: argparse.Namespace) -> int:
     stopping = []
 
     def request_stop(signum, frame):
@@ -49,12 +70,18 @@ def run(args: argparse.Namespace) -> int:
     try:
         graph.start()
         started = ", ".join(f"{n} (pid {p.pid})" for n, p in graph.processes.items())
-        print(f"swimmer launch: started {started}; "
-              f"real-time factor {args.real_time_factor:g}; Ctrl-C to stop", file=sys.stderr)
-        name, code = graph.wait()
-        print(f"swimmer launch: {name} exited with status {code}; stopping the others",
-              file=sys.stderr)
-        status = 1 if code else 0
+        print(f"swimmer launch: started {started}; real-time factor "
+              f"{args.real_time_factor:g}; {describe(graph.environment)}; Ctrl-C to stop",
+              file=sys.stderr, flush=True)
+        delay = args.respawn_delay if args.respawn else None
+        while True:
+            for event in graph.poll():
+                print(f"swimmer launch: {event.describe(delay)}", file=sys.stderr, flush=True)
+            if not args.respawn and not graph.running():
+                break
+            time.sleep(0.2)
+        print("swimmer launch: every node has exited", file=sys.stderr)
+        status = 1 if any(graph.exited().values()) else 0
     except KeyboardInterrupt:
         pass
     finally:

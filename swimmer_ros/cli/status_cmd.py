@@ -1,4 +1,4 @@
-"""``swimmer status``: live speed, heading and waypoint progress of the running graph."""
+"""``swimmer status``: which nodes are up, and live speed, heading and waypoint progress."""
 from __future__ import annotations
 
 import argparse
@@ -6,7 +6,9 @@ import math
 import time
 
 NAME = "status"
-HELP = "Print the swimmer's cycle-averaged speed, heading and mission progress (Ctrl-C stops)."
+_DISCOVERY = 2.0   # wall s to wait for the nodes to be discovered before saying which are up
+HELP = ("Print which of the graph's nodes are up, then the swimmer's cycle-averaged speed, "
+        "heading and mission progress (Ctrl-C stops).")
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
@@ -23,14 +25,25 @@ def _namespace(namespace: str) -> list[str]:
     return ["-r", f"__ns:={namespace}"] if namespace else []
 
 
+def nodes_line(states: dict[str, bool]) -> str:
+    """``nodes: plant up, navigator DOWN, ...``"""
+    return "nodes: " + ", ".join(f"{n} {'up' if up else 'DOWN'}" for n, up in states.items())
+
+
 def run(args: argparse.Namespace) -> int:
     import rclpy
     from rclpy.executors import ExternalShutdownException
 
     from swimmer_ros.nodes.client import GraphClient
+    from swimmer_ros.nodes.launching import NODE_NAMES
     rclpy.init(args=["swimmer_status", "--ros-args", *_namespace(args.namespace)])
     client = GraphClient()
     try:
+        # discovery: give the graph's nodes a moment to show up
+        client.spin_until(lambda: all(client.nodes_up(NODE_NAMES).values()),
+                          min(_DISCOVERY, args.timeout))
+        states = client.nodes_up(NODE_NAMES)
+        print(nodes_line(states), flush=True)
         if not client.spin_until(lambda: client.odometry_count > 0, args.timeout):
             print(f"no odometry within {args.timeout:g} s: is the graph running (swimmer launch)?")
             return 1
@@ -41,6 +54,9 @@ def run(args: argparse.Namespace) -> int:
         end = time.monotonic() + args.duration
         while time.monotonic() < end:
             client.spin_until(lambda: False, min(args.interval, end - time.monotonic()))
+            if client.nodes_up(NODE_NAMES) != states:
+                states = client.nodes_up(NODE_NAMES)
+                print(nodes_line(states), flush=True)
             print(client.status_line(), flush=True)
         return 0
     except (KeyboardInterrupt, ExternalShutdownException):

@@ -7,7 +7,7 @@ matched, and the call returns when it is acknowledged, so a short-lived
 ``swimmer goal`` process never loses its message. It also keeps the latest
 odometry, cycle-averaged speed and heading (the controllers' own
 :class:`~swimmer_ros.control.feedback.SwimmerFeedback`), navigator progress and
-plant diagnostics, for ``swimmer status``.
+plant diagnostics, and tells which of the graph's nodes are up, for ``swimmer status``.
 """
 from __future__ import annotations
 
@@ -150,6 +150,12 @@ class GraphClient(Node):
             self.destroy_client(srv)
 
     # -- watching ------------------------------------------------------------------------------
+
+    def nodes_up(self, names: Sequence[str]) -> dict[str, bool]:
+        """Whether each node of ``names`` is in the ROS graph, in this client's namespace (a
+        killed node stays until its DDS lease ends: 3 s under swimmer launch)."""
+        present = set(self.get_node_names_and_namespaces())
+        return {name: (name, self.get_namespace()) in present for name in names}
 
     def _on_odom(self, msg: Odometry) -> None:
         t, x, y, yaw, vx, vy = conv.odometry_motion(msg)

@@ -41,6 +41,7 @@ from swimmer_ros.nodes.parameters import (
     dataclass_specs,
     gait_table_specs,
 )
+from swimmer_ros.nodes.publisher_watch import watch_publishers
 
 _GENERATOR_DOCS = {
     "set_point_time_constant": ("set point smoothing time constant [s]", 0.0, 10.0),
@@ -109,6 +110,7 @@ class GaitGeneratorNode(Node):
 
     def __init__(self, **kwargs: Any) -> None:
         super().__init__("gait_generator", **kwargs)
+        watch_publishers(self)
         self._params = ParameterBinding(self, _specs(), gait_generator_config, self._reconfigure)
         cfg = self._params.config
         self._names = conv.joint_names(cfg.joint_prefix, cfg.table.n_joints)

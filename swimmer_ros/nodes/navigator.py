@@ -41,6 +41,7 @@ from swimmer_ros.errors import ParameterError, SwimmerError, check_range
 from swimmer_ros.nodes import conversions as conv
 from swimmer_ros.nodes import qos
 from swimmer_ros.nodes.parameters import ParameterBinding, Spec, build_dataclass, dataclass_specs
+from swimmer_ros.nodes.publisher_watch import watch_publishers
 
 _GAIN_DOCS = {
     "lead_distance": ("R*, distance the virtual swimmer keeps ahead [m]", 0.0, 100.0),
@@ -108,6 +109,7 @@ class NavigatorNode(Node):
 
     def __init__(self, **kwargs: Any) -> None:
         super().__init__("navigator", **kwargs)
+        watch_publishers(self)
         self._params = ParameterBinding(self, _specs(), navigator_config, self._reconfigure)
         self._feedback = SwimmerFeedback(self._params.config.feedback_max_period)
         self._navigator: Navigator | None = None

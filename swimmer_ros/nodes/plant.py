@@ -46,6 +46,7 @@ from swimmer_ros.errors import ParameterError, SimulationError, check_range
 from swimmer_ros.nodes import conversions as conv
 from swimmer_ros.nodes import qos
 from swimmer_ros.nodes.parameters import ParameterBinding, Spec, build_dataclass, dataclass_specs
+from swimmer_ros.nodes.publisher_watch import watch_publishers
 from swimmer_ros.physics.params import SwimmerParams
 from swimmer_ros.physics.simulator import Swimmer
 
@@ -163,6 +164,7 @@ class PlantNode(Node):
 
     def __init__(self, **kwargs: Any) -> None:
         super().__init__("plant", **kwargs)
+        watch_publishers(self)
         self._params = ParameterBinding(self, _specs(), plant_config, self._reconfigure)
         cfg = self._params.config
         self._names = conv.joint_names(cfg.joint_prefix, cfg.swimmer.n_joints)

@@ -38,6 +38,7 @@ from swimmer_ros.nodes.parameters import (
     dataclass_specs,
     gait_table_specs,
 )
+from swimmer_ros.nodes.publisher_watch import watch_publishers
 
 _PID_DOCS = {
     "kp": ("proportional gain K_P [s/m]", 0.0, 1e3),
@@ -85,6 +86,7 @@ class SpeedControllerNode(Node):
 
     def __init__(self, **kwargs: Any) -> None:
         super().__init__("speed_controller", **kwargs)
+        watch_publishers(self)
         self._params = ParameterBinding(self, _specs(), speed_controller_config, self._reconfigure)
         cfg = self._params.config
         self._controller = SpeedController(cfg.frequency_map, cfg.controller)
