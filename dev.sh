@@ -19,8 +19,12 @@ if [ ! -f "$stamp" ]; then
   "$VENV/bin/python" -m pip install -q --disable-pip-version-check -e ".[ros,cluster,test]"
   touch "$stamp"
 fi
+# The ament layout `ros2 run swimmer_ros <node>` needs (index marker, share/swimmer_ros,
+# lib/swimmer_ros/<node>), as symlinks into this tree: the editable install writes none.
+"$VENV/bin/python" -m swimmer_ros.ament_layout "$VENV"
 # ament_index_python (used by rclpy and `ros2 run`-style lookups) needs the prefix.
-export AMENT_PREFIX_PATH="$PWD/$VENV${AMENT_PREFIX_PATH:+:$AMENT_PREFIX_PATH}"
+export SWIMMER_DEV_PREFIX="$(cd "$VENV" && pwd)"
+export AMENT_PREFIX_PATH="$SWIMMER_DEV_PREFIX${AMENT_PREFIX_PATH:+:$AMENT_PREFIX_PATH}"
 export MPLBACKEND=Agg
 
 cmd=${1:-run}

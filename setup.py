@@ -1,9 +1,7 @@
 """ament_python package that also installs with plain pip (see README)."""
-from glob import glob
-
 from setuptools import find_packages, setup
 
-PACKAGE = "swimmer_ros"
+from swimmer_ros.ament_layout import PACKAGE, data_files
 
 # Console scripts: `swimmer` is the project's own tool; the node executables are
 # what `ros2 run swimmer_ros <node>` looks up (setup.cfg puts them in lib/swimmer_ros).
@@ -33,12 +31,7 @@ setup(
     name=PACKAGE,
     version="0.1.0",
     packages=find_packages(exclude=["test", "test.*", "benchmarks"]),
-    data_files=[
-        ("share/ament_index/resource_index/packages", [f"resource/{PACKAGE}"]),
-        (f"share/{PACKAGE}", ["package.xml"]),
-        (f"share/{PACKAGE}/config", glob("config/*.yaml") + glob("config/*.xml")),
-        (f"share/{PACKAGE}/launch", glob("launch/*.launch.py")),
-    ],
+    data_files=data_files(),   # the ament layout (see swimmer_ros/ament_layout.py)
     python_requires=">=3.10",
     install_requires=[
         "numpy>=1.26,<3",
