@@ -59,3 +59,4 @@ navigator:
     max_speed: 1.5                # [m/s]
     acceptance_radius: 0.5        # [m] (a Path cannot carry it; set it per mission)
     progress_rate: 2.0            # [Hz of sim time]
+    max_coordinate: 10000.0       # missions with a waypoint's |x| or |y| beyond it are refused [m]

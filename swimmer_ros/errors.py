@@ -1,4 +1,5 @@
 """One error base for the package; specific subclasses say which part refused what."""
+import numbers
 
 
 class SwimmerError(Exception):
@@ -21,6 +22,16 @@ class SimulationError(SwimmerError, RuntimeError):
     """The simulation could not proceed (non-finite state, no steady state)."""
 
 
+def number(value: object) -> str:
+    """A number as people read it (``0.2``, ``1e+300``, ``3``; numpy scalars too, whose repr is
+    ``np.float64(0.2)``); anything else as its repr."""
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        return repr(value)
+    if isinstance(value, numbers.Integral):
+        return str(int(value))
+    return repr(float(value))
+
+
 def check_range(owner: str, name: str, value: float, low: float, high: float,
                 unit: str = "", *, low_open: bool = False, high_open: bool = False,
                 error: type[ParameterError] = ParameterError) -> None:
@@ -32,4 +43,4 @@ def check_range(owner: str, name: str, value: float, low: float, high: float,
         lo = "(" if low_open else "["
         hi = ")" if high_open else "]"
         u = f" {unit}" if unit else ""
-        raise error(f"{owner}: {name}={value!r}{u} is outside {lo}{low:g}, {high:g}{hi}{u}")
+        raise error(f"{owner}: {name}={number(value)}{u} is outside {lo}{low:g}, {high:g}{hi}{u}")

@@ -57,12 +57,13 @@ class NavigatorNodeSettings:
     """default_speed [m/s] for poses with z = 0; max_speed [m/s] largest accepted;
     acceptance_radius [m] completes the mission (a Path cannot carry it; default half a body
     length; passing the last waypoint completes it as well, see Mission); progress_rate [Hz of
-    sim time]."""
+    sim time]; max_coordinate [m]: missions with a waypoint's |x| or |y| beyond it are refused."""
 
     default_speed: float = 0.5
     max_speed: float = 1.5
     acceptance_radius: float = 0.5
     progress_rate: float = 2.0
+    max_coordinate: float = 1.0e4
 
     def __post_init__(self) -> None:
         o = "NavigatorNodeSettings"
@@ -71,6 +72,7 @@ class NavigatorNodeSettings:
                     low_open=True)
         check_range(o, "acceptance_radius", self.acceptance_radius, 0.0, 100.0, "m", low_open=True)
         check_range(o, "progress_rate", self.progress_rate, 0.0, 100.0, "Hz", low_open=True)
+        check_range(o, "max_coordinate", self.max_coordinate, 0.0, 1.0e7, "m", low_open=True)
 
 
 @dataclass(frozen=True)
@@ -86,6 +88,8 @@ _SETTINGS_DOCS = {
     "max_speed": ("largest waypoint speed accepted [m/s]", 0.0, 10.0),
     "acceptance_radius": ("distance to the last waypoint that completes a mission [m]", 0.0, 100.0),
     "progress_rate": ("navigator/progress rate [Hz of simulated time]", 0.0, 100.0),
+    "max_coordinate": ("missions with a waypoint's |x| or |y| beyond this are refused [m]", 0.0,
+                       1.0e7),
 }
 
 
@@ -171,6 +175,12 @@ class NavigatorNode(Node):
             if bad.size:
                 check_range("mission", f"speed of waypoint {int(bad[0])}", float(speeds[bad[0]]),
                             0.0, cfg.settings.max_speed, "m/s", error=ParameterError)
+            # (NaN and inf are Mission's to refuse, as not finite)
+            far = np.where(np.isfinite(waypoints), np.abs(waypoints), 0.0).max(axis=1)
+            if far.max() > cfg.settings.max_coordinate:
+                i = int(np.argmax(far))
+                check_range("mission", f"|x|, |y| of waypoint {i}", float(far[i]), 0.0,
+                            cfg.settings.max_coordinate, "m", error=ParameterError)
             mission = Mission(waypoints, speeds, cfg.settings.acceptance_radius)
         except SwimmerError as exc:
             self._refuse(str(exc))
