@@ -26,6 +26,7 @@ from swimmer_ros.resources import config_path
 from swimmer_ros.scenarios.report import report
 
 NAME = "demo"
+_TAIL = 1.0   # s of simulated time recorded after the mission ends
 HELP = ("The main job: launch the node graph, fly the default mission (thesis Fig. 5.13), record "
         "it to MCAP, then print a summary and write the path and speed plots.")
 
@@ -57,9 +58,14 @@ def _run(args: argparse.Namespace, domain_id: int) -> int:
     mission_file = args.mission or config_path("mission_fig513.yaml")
     plan = load_mission(mission_file)
     out = Path(args.out)
-    run_dir = out / time.strftime("run_%Y%m%d-%H%M%S")
+    stamp = time.strftime("run_%Y%m%d-%H%M%S")
+    for run_dir in (out / stamp, *(out / f"{stamp}.{n}" for n in range(2, 100))):
+        try:
+            (run_dir / "logs").mkdir(parents=True)
+            break
+        except FileExistsError:   # another demo started in the same second
+            continue
     logs = run_dir / "logs"
-    logs.mkdir(parents=True)
     bag = run_dir / "bag"
     # Lockstep: the plant waits for the answer to each odometry message, so the run is the
     # same whatever the machine's load (and matches the in-process closed loop).
@@ -88,6 +94,10 @@ def _run(args: argparse.Namespace, domain_id: int) -> int:
             client.send_mission(plan, timeout=30.0)
             print("swimmer demo: mission sent", flush=True)
             status = wait_for_mission(client, args.timeout)
+            # a second of simulated time more, so the recorder has the completion too (it
+            # arrives on its own topic, in no set order with the client's)
+            end = client.snapshot.t + _TAIL
+            client.spin_until(lambda: client.snapshot.t >= end, 10.0)
         finally:
             client.destroy_node()
             rclpy.try_shutdown()

@@ -1,0 +1,221 @@
+"""The launcher and the nodes as processes: dead siblings, respawn, status, signals, isolation.
+
+Each test starts real processes on this run's own ROS domain (test/conftest.py), except
+the two demos, which each pick a free domain of their own (as a user's would).
+"""
+from __future__ import annotations
+
+import json
+import os
+import re
+import signal
+import subprocess
+import sys
+import textwrap
+import time
+from pathlib import Path
+
+import pytest
+
+rclpy = pytest.importorskip("rclpy")
+
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus  # noqa: E402
+
+from swimmer_ros.nodes.client import GraphClient  # noqa: E402
+
+pytestmark = pytest.mark.timeout(180)
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def _cli(*commands: str) -> list[str]:
+    """The swimmer tool's main() with only ``commands`` registered (the others import the
+    optimisers, several seconds a process here)."""
+    names = ", ".join(repr(c) for c in commands)
+    return [sys.executable, "-c",
+            "import sys; from swimmer_ros.cli import main as m; m._SUBCOMMANDS = tuple("
+            f"f'swimmer_ros.cli.{{n}}_cmd' for n in ({names},)); sys.exit(m.main(sys.argv[1:]))"]
+
+
+def _wait_for(condition, timeout: float, poll: float = 0.1) -> bool:
+    deadline = time.monotonic() + timeout
+    while not condition() and time.monotonic() < deadline:
+        time.sleep(poll)
+    return condition()
+
+
+def _alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    return True
+
+
+@pytest.fixture
+def client():
+    context = rclpy.Context()
+    rclpy.init(context=context)
+    node = GraphClient("test_launch_client", context=context)
+    yield node
+    node.destroy_node()
+    rclpy.try_shutdown(context=context)
+
+
+class _Launcher:
+    """``swimmer launch ARGS`` with its stderr in a file; ``pids`` from its first line."""
+
+    def __init__(self, tmp_path: Path, *args: str) -> None:
+        self.err = tmp_path / "launch.err"
+        self.process = subprocess.Popen([*_cli("launch"), "launch", "--log-dir",
+                                         str(tmp_path / "logs"), *args],
+                                        stderr=open(self.err, "w"), text=True)
+        assert _wait_for(lambda: "started" in self.text(), 60.0), self.text()
+        first = self.text().splitlines()[0]
+        self.pids = {name: int(pid) for name, pid in re.findall(r"(\w+) \(pid (\d+)\)", first)}
+
+    def text(self) -> str:
+        return self.err.read_text()
+
+    def stop(self) -> int:
+        self.process.terminate()
+        return self.process.wait(30)
+
+
+def _up(client: GraphClient, name: str, up: bool, timeout: float) -> float:
+    """Seconds until ``client`` sees node ``name`` up (or down); inf if it never does."""
+    start = time.monotonic()
+    if client.spin_until(lambda: client.nodes_up([name])[name] is up, timeout):
+        return time.monotonic() - start
+    return float("inf")
+
+
+def test_a_killed_node_leaves_the_others_running_and_the_graph_soon(tmp_path, client):
+    launcher = _Launcher(tmp_path, "-r", "2", "--nodes", "plant", "gait_generator",
+                         "speed_controller")
+    try:
+        assert "discovery LOCALHOST" in launcher.text()
+        for name in launcher.pids:
+            assert _up(client, name, True, 20.0) < 20.0, name
+        os.kill(launcher.pids["speed_controller"], signal.SIGKILL)
+        assert _wait_for(lambda: "speed_controller was killed by SIGKILL; the others keep "
+                                 "running" in launcher.text(), 10.0), launcher.text()
+        gone_after = _up(client, "speed_controller", False, 15.0)
+        assert gone_after < 6.0, gone_after   # the 3 s lease, not Fast DDS's default 20 s
+        time.sleep(1.0)
+        assert _alive(launcher.pids["plant"]) and _alive(launcher.pids["gait_generator"])
+        assert launcher.process.poll() is None
+        status = subprocess.run([*_cli("status"), "status", "--once", "--timeout", "20"],
+                                capture_output=True, text=True, timeout=60)
+        assert ("nodes: plant up, gait_generator up, speed_controller DOWN, navigator DOWN"
+                in status.stdout), status
+    finally:
+        launcher.stop()
+    for pid in launcher.pids.values():
+        assert not _alive(pid)
+
+
+def test_respawn_restarts_a_killed_node(tmp_path, client):
+    launcher = _Launcher(tmp_path, "-r", "2", "--respawn", "--respawn-delay", "0.5", "--nodes",
+                         "plant", "speed_controller")
+    try:
+        old = launcher.pids["speed_controller"]
+        assert _up(client, "speed_controller", True, 20.0) < 20.0
+        os.kill(old, signal.SIGKILL)
+        assert _wait_for(lambda: "speed_controller respawned (pid" in launcher.text(), 15.0), \
+            launcher.text()
+        assert "respawning it in 0.5 s" in launcher.text()
+        new = int(re.search(r"speed_controller respawned \(pid (\d+)\)", launcher.text())[1])
+        assert new != old and _alive(new)
+        assert _up(client, "speed_controller", True, 20.0) < 20.0
+        assert _alive(launcher.pids["plant"])
+    finally:
+        assert launcher.stop() == 0
+    assert not _alive(new)
+
+
+_RACER = textwrap.dedent('''
+    """A timer callback under way when the signal arrives, publishing after it."""
+    import os, signal, sys, time
+    from rclpy.node import Node
+    from std_msgs.msg import Float64
+    from swimmer_ros.nodes.graph import run_nodes
+
+    class Racer(Node):
+        def __init__(self, **kwargs):
+            super().__init__("racer", **kwargs)
+            self.pub = self.create_publisher(Float64, "race", 10)
+            self.create_timer(0.2, self.tick)
+
+        def tick(self):
+            os.kill(os.getpid(), getattr(signal, sys.argv[1]))
+            deadline = time.monotonic() + 1.0   # rclpy's handler shut the context down by now
+            while self.context.ok() and time.monotonic() < deadline:
+                time.sleep(0.001)
+            self.pub.publish(Float64(data=1.0))
+
+    sys.exit(run_nodes([Racer], sys.argv[:1]))
+''')
+
+
+@pytest.mark.parametrize("executor", ["events", "single"])
+@pytest.mark.parametrize("signame", ["SIGINT", "SIGTERM"])
+def test_a_signal_under_a_running_callback_exits_cleanly(tmp_path, executor, signame):
+    script = tmp_path / "racer.py"
+    script.write_text(_RACER)
+    out = subprocess.run([sys.executable, str(script), signame], capture_output=True, text=True,
+                         env={**os.environ, "SWIMMER_EXECUTOR": executor}, timeout=60)
+    assert out.returncode == 0, out.stderr
+    assert "Traceback" not in out.stderr and "context is invalid" not in out.stderr, out.stderr
+
+
+def test_p_beats_the_params_file_as_the_docs_say():
+    node = subprocess.Popen([*_cli("run"), "run", "plant", "--ros-args", "--params-file",
+                             str(ROOT / "config" / "nodes.yaml"), "-p", "real_time_factor:=2.0"],
+                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    try:
+        line = node.stderr.readline()
+        assert "real-time factor 2" in line, line
+    finally:
+        node.send_signal(signal.SIGINT)
+        assert node.wait(20) == 0
+
+
+def test_a_second_plant_on_the_domain_is_reported_by_both(tmp_path, client):
+    errors: list[DiagnosticStatus] = []
+    client.create_subscription(
+        DiagnosticArray, "diagnostics",
+        lambda m: errors.extend(s for s in m.status if s.level == DiagnosticStatus.ERROR), 10)
+    logs = [tmp_path / f"plant{i}.log" for i in range(2)]
+    plants = [subprocess.Popen([sys.executable, "-m", "swimmer_ros.nodes.plant"],
+                               stdout=open(log, "w"), stderr=subprocess.STDOUT) for log in logs]
+    try:
+        assert client.spin_until(lambda: len({s.name for s in errors}) >= 1, 30.0)
+        assert all(_wait_for(lambda log=log: "has 2 publishers (/plant, /plant)" in
+                             log.read_text(), 20.0) for log in logs), [p.read_text() for p in logs]
+        assert errors[0].name == "plant: publishers" and "two swimmers" in errors[0].message
+    finally:
+        for p in plants:
+            p.send_signal(signal.SIGINT)
+        assert [p.wait(20) for p in plants] == [0, 0]
+
+
+def test_two_demos_at_once_both_complete_on_their_own_domains(tmp_path):
+    mission = tmp_path / "mission.yaml"
+    mission.write_text("waypoints:\n  - [0.0, 0.0]\n  - [2.5, 0.0]\nspeeds: [0.5, 0.0]\n"
+                       "acceptance_radius: 0.4\n")
+    demos = [subprocess.Popen([*_cli("demo"), "demo", "--mission", str(mission), "-r", "8",
+                               "--timeout", "120", "--out", str(tmp_path / "out")],
+                              stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+             for i in range(2)]
+    outputs = [d.communicate(timeout=170)[0] for d in demos]
+    assert [d.returncode for d in demos] == [0, 0], outputs
+    domains = [re.search(r"ROS domain (\d+), discovery LOCALHOST", o) for o in outputs]
+    assert all(domains), outputs
+    assert domains[0][1] != domains[1][1]
+    run_dirs = [Path(re.search(r"output (\S+)/\n", o)[1]) for o in outputs]
+    assert run_dirs[0] != run_dirs[1]   # one out/ directory, started in the same second or not
+    for run_dir, out in zip(run_dirs, outputs):
+        metrics = json.loads((run_dir / "report" / "metrics.json").read_text())
+        assert metrics["kind"] == "mission" and metrics["completed"] is True, out
+        assert 2.0 < metrics["path_length"] < 4.0, metrics
+        assert "publishers (" not in (run_dir / "logs" / "plant.log").read_text()
