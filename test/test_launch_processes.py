@@ -5,6 +5,7 @@ the two demos, which each pick a free domain of their own (as a user's would).
 """
 from __future__ import annotations
 
+import contextlib
 import json
 import os
 import re
@@ -51,14 +52,22 @@ def _alive(pid: int) -> bool:
     return True
 
 
+@contextlib.contextmanager
+def _client(domain_id: int | None = None):
+    context = rclpy.Context()
+    rclpy.init(context=context, domain_id=domain_id)
+    node = GraphClient("test_launch_client", context=context)
+    try:
+        yield node
+    finally:
+        node.destroy_node()
+        rclpy.try_shutdown(context=context)
+
+
 @pytest.fixture
 def client():
-    context = rclpy.Context()
-    rclpy.init(context=context)
-    node = GraphClient("test_launch_client", context=context)
-    yield node
-    node.destroy_node()
-    rclpy.try_shutdown(context=context)
+    with _client() as node:
+        yield node
 
 
 class _Launcher:
@@ -114,10 +123,14 @@ def test_a_killed_node_leaves_the_others_running_and_the_graph_soon(tmp_path, cl
         assert not _alive(pid)
 
 
-def test_respawn_restarts_a_killed_node(tmp_path, client):
+def test_respawn_restarts_a_killed_node_on_an_isolated_domain(tmp_path):
     launcher = _Launcher(tmp_path, "-r", "2", "--respawn", "--respawn-delay", "0.5", "--nodes",
-                         "plant", "speed_controller")
-    try:
+                         "plant", "speed_controller", "--isolated")
+    domain = int(re.search(r"ROS domain (\d+), discovery LOCALHOST", launcher.text())[1])
+    assert domain != int(os.environ["ROS_DOMAIN_ID"])
+    with contextlib.ExitStack() as stack:
+        stack.callback(launcher.stop)
+        client = stack.enter_context(_client(domain))
         old = launcher.pids["speed_controller"]
         assert _up(client, "speed_controller", True, 20.0) < 20.0
         os.kill(old, signal.SIGKILL)
@@ -126,10 +139,12 @@ def test_respawn_restarts_a_killed_node(tmp_path, client):
         assert "respawning it in 0.5 s" in launcher.text()
         new = int(re.search(r"speed_controller respawned \(pid (\d+)\)", launcher.text())[1])
         assert new != old and _alive(new)
-        assert _up(client, "speed_controller", True, 20.0) < 20.0
+        # the respawned process does the work: it takes a goal (its log is appended to)
+        client.send_speed_goal(0.5, timeout=20.0)
+        log = tmp_path / "logs" / "speed_controller.log"
+        assert _wait_for(lambda: "speed goal 0.5 m/s" in log.read_text(), 10.0), log.read_text()
         assert _alive(launcher.pids["plant"])
-    finally:
-        assert launcher.stop() == 0
+    assert launcher.process.returncode == 0
     assert not _alive(new)
 
 

@@ -3,8 +3,8 @@
 ``GraphProcesses(GraphOptions(real_time_factor=5.0)).start()`` runs each node as
 ``python -m swimmer_ros.nodes.<node> --ros-args --params-file config/nodes.yaml
 --params-file <gait table> --params-file <overrides>`` in its own session, so
-only this process forwards signals. ``stop()`` sends SIGINT (rclpy turns it
-into a clean shutdown), then SIGTERM, then SIGKILL after the grace periods.
+only this process forwards signals. ``stop()`` sends SIGINT (the node leaves
+its spin loop and exits 0), then SIGTERM, then SIGKILL after the grace periods.
 Used as a context manager it always stops what it started.
 
 A node that exits leaves the others running (as under ``ros2 launch``);
