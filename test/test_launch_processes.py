@@ -139,7 +139,16 @@ def test_respawn_restarts_a_killed_node_on_an_isolated_domain(tmp_path):
         assert "respawning it in 0.5 s" in launcher.text()
         new = int(re.search(r"speed_controller respawned \(pid (\d+)\)", launcher.text())[1])
         assert new != old and _alive(new)
-        # the respawned process does the work: it takes a goal (its log is appended to)
+        # the respawned process does the work: it takes a goal (its log is appended to),
+        # once the graph holds it alone (old and new overlap there until the old lease ends)
+        counts: list[int] = []
+
+        def replaced() -> bool:
+            counts.append([n for n, _ in client.get_node_names_and_namespaces()].count(
+                "speed_controller"))
+            return counts[-1] == 1 and any(c != 1 for c in counts)
+
+        assert client.spin_until(replaced, 20.0), counts
         client.send_speed_goal(0.5, timeout=20.0)
         log = tmp_path / "logs" / "speed_controller.log"
         assert _wait_for(lambda: "speed goal 0.5 m/s" in log.read_text(), 10.0), log.read_text()
