@@ -97,14 +97,14 @@ def _unicast_port(domain_id: int, participant: int = 0) -> int:
 
 
 @pytest.mark.parametrize("participant", [0, 3])
-def test_a_bound_discovery_port_marks_the_domain_in_use(participant):
+def test_a_bound_discovery_port_marks_the_domain_in_use(tmp_path, participant):
     domain = next(d for d in isolation.DOMAIN_IDS if not domain_in_use(d))
     with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as held:
         held.bind(("0.0.0.0", _unicast_port(domain, participant)))
         assert domain_in_use(domain)
         # ... so a claim passes it over
-        with claim_free_domain([domain, domain + 1] if domain + 1 in isolation.DOMAIN_IDS
-                               else [domain, domain - 1]) as claim:
+        other = domain + 1 if domain + 1 in isolation.DOMAIN_IDS else domain - 1
+        with claim_free_domain([domain, other], lock_dir=tmp_path) as claim:
             assert claim.domain_id != domain
     assert not domain_in_use(domain)
 
