@@ -108,6 +108,8 @@ class _StopOnSignal:
 
     def _on_signal(self, signum: int, frame: object) -> None:
         self.received.append(signum)
+        for s in self.SIGNALS:   # a second one ends a shutdown that hangs, as by default
+            signal.signal(s, signal.SIG_DFL)
 
     def restore(self) -> None:
         for s, handler in self._previous.items():
