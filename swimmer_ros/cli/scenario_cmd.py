@@ -12,8 +12,8 @@ from swimmer_ros.resources import config_path
 from swimmer_ros.scenarios.runner import SCENARIOS, run_scenarios
 
 NAME = "scenario"
-HELP = ("Run the closed-loop scenarios (speed steps, efficient-only steps, waypoint mission) and "
-        "write metrics (JSON) and plots (PNG).")
+HELP = ("Run the closed-loop scenarios (speed steps up and down, transitions, steady-state ripple "
+        "sweep, efficient-only steps, waypoint mission) and write metrics (JSON) and plots (PNG).")
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
@@ -22,7 +22,12 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--table", help="gait table YAML (default: the package's config/gait_table.yaml)")
     p.add_argument("--mission", help="mission YAML (default: config/mission_fig513.yaml)")
     p.add_argument("--out", default="out/scenarios", help="output directory (default out/scenarios)")
-    p.add_argument("--duration", type=float, default=20.0, help="length of each speed step [s]")
+    p.add_argument("--duration", type=float, default=20.0,
+                   help="length of each speed phase (a step up, each side of a step down, each "
+                        "transition) [s] (default 20)")
+    p.add_argument("--steady", type=float, default=40.0,
+                   help="ripple sweep: time swum at each speed before its last 5 s are measured [s] "
+                        "(default 40)")
     p.add_argument("--timeout", type=float, default=180.0, help="longest mission [s]")
 
 
@@ -34,7 +39,7 @@ def run(args: argparse.Namespace) -> int:
         raise SwimmerError(f"unknown scenario(s) {', '.join(unknown)}; valid: {', '.join(SCENARIOS)}, all")
     which = SCENARIOS if not args.which or "all" in args.which else tuple(args.which)
     out = Path(args.out)
-    summary = run_scenarios(table, plan, out, which, args.duration, args.timeout)
+    summary = run_scenarios(table, plan, out, which, args.duration, args.timeout, args.steady)
     print(json.dumps(summary, indent=2))
     print(f"metrics and plots written to {out}/")
     return 0

@@ -1,14 +1,20 @@
 """Metrics of a run from plain arrays, so in-process runs and recorded ROS runs compare alike.
 
-Speeds are cycle-averaged [m/s]; times [s]; power is sum_j |P_j| [W].
+A run is a mapping of equal-length arrays keyed as ``closed_loop.RECORD_FIELDS``: t [s],
+speed (cycle-averaged) [m/s], desired_speed [m/s], set_point, frequency [Hz], power_abs
+(sum_j |P_j|) [W], x, y [m].
 """
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 
 import numpy as np
 
 SETTLING_BAND = 0.05   # +-5 % of the set speed
+STEADY_WINDOW = 5.0    # [s] the tail over which ripple and steady-state error are taken
+
+Run = Mapping[str, np.ndarray]
 
 
 def _first_time(t: np.ndarray, mask: np.ndarray) -> float:
@@ -22,35 +28,86 @@ def energy_per_metre(t: np.ndarray, power_abs: np.ndarray, x: np.ndarray, y: np.
     return float(np.trapezoid(power_abs, t) / distance) if distance > 0 else math.inf
 
 
-def step_metrics(t: np.ndarray, speed: np.ndarray, set_speed: float, power_abs: np.ndarray,
-                 x: np.ndarray, y: np.ndarray, steady_window: float = 5.0) -> dict:
-    """Response to a speed step from rest at t[0] to ``set_speed``.
+def steady_metrics(run: Run, set_speed: float, window: float = STEADY_WINDOW) -> dict:
+    """The end of a run at a constant set speed [m/s], over its last ``window`` [s].
 
-    rise_time: 10 % to 90 % of the set speed; time_to_set_speed: first reaching it;
-    overshoot [%]; settling_time: from which on the speed stays within +-5 %
-    (nan if it never does); steady_state_error: mean error over the last
-    ``steady_window`` seconds; energy_per_metre [J/m].
+    steady_state_error: mean speed error [m/s]; speed_ripple_percent: peak-to-peak of the
+    cycle-mean speed in % of the set speed; set_point_ripple: peak-to-peak of the amplitude set
+    point; steady_energy_per_metre [J/m]: over the last whole number of gait periods (at the
+    final frequency) that spans at least ``window``, so the window's phase in the cycle biases
+    nothing (the whole window if the gait has stopped).
     """
-    t10 = _first_time(t, speed >= 0.1 * set_speed)
-    t90 = _first_time(t, speed >= 0.9 * set_speed)
-    outside = np.abs(speed - set_speed) > SETTLING_BAND * set_speed
-    last_out = np.flatnonzero(outside)
-    if not last_out.size:
-        settling = float(t[0])
-    elif last_out[-1] == t.size - 1:
+    t, speed = run["t"], run["speed"]
+    tail = t >= t[-1] - window
+    frequency = float(run["frequency"][-1])
+    span = math.ceil(window * frequency - 1e-9) / frequency if frequency > 0.0 else window
+    periods = t >= t[-1] - span
+    return {
+        "steady_state_error": float(np.mean(speed[tail] - set_speed)),
+        "speed_ripple_percent": (float(np.ptp(speed[tail]) / set_speed * 100.0)
+                                 if set_speed > 0 else math.nan),
+        "set_point_ripple": float(np.ptp(run["set_point"][tail])),
+        "steady_energy_per_metre": energy_per_metre(t[periods], run["power_abs"][periods],
+                                                    run["x"][periods], run["y"][periods]),
+    }
+
+
+def step_metrics(run: Run, set_speed: float, start_speed: float = 0.0,
+                 steady_window: float = STEADY_WINDOW) -> dict:
+    """Response to a step of the set speed from ``start_speed`` to ``set_speed`` [m/s] at
+    ``run["t"][0]``; the run covers the step's segment (until the next step or the end).
+
+    Times are from the step [s], fractions and percentages are of the change:
+    time_to_90_percent: until the speed has covered 90 % of the change; rise_time: from 10 %
+    to 90 % of it; time_to_set_speed: first reaching the set speed; overshoot_percent /
+    undershoot_percent: the largest excursion above / below the set speed once it has been
+    reached (a step down's undershoot is its dip below the new speed); settling_time: from which
+    on the speed stays within +-5 % of the set speed (nan if it ends outside); speed_at_step;
+    energy_per_metre [J/m] over the segment; and the :func:`steady_metrics` of its end.
+    """
+    change = set_speed - start_speed
+    if change == 0.0:
+        raise ValueError(f"step_metrics: set_speed={set_speed!r} m/s equals start_speed: no step")
+    t = run["t"] - run["t"][0]
+    speed = run["speed"]
+    covered = (speed - start_speed) / change
+    t10 = _first_time(t, covered >= 0.1)
+    t90 = _first_time(t, covered >= 0.9)
+    reached = np.flatnonzero(covered >= 1.0)
+    after = speed[reached[0]:] if reached.size else np.array([set_speed])
+    outside = np.flatnonzero(np.abs(speed - set_speed) > SETTLING_BAND * set_speed)
+    if not outside.size:
+        settling = 0.0
+    elif outside[-1] == t.size - 1:
         settling = math.nan
     else:
-        settling = float(t[last_out[-1] + 1])
-    tail = t >= t[-1] - steady_window
+        settling = float(t[outside[-1] + 1])
     return {
+        "start_speed": float(start_speed),
         "set_speed": float(set_speed),
+        "step_time": float(run["t"][0]),
+        "speed_at_step": float(speed[0]),
+        "time_to_90_percent": t90,
         "rise_time": t90 - t10,
-        "time_to_set_speed": _first_time(t, speed >= set_speed),
-        "overshoot_percent": float(max(0.0, (speed.max() - set_speed) / set_speed * 100.0)),
+        "time_to_set_speed": float(t[reached[0]]) if reached.size else math.nan,
+        "overshoot_percent": float(max(0.0, after.max() - set_speed) / abs(change) * 100.0),
+        "undershoot_percent": float(max(0.0, set_speed - after.min()) / abs(change) * 100.0),
         "settling_time": settling,
-        "steady_state_error": float(np.mean(speed[tail] - set_speed)),
-        "energy_per_metre": energy_per_metre(t, power_abs, x, y),
+        "energy_per_metre": energy_per_metre(run["t"], run["power_abs"], run["x"], run["y"]),
+        **steady_metrics(run, set_speed, steady_window),
     }
+
+
+def step_records(run: Run, steady_window: float = STEADY_WINDOW) -> list[dict]:
+    """:func:`step_metrics` of every change of ``desired_speed``, each over its segment up to
+    the next change. The run starts from rest: a first desired speed above 0 is a step from 0."""
+    desired = run["desired_speed"]
+    before = np.concatenate(([0.0], desired[:-1]))
+    starts = np.flatnonzero(desired != before)
+    ends = np.append(starts[1:], desired.size)
+    return [step_metrics({k: v[a:b] for k, v in run.items()}, float(desired[a]), float(before[a]),
+                         steady_window)
+            for a, b in zip(starts, ends)]
 
 
 def mission_metrics(t: np.ndarray, x: np.ndarray, y: np.ndarray, speed: np.ndarray,

@@ -1,7 +1,8 @@
-"""Plots of closed-loop runs (matplotlib, Agg): speed traces, paths with waypoints."""
+"""Plots of closed-loop runs (matplotlib, Agg): speed traces, ripple sweeps, controllers side by
+side, paths with waypoints."""
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 
 import matplotlib
@@ -27,6 +28,65 @@ def plot_speed_steps(runs: Sequence[tuple[str, dict]], path: Path, title: str) -
     axes[0].set_title(title)
     for ax in axes:
         ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def plot_ripple(sweeps: Sequence[tuple[str, Sequence[dict]]], path: Path) -> None:
+    """sweeps: (label, ripple records of runner.ripple) -> ripple and energy against set speed."""
+    fig, axes = plt.subplots(3, 1, figsize=(7, 8), sharex=True)
+    _ripple_axes(axes, sweeps)
+    axes[0].set_title("steady state at each set speed (last 5 s)")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def _ripple_axes(axes: Sequence[plt.Axes], sweeps: Sequence[tuple[str, Sequence[dict]]]) -> None:
+    for label, records in sweeps:
+        v = [m["set_speed"] for m in records]
+        for ax, key in zip(axes, ("speed_ripple_percent", "set_point_ripple", "energy_excess_percent")):
+            ax.plot(v, [np.nan if m[key] is None else m[key] for m in records], "o-", label=label)
+    axes[0].set_ylabel("speed ripple\n[% of set speed]")
+    axes[1].set_ylabel("set-point ripple\n(peak-to-peak)")
+    axes[2].set_ylabel("energy per metre\nvs efficient gait [%]")
+    axes[2].axhline(0.0, color="k", lw=0.6)
+    axes[-1].set_xlabel("set speed [m/s]")
+    axes[0].legend(fontsize=8)
+    for ax in axes:
+        ax.grid(alpha=0.3)
+
+
+def plot_comparison(traces: Mapping[str, Mapping[str, Sequence[tuple[str, dict]]]],
+                    sweeps: Mapping[str, Sequence[dict]], path: Path) -> None:
+    """Controllers side by side. traces: controller -> scenario -> (label, record-like mapping);
+    one speed panel per scenario, a line style per controller, a colour per run. sweeps:
+    controller -> ripple records, plotted against set speed on the right."""
+    scenarios = list(dict.fromkeys(s for runs in traces.values() for s in runs))
+    rows = max(len(scenarios), 3 if sweeps else 1)
+    fig, axes = plt.subplots(rows, 2 if sweeps else 1, figsize=(14 if sweeps else 8, 3 * rows),
+                             squeeze=False)
+    styles = ("-", "--", ":", "-.")
+    for ax, scenario in zip(axes[:, 0], scenarios):
+        for style, (controller, runs) in zip(styles, traces.items()):
+            for k, (label, r) in enumerate(runs.get(scenario, ())):
+                color = f"C{k}"
+                ax.plot(r["t"], r["speed"], style, color=color, label=f"{controller}: {label}")
+                ax.plot(r["t"], r["desired_speed"], color="0.5", lw=0.6)
+        ax.set_title(scenario, fontsize=10)
+        ax.set_ylabel("speed [m/s]\n(cycle avg)")
+        ax.legend(fontsize=7, loc="lower right")
+        ax.grid(alpha=0.3)
+    for ax in axes[len(scenarios):, 0]:
+        ax.set_visible(False)
+    axes[len(scenarios) - 1, 0].set_xlabel("time [s]")
+    if sweeps:
+        _ripple_axes(axes[:3, 1], list(sweeps.items()))
+        axes[0, 1].set_title("steady state at each set speed (last 5 s)", fontsize=10)
+        for ax in axes[3:, 1]:
+            ax.set_visible(False)
+    fig.suptitle("controllers side by side: " + " vs ".join(traces))
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import numpy as np
 
-from swimmer_ros.scenarios.metrics import mission_metrics, step_metrics
+from swimmer_ros.scenarios.metrics import mission_metrics, step_records
 from swimmer_ros.scenarios.plots import plot_mission, plot_run_signals, plot_speed_steps
 from swimmer_ros.scenarios.recorded import load_run
 from swimmer_ros.scenarios.runner import clean_json
@@ -25,8 +25,9 @@ def report(recording: str | Path, out: Path) -> dict:
         plot_mission(r, run.waypoints, out / "path.png", f"Recorded mission: {Path(recording).name}")
     else:
         goal = float(r["desired_speed"][-1])
-        metrics = {"kind": "speed", **step_metrics(r["t"], r["speed"], goal,
-                                                   np.where(valid, r["power_abs"], 0.0), r["x"], r["y"])}
+        # The response to the last change of the speed goal, timed from that change.
+        steps = step_records({**r, "power_abs": np.where(valid, r["power_abs"], 0.0)})
+        metrics = {"kind": "speed", **(steps[-1] if steps else {})}
         plot_speed_steps([(f"{goal} m/s", r)], out / "speed.png", f"Recorded run: {Path(recording).name}")
     metrics["duration"] = float(r["t"][-1])
     metrics["topics"] = run.topics

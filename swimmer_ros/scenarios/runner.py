@@ -1,25 +1,60 @@
-"""The thesis's closed-loop scenarios, run in process: speed steps from rest (Fig. 5.9), the same
-steps with the efficient-only controller, and the waypoint mission (Fig. 5.13)."""
+"""The closed-loop scenarios, run in process: the thesis's speed steps from rest (Fig. 5.9) and
+waypoint mission (Fig. 5.13), the same steps with the efficient-only controller, and beyond the
+thesis steps down, the mission's speed transitions and a steady-state ripple sweep."""
 from __future__ import annotations
 
 import json
 import math
+from collections.abc import Mapping
 from pathlib import Path
 
 from swimmer_ros.control.closed_loop import ClosedLoop, LoopConfig, LoopRecord
 from swimmer_ros.control.navigator import Mission
+from swimmer_ros.errors import check_range
 from swimmer_ros.gaits.table import GaitTable
-from swimmer_ros.scenarios.metrics import mission_metrics, step_metrics
-from swimmer_ros.scenarios.plots import plot_mission, plot_speed_steps
+from swimmer_ros.scenarios.metrics import STEADY_WINDOW, mission_metrics, steady_metrics, step_records
+from swimmer_ros.scenarios.plots import plot_comparison, plot_mission, plot_ripple, plot_speed_steps
 
-SPEED_STEPS = (0.3, 0.6, 0.9)   # [m/s] Fig. 5.9
-SCENARIOS = ("steps", "efficient", "mission")
+SPEED_STEPS = (0.3, 0.6, 0.9)                # [m/s] Fig. 5.9, from rest
+STEPS_DOWN = ((0.8, 0.3), (0.6, 0.1))        # [m/s] steady, then down
+TRANSITIONS = (0.3, 0.8, 0.6)                # [m/s] from rest, the Fig. 5.13 mission's speeds
+RIPPLE_SPEEDS = tuple(round(0.1 * k, 1) for k in range(1, 11))   # [m/s]
+SCENARIOS = ("steps", "steps_down", "transitions", "ripple", "efficient", "mission")
+
+
+def speed_schedule(loop: ClosedLoop, speeds: tuple[float, ...], phase: float,
+                   efficient_only: bool = False) -> tuple[LoopRecord, list[dict]]:
+    """From rest, hold each speed [m/s] for ``phase`` [s] in turn; one step record per change."""
+    def goal(t: float) -> float:
+        return speeds[min(int(t / phase + 1e-9), len(speeds) - 1)]
+
+    r = loop.run(phase * len(speeds), speed_goal=goal, efficient_only=efficient_only)
+    return r, step_records(r.data)
 
 
 def speed_step(loop: ClosedLoop, speed: float, duration: float,
                efficient_only: bool = False) -> tuple[LoopRecord, dict]:
-    r = loop.run(duration, speed_goal=lambda _t: speed, efficient_only=efficient_only)
-    return r, step_metrics(r["t"], r["speed"], speed, r["power_abs"], r["x"], r["y"])
+    """A step from rest to ``speed`` [m/s], ``duration`` [s] long."""
+    r, (m,) = speed_schedule(loop, (speed,), duration, efficient_only)
+    return r, m
+
+
+def step_down(loop: ClosedLoop, start: float, end: float, phase: float) -> tuple[LoopRecord, dict]:
+    """Swim at ``start`` [m/s] for ``phase`` [s] (long enough to be steady), then step to ``end``."""
+    r, records = speed_schedule(loop, (start, end), phase)
+    return r, records[-1]
+
+
+def ripple(loop: ClosedLoop, speed: float, duration: float) -> dict:
+    """Steady state at ``speed`` [m/s] after ``duration`` [s], beside the efficient gait's own
+    (``efficient_only``: its set point and feedforward frequency, no feedback)."""
+    m = steady_metrics(loop.run(duration, speed_goal=lambda _t: speed).data, speed)
+    e = steady_metrics(loop.run(duration, speed_goal=lambda _t: speed, efficient_only=True).data, speed)
+    own = e["steady_energy_per_metre"]
+    return {"set_speed": speed, **m,
+            "efficient_speed": speed + e["steady_state_error"],
+            "efficient_energy_per_metre": own,
+            "energy_excess_percent": (m["steady_energy_per_metre"] / own - 1.0) * 100.0}
 
 
 def mission(loop: ClosedLoop, plan: Mission, timeout: float) -> tuple[LoopRecord, dict]:
@@ -38,25 +73,80 @@ def clean_json(value):
     return value
 
 
-def run_scenarios(table: GaitTable, plan: Mission, out: Path, which: tuple[str, ...] = SCENARIOS,
-                  duration: float = 20.0, timeout: float = 180.0,
-                  config: LoopConfig = LoopConfig()) -> dict:
-    """Run the chosen scenarios; write ``scenarios.json`` and PNG plots into ``out``."""
-    out.mkdir(parents=True, exist_ok=True)
-    loop = ClosedLoop(table, config)
+def _run(loop: ClosedLoop, plan: Mission, which: tuple[str, ...], duration: float, timeout: float,
+         steady: float) -> tuple[dict, dict[str, list[tuple[str, dict]]], LoopRecord | None]:
+    """One controller's scenarios: the summary, the speed traces per scenario, the mission run."""
     summary: dict = {}
+    traces: dict[str, list[tuple[str, dict]]] = {}
     for name, efficient in (("steps", False), ("efficient", True)):
-        if name not in which:
-            continue
-        runs = [(v, *speed_step(loop, v, duration, efficient)) for v in SPEED_STEPS]
-        summary[name] = [m for _, _, m in runs]
-        title = ("PID + look-up table + feedforward" if not efficient
-                 else "efficient gaits only (feedforward, no amplitude burst)")
-        plot_speed_steps([(f"{v} m/s", r.data) for v, r, _ in runs], out / f"speed_{name}.png", title)
+        if name in which:
+            runs = [(v, *speed_step(loop, v, duration, efficient)) for v in SPEED_STEPS]
+            summary[name] = [m for _, _, m in runs]
+            traces[name] = [(f"{v} m/s", r.data) for v, r, _ in runs]
+    if "steps_down" in which:
+        runs = [(f"{a} -> {b} m/s", *step_down(loop, a, b, duration)) for a, b in STEPS_DOWN]
+        summary["steps_down"] = [m for _, _, m in runs]
+        traces["steps_down"] = [(label, r.data) for label, r, _ in runs]
+    if "transitions" in which:
+        r, summary["transitions"] = speed_schedule(loop, TRANSITIONS, duration)
+        traces["transitions"] = [(" -> ".join(f"{v:g}" for v in (0, *TRANSITIONS)) + " m/s", r.data)]
+    if "ripple" in which:
+        summary["ripple"] = [ripple(loop, v, steady) for v in RIPPLE_SPEEDS]
+    flown = None
     if "mission" in which:
-        r, m = mission(loop, plan, timeout)
-        summary["mission"] = m
-        plot_mission(r.data, plan.waypoints, out / "mission.png", "Waypoint mission (Fig. 5.13)")
+        flown, summary["mission"] = mission(loop, plan, timeout)
+    return summary, traces, flown
+
+
+_TITLES = {"steps": "steps up from rest", "efficient": "steps up, efficient gaits only (feedforward, "
+           "no amplitude burst)", "steps_down": "steps down from steady swimming",
+           "transitions": "speed transitions of the Fig. 5.13 mission"}
+
+
+def _plot(summary: dict, traces: dict, flown: LoopRecord | None, plan: Mission, out: Path,
+          controller: str) -> None:
+    for name, runs in traces.items():
+        plot_speed_steps(runs, out / f"speed_{name}.png", f"{_TITLES[name]} ({controller})")
+    if "ripple" in summary:
+        plot_ripple([(controller, summary["ripple"])], out / "ripple.png")
+    if flown is not None:
+        plot_mission(flown.data, plan.waypoints, out / "mission.png",
+                     f"Waypoint mission (Fig. 5.13, {controller})")
+
+
+def run_scenarios(table: GaitTable, plan: Mission, out: Path, which: tuple[str, ...] = SCENARIOS,
+                  duration: float = 20.0, timeout: float = 180.0, steady: float = 40.0,
+                  configs: Mapping[str, LoopConfig] | None = None) -> dict:
+    """Run the chosen scenarios with each named loop configuration (controller); write
+    ``scenarios.json`` and PNG plots into ``out``.
+
+    duration: length of each speed phase [s]; steady: how long the ripple sweep swims at each
+    speed before its last 5 s are measured [s]; timeout: longest mission [s]. With one
+    configuration the summary is its results (and its name under ``controller``) and the plots
+    go into ``out``; with several, ``controllers`` maps each name to its results, each one's
+    plots go into ``out/NAME/`` and ``comparison.png`` shows them side by side.
+    """
+    # Shorter phases would measure the steady state over the transient.
+    for name, value in (("duration", duration), ("steady", steady)):
+        check_range("scenario", name, value, STEADY_WINDOW, 1e4, "s")
+    configs = dict(configs or {"default": LoopConfig()})
+    out.mkdir(parents=True, exist_ok=True)
+    results, all_traces = {}, {}
+    for name, config in configs.items():
+        summary, traces, flown = _run(ClosedLoop(table, config), plan, which, duration, timeout, steady)
+        where = out if len(configs) == 1 else out / name
+        where.mkdir(exist_ok=True)
+        _plot(summary, traces, flown, plan, where, name)
+        results[name], all_traces[name] = summary, traces
+    if len(configs) == 1:
+        (name, summary), = results.items()
+        summary = {"controller": name, **summary}
+    else:
+        summary = {"controllers": results}
+        compared = {c: {s: traces[s] for s in ("steps", "steps_down", "transitions") if s in traces}
+                    for c, traces in all_traces.items()}
+        plot_comparison(compared, {c: r["ripple"] for c, r in results.items() if "ripple" in r},
+                        out / "comparison.png")
     summary = clean_json(summary)
     (out / "scenarios.json").write_text(json.dumps(summary, indent=2) + "\n")
     return summary

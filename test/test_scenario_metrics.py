@@ -1,0 +1,104 @@
+"""Scenario metrics on synthetic traces whose answers are known in closed form."""
+import math
+
+import numpy as np
+import pytest
+
+from swimmer_ros.scenarios.metrics import (
+    SETTLING_BAND,
+    energy_per_metre,
+    steady_metrics,
+    step_metrics,
+    step_records,
+)
+
+DT = 0.001
+
+
+def _run(t, speed, set_point=None, power=None, frequency=1.0, desired=None):
+    """A run as the closed loop records it, swimming straight along x at ``speed``."""
+    x = np.concatenate(([0.0], np.cumsum(0.5 * (speed[1:] + speed[:-1]) * np.diff(t))))
+    return {"t": t, "speed": speed, "x": x, "y": np.zeros_like(t),
+            "set_point": np.zeros_like(t) if set_point is None else set_point,
+            "power_abs": np.ones_like(t) if power is None else power,
+            "frequency": np.full_like(t, frequency),
+            "desired_speed": np.zeros_like(t) if desired is None else desired}
+
+
+def _first_order(t, start, end, tau):
+    return end + (start - end) * np.exp(-t / tau)
+
+
+@pytest.mark.parametrize("start, end", [(0.0, 0.5), (0.8, 0.3), (0.3, 0.8)])
+def test_first_order_response(start, end):
+    tau = 0.7
+    t = np.arange(0.0, 20.0 + DT / 2, DT)
+    m = step_metrics(_run(t, _first_order(t, start, end, tau)), end, start)
+    assert m["time_to_90_percent"] == pytest.approx(tau * math.log(10.0), abs=DT)
+    assert m["rise_time"] == pytest.approx(tau * math.log(9.0), abs=2 * DT)
+    settle = tau * math.log(abs(end - start) / (SETTLING_BAND * end))
+    assert m["settling_time"] == pytest.approx(settle, abs=DT)
+    # An exponential never quite arrives: nothing to overshoot, no time at the set speed.
+    assert math.isnan(m["time_to_set_speed"])
+    assert m["overshoot_percent"] == 0.0 and m["undershoot_percent"] == 0.0
+    assert m["speed_at_step"] == pytest.approx(start) and (m["start_speed"], m["set_speed"]) == (start, end)
+
+
+@pytest.mark.parametrize("start, end, past", [(0.0, 0.6, "overshoot_percent"),
+                                              (0.6, 0.1, "undershoot_percent")])
+def test_second_order_overshoot_is_a_share_of_the_change(start, end, past):
+    """An underdamped step passes the set speed by exp(-zeta pi / sqrt(1 - zeta^2)) of the change,
+    above it on the way up, below it on the way down."""
+    zeta, wn = 0.3, 4.0
+    wd = wn * math.sqrt(1 - zeta ** 2)
+    t = np.arange(0.0, 20.0 + DT / 2, DT)
+    shape = 1 - np.exp(-zeta * wn * t) * (np.cos(wd * t) + zeta / math.sqrt(1 - zeta ** 2) * np.sin(wd * t))
+    m = step_metrics(_run(t, start + (end - start) * shape), end, start)
+    peak = math.exp(-zeta * math.pi / math.sqrt(1 - zeta ** 2)) * 100.0
+    assert m[past] == pytest.approx(peak, rel=1e-4)
+    # The rebound after the first peak: the second peak, exp(-2 zeta pi / sqrt(1 - zeta^2)).
+    other = ({"overshoot_percent", "undershoot_percent"} - {past}).pop()
+    assert m[other] == pytest.approx(peak ** 2 / 100.0, rel=1e-3)
+    assert m["time_to_set_speed"] == pytest.approx(
+        (math.pi - math.atan(math.sqrt(1 - zeta ** 2) / zeta)) / wd, abs=DT)
+
+
+def test_ripple_of_a_known_oscillation():
+    """speed 0.4 + 0.006 sin(2 pi t): 3 % peak-to-peak; the set point's 0.02 cos: 0.04."""
+    t = np.arange(0.0, 30.0 + DT / 2, DT)
+    speed = 0.4 + 0.006 * np.sin(2 * np.pi * t)
+    set_point = 0.5 + np.where(t > 20.0, 0.02 * np.cos(2 * np.pi * t), 0.3 * np.cos(2 * np.pi * t))
+    m = steady_metrics(_run(t, speed, set_point), 0.4)
+    assert m["speed_ripple_percent"] == pytest.approx(3.0, rel=1e-6)
+    assert m["set_point_ripple"] == pytest.approx(0.04, rel=1e-6)   # only the last 5 s count
+    assert m["steady_state_error"] == pytest.approx(0.0, abs=1e-6)
+
+
+def test_steady_energy_per_metre_spans_whole_gait_periods():
+    """Power 2 + 1.5 sin(2 pi f t) at 0.3 Hz while swimming 0.5 m/s: 4 J/m over whole periods; a
+    plain 5 s window (1.5 periods) would be off by several per cent."""
+    f, t = 0.3, np.arange(0.0, 40.0 + DT / 2, DT)
+    power = 2.0 + 1.5 * np.sin(2 * np.pi * f * t)
+    run = _run(t, np.full_like(t, 0.5), power=power, frequency=f)
+    assert steady_metrics(run, 0.5)["steady_energy_per_metre"] == pytest.approx(4.0, rel=1e-4)
+    last5 = t >= t[-1] - 5.0
+    assert abs(energy_per_metre(t[last5], power[last5], run["x"][last5], run["y"][last5]) / 4.0 - 1) > 0.03
+
+
+def test_step_records_one_per_change_timed_from_it():
+    t = np.arange(0.0, 30.0 + DT / 2, DT)
+    desired = np.select([t < 10.0, t < 20.0], [0.3, 0.8], 0.6)
+    speed = np.select([t < 10.0, t < 20.0],
+                      [_first_order(t, 0.0, 0.3, 0.5), _first_order(t - 10.0, 0.3, 0.8, 0.5)],
+                      _first_order(t - 20.0, 0.8, 0.6, 0.5))
+    records = step_records(_run(t, speed, desired=desired))
+    assert [(m["start_speed"], m["set_speed"]) for m in records] == [(0.0, 0.3), (0.3, 0.8), (0.8, 0.6)]
+    assert [m["step_time"] for m in records] == pytest.approx([0.0, 10.0, 20.0], abs=DT)
+    for m in records:
+        assert m["time_to_90_percent"] == pytest.approx(0.5 * math.log(10.0), abs=2 * DT)
+
+
+def test_a_step_needs_a_change():
+    t = np.arange(0.0, 10.0, 0.1)
+    with pytest.raises(ValueError, match="set_speed=0.3 m/s equals start_speed"):
+        step_metrics(_run(t, np.full_like(t, 0.3)), 0.3, 0.3)
