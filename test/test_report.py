@@ -15,7 +15,8 @@ from swimmer_ros.control.mission_file import load_mission
 from swimmer_ros.gaits.table import GaitTable
 from swimmer_ros.recording.bag import BagWriter
 from swimmer_ros.resources import config_path
-from swimmer_ros.scenarios.runner import mission
+from swimmer_ros.scenarios.report import report
+from swimmer_ros.scenarios.runner import mission, speed_schedule
 
 
 def _stamp(msg, t):
@@ -34,11 +35,12 @@ def _write_bag(directory, record, plan):
         for name, type_name in types.items():
             bag.add_topic("/" + name, type_name)
         path = Path()
-        for (x, y), v in zip(plan.waypoints, plan.speeds):
+        for (x, y), v in zip(plan.waypoints if plan else (), plan.speeds if plan else ()):
             pose = PoseStamped()
             pose.pose.position.x, pose.pose.position.y, pose.pose.position.z = float(x), float(y), float(v)
             path.poses.append(pose)
-        bag.write("/mission", serialize_message(path), 1)
+        if plan:
+            bag.write("/mission", serialize_message(path), 1)
         for k, t in enumerate(record["t"]):
             ns = int(round(t * 1e9)) + 2
             odom = Odometry()
@@ -93,3 +95,15 @@ def test_report_refuses_a_recording_without_odometry(tmp_path, capsys):
 def test_report_refuses_a_missing_file(capsys):
     assert main(["report", "/no/such/bag.mcap"]) == 2
     assert "no such file" in capsys.readouterr().err
+
+
+def test_report_gives_the_step_metrics_of_a_recorded_speed_change(tmp_path):
+    """A recorded 0.3 -> 0.6 m/s run: the last change's step record, as in process."""
+    loop = ClosedLoop(GaitTable.read_yaml(config_path("gait_table.yaml")))
+    record, records = speed_schedule(loop, (0.3, 0.6), 10.0)
+    _write_bag(tmp_path / "run", record, None)
+    metrics = report(tmp_path / "run", tmp_path / "report")
+    assert metrics["kind"] == "speed" and metrics["start_speed"] == 0.3
+    for key in ("step_time", "time_to_90_percent", "speed_ripple_percent", "set_point_ripple",
+                "undershoot_percent", "overshoot_percent", "steady_energy_per_metre"):
+        assert metrics[key] == pytest.approx(records[-1][key], rel=1e-3, abs=1e-9), key

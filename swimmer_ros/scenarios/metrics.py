@@ -13,6 +13,7 @@ import numpy as np
 
 SETTLING_BAND = 0.05   # +-5 % of the set speed
 STEADY_WINDOW = 5.0    # [s] the tail over which ripple and steady-state error are taken
+_TIME_TOLERANCE = 1e-6  # [s] a sample on a window's edge is in it, whatever the clock's rounding
 
 Run = Mapping[str, np.ndarray]
 
@@ -38,10 +39,10 @@ def steady_metrics(run: Run, set_speed: float, window: float = STEADY_WINDOW) ->
     nothing (the whole window if the gait has stopped).
     """
     t, speed = run["t"], run["speed"]
-    tail = t >= t[-1] - window
+    tail = t >= t[-1] - window - _TIME_TOLERANCE
     frequency = float(run["frequency"][-1])
     span = math.ceil(window * frequency - 1e-9) / frequency if frequency > 0.0 else window
-    periods = t >= t[-1] - span
+    periods = t >= t[-1] - span - _TIME_TOLERANCE
     return {
         "steady_state_error": float(np.mean(speed[tail] - set_speed)),
         "speed_ripple_percent": (float(np.ptp(speed[tail]) / set_speed * 100.0)
