@@ -25,9 +25,9 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--duration", type=float, default=20.0,
                    help="length of each speed phase (a step up, each side of a step down, each "
                         "transition) [s] (default 20)")
-    p.add_argument("--steady", type=float, default=40.0,
+    p.add_argument("--steady", type=float, default=80.0,
                    help="ripple sweep: time swum at each speed before its last 5 s are measured [s] "
-                        "(default 40)")
+                        "(default 80: the slowest gait takes over 40 s to settle)")
     p.add_argument("--timeout", type=float, default=180.0, help="longest mission [s]")
 
 

@@ -115,7 +115,7 @@ def _plot(summary: dict, traces: dict, flown: LoopRecord | None, plan: Mission, 
 
 
 def run_scenarios(table: GaitTable, plan: Mission, out: Path, which: tuple[str, ...] = SCENARIOS,
-                  duration: float = 20.0, timeout: float = 180.0, steady: float = 40.0,
+                  duration: float = 20.0, timeout: float = 180.0, steady: float = 80.0,
                   configs: Mapping[str, LoopConfig] | None = None) -> dict:
     """Run the chosen scenarios with each named loop configuration (controller); write
     ``scenarios.json`` and PNG plots into ``out``.
