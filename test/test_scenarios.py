@@ -12,6 +12,7 @@ from swimmer_ros.gaits.table import GaitTable
 from swimmer_ros.resources import config_path
 from swimmer_ros.scenarios.metrics import steady_metrics
 from swimmer_ros.scenarios.runner import RIPPLE_SPEEDS, TRANSITIONS, ripple, speed_schedule, step_down
+from swimmer_ros.scenarios.summary import format_summary
 
 PHASE = 15.0   # [s] long enough for either controller to be steady at 0.6 m/s
 
@@ -76,3 +77,16 @@ def test_scenario_refuses_too_short_phases(tmp_path, capsys, option, value):
     assert main(["scenario", "steps", option, value, "--out", str(tmp_path)]) == 2
     err = capsys.readouterr().err
     assert f"{option[2:]}={float(value)!r} s is outside [5, 10000] s" in err and "Traceback" not in err
+
+
+def test_summary_puts_the_controllers_side_by_side():
+    step = {"start_speed": 0.0, "set_speed": 0.3, "time_to_90_percent": 1.25, "settling_time": None}
+    text = format_summary({"controllers": {"new": {"steps": [step, {**step, "set_speed": 0.6}]},
+                                           "thesis": {"steps": [{**step, "time_to_90_percent": 2.5},
+                                                                {**step, "set_speed": 0.6}]}}})
+    lines = text.splitlines()
+    assert lines[0].split()[:3] == ["steps", "controller", "t90"]
+    assert [line.split()[:5] for line in lines[1:3]] == [["0", "->", "0.3", "m/s", "new"],
+                                                         ["0", "->", "0.3", "m/s", "thesis"]]
+    assert lines[1].split()[5] == "1.250" and lines[2].split()[5] == "2.500"
+    assert lines[3].split()[2] == "0.6" and "-" in lines[3].split()[5:]   # settling never: "-"

@@ -2,7 +2,6 @@
 from __future__ import annotations
 
 import argparse
-import json
 from pathlib import Path
 
 from swimmer_ros.control.mission_file import load_mission
@@ -10,6 +9,7 @@ from swimmer_ros.errors import SwimmerError
 from swimmer_ros.gaits.table import GaitTable
 from swimmer_ros.resources import config_path
 from swimmer_ros.scenarios.runner import SCENARIOS, run_scenarios
+from swimmer_ros.scenarios.summary import format_summary
 
 NAME = "scenario"
 HELP = ("Run the closed-loop scenarios (speed steps up and down, transitions, steady-state ripple "
@@ -40,6 +40,6 @@ def run(args: argparse.Namespace) -> int:
     which = SCENARIOS if not args.which or "all" in args.which else tuple(args.which)
     out = Path(args.out)
     summary = run_scenarios(table, plan, out, which, args.duration, args.timeout, args.steady)
-    print(json.dumps(summary, indent=2))
-    print(f"metrics and plots written to {out}/")
+    print(format_summary(summary))
+    print(f"metrics (scenarios.json) and plots written to {out}/")
     return 0
