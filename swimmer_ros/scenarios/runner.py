@@ -143,8 +143,8 @@ def run_scenarios(table: GaitTable, plan: Mission, out: Path, which: tuple[str, 
         summary = {"controller": name, **summary}
     else:
         summary = {"controllers": results}
-        compared = {c: {s: traces[s] for s in ("steps", "steps_down", "transitions") if s in traces}
-                    for c, traces in all_traces.items()}
+        compared = {c: {_TITLES[s]: traces[s] for s in ("steps", "steps_down", "transitions")
+                        if s in traces} for c, traces in all_traces.items()}
         plot_comparison(compared, {c: r["ripple"] for c, r in results.items() if "ripple" in r},
                         out / "comparison.png")
     summary = clean_json(summary)
