@@ -7,11 +7,21 @@ import numpy as np
 import pytest
 
 from swimmer_ros.cli.main import main
-from swimmer_ros.control.closed_loop import ClosedLoop
+from swimmer_ros.control.closed_loop import ClosedLoop, LoopConfig
+from swimmer_ros.control.speed import CONTROLLERS, SpeedControllerParams
 from swimmer_ros.gaits.table import GaitTable
 from swimmer_ros.resources import config_path
 from swimmer_ros.scenarios.metrics import steady_metrics
-from swimmer_ros.scenarios.runner import RIPPLE_SPEEDS, TRANSITIONS, ripple, speed_schedule, step_down
+from swimmer_ros.scenarios.runner import (
+    RIPPLE_SPEEDS,
+    SPEED_STEPS,
+    TRANSITIONS,
+    clean_json,
+    ripple,
+    speed_schedule,
+    speed_step,
+    step_down,
+)
 from swimmer_ros.scenarios.summary import format_summary
 
 PHASE = 15.0   # [s] long enough for either controller to be steady at 0.6 m/s
@@ -90,3 +100,35 @@ def test_summary_puts_the_controllers_side_by_side():
                                                          ["0", "->", "0.3", "m/s", "thesis"]]
     assert lines[1].split()[5] == "1.250" and lines[2].split()[5] == "2.500"
     assert lines[3].split()[2] == "0.6" and "-" in lines[3].split()[5:]   # settling never: "-"
+
+
+def test_scenario_compare_writes_every_controller_side_by_side(tmp_path):
+    out = tmp_path / "cmp"
+    assert main(["scenario", "steps", "transitions", "--compare", "--duration", "6",
+                 "--out", str(out)]) == 0
+    summary = json.loads((out / "scenarios.json").read_text())
+    assert list(summary["controllers"]) == list(CONTROLLERS)
+    for name in CONTROLLERS:
+        assert len(summary["controllers"][name]["transitions"]) == 3
+        assert (out / name / "speed_steps.png").stat().st_size > 10_000
+    assert (out / "comparison.png").stat().st_size > 10_000
+
+
+def test_scenario_runs_the_controller_asked_for(tmp_path):
+    assert main(["scenario", "steps", "--controller", "thesis", "--duration", "6",
+                 "--out", str(tmp_path)]) == 0
+    summary = json.loads((tmp_path / "scenarios.json").read_text())
+    thesis = ClosedLoop(GaitTable.read_yaml(config_path("gait_table.yaml")),
+                        LoopConfig(speed=SpeedControllerParams(controller="thesis")))
+    _, expected = speed_step(thesis, SPEED_STEPS[0], 6.0)
+    assert summary["controller"] == "thesis"
+    assert summary["steps"][0] == clean_json(expected)   # JSON keeps floats exactly
+
+
+@pytest.mark.parametrize("args, message", [
+    (["--controller", "nope"], "controller='nope' is not one of"),
+    (["--compare", "--controller", "thesis"], "--compare runs every controller")])
+def test_scenario_refuses_a_bad_controller_choice(tmp_path, capsys, args, message):
+    assert main(["scenario", "steps", *args, "--out", str(tmp_path)]) == 2
+    err = capsys.readouterr().err
+    assert message in err and "Traceback" not in err

@@ -4,7 +4,9 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from swimmer_ros.control.closed_loop import LoopConfig
 from swimmer_ros.control.mission_file import load_mission
+from swimmer_ros.control.speed import CONTROLLERS, SpeedControllerParams
 from swimmer_ros.errors import SwimmerError
 from swimmer_ros.gaits.table import GaitTable
 from swimmer_ros.resources import config_path
@@ -29,6 +31,11 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    help="ripple sweep: time swum at each speed before its last 5 s are measured [s] "
                         "(default 80: the slowest gait takes over 40 s to settle)")
     p.add_argument("--timeout", type=float, default=180.0, help="longest mission [s]")
+    p.add_argument("--controller", help=f"speed controller, one of {', '.join(CONTROLLERS)} "
+                                        f"(default {SpeedControllerParams().controller})")
+    p.add_argument("--compare", action="store_true",
+                   help="run every speed controller; results side by side in scenarios.json, "
+                        "each one's plots in OUT/NAME/, and comparison.png")
 
 
 def run(args: argparse.Namespace) -> int:
@@ -38,8 +45,13 @@ def run(args: argparse.Namespace) -> int:
     if unknown:
         raise SwimmerError(f"unknown scenario(s) {', '.join(unknown)}; valid: {', '.join(SCENARIOS)}, all")
     which = SCENARIOS if not args.which or "all" in args.which else tuple(args.which)
+    if args.compare and args.controller:
+        raise SwimmerError("--compare runs every controller; leave out --controller")
+    # The controller's name is checked where it is defined, with the valid names listed.
+    speed = SpeedControllerParams(**({"controller": args.controller} if args.controller else {}))
     out = Path(args.out)
-    summary = run_scenarios(table, plan, out, which, args.duration, args.timeout, args.steady)
+    summary = run_scenarios(table, plan, out, which, args.duration, args.timeout, args.steady,
+                            LoopConfig(speed=speed), CONTROLLERS if args.compare else ())
     print(format_summary(summary))
     print(f"metrics (scenarios.json) and plots written to {out}/")
     return 0

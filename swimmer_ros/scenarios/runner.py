@@ -5,7 +5,8 @@ from __future__ import annotations
 
 import json
 import math
-from collections.abc import Mapping
+from collections.abc import Sequence
+from dataclasses import replace
 from pathlib import Path
 
 from swimmer_ros.control.closed_loop import ClosedLoop, LoopConfig, LoopRecord
@@ -116,37 +117,38 @@ def _plot(summary: dict, traces: dict, flown: LoopRecord | None, plan: Mission, 
 
 def run_scenarios(table: GaitTable, plan: Mission, out: Path, which: tuple[str, ...] = SCENARIOS,
                   duration: float = 20.0, timeout: float = 180.0, steady: float = 80.0,
-                  configs: Mapping[str, LoopConfig] | None = None) -> dict:
-    """Run the chosen scenarios with each named loop configuration (controller); write
-    ``scenarios.json`` and PNG plots into ``out``.
+                  config: LoopConfig = LoopConfig(), controllers: Sequence[str] = ()) -> dict:
+    """Run the chosen scenarios with each named speed controller (default: the one ``config``
+    names); write ``scenarios.json`` and PNG plots into ``out``.
 
     duration: length of each speed phase [s]; steady: how long the ripple sweep swims at each
     speed before its last 5 s are measured [s]; timeout: longest mission [s]. With one
-    configuration the summary is its results (and its name under ``controller``) and the plots
-    go into ``out``; with several, ``controllers`` maps each name to its results, each one's
-    plots go into ``out/NAME/`` and ``comparison.png`` shows them side by side.
+    controller the summary is its results (and its name under ``controller``) and the plots go
+    into ``out``; with several, ``controllers`` maps each name to its results, each one's plots
+    go into ``out/NAME/`` and ``comparison.png`` shows them side by side.
     """
     # Shorter phases would measure the steady state over the transient.
     for name, value in (("duration", duration), ("steady", steady)):
         check_range("scenario", name, value, STEADY_WINDOW, 1e4, "s")
-    configs = dict(configs or {"default": LoopConfig()})
+    names = tuple(dict.fromkeys(controllers)) or (config.speed.controller,)
+    configs = {n: replace(config, speed=replace(config.speed, controller=n)) for n in names}
     out.mkdir(parents=True, exist_ok=True)
     results, all_traces = {}, {}
-    for name, config in configs.items():
-        summary, traces, flown = _run(ClosedLoop(table, config), plan, which, duration, timeout, steady)
+    for name, cfg in configs.items():
+        summary, traces, flown = _run(ClosedLoop(table, cfg), plan, which, duration, timeout, steady)
         where = out if len(configs) == 1 else out / name
         where.mkdir(exist_ok=True)
         _plot(summary, traces, flown, plan, where, name)
         results[name], all_traces[name] = summary, traces
     if len(configs) == 1:
-        (name, summary), = results.items()
-        summary = {"controller": name, **summary}
+        summary = {"controller": names[0], **results[names[0]]}
     else:
         summary = {"controllers": results}
         compared = {c: {_TITLES[s]: traces[s] for s in ("steps", "steps_down", "transitions")
                         if s in traces} for c, traces in all_traces.items()}
-        plot_comparison(compared, {c: r["ripple"] for c, r in results.items() if "ripple" in r},
-                        out / "comparison.png")
+        sweeps = {c: r["ripple"] for c, r in results.items() if "ripple" in r}
+        if any(compared.values()) or sweeps:
+            plot_comparison(compared, sweeps, out / "comparison.png")
     summary = clean_json(summary)
     (out / "scenarios.json").write_text(json.dumps(summary, indent=2) + "\n")
     return summary
