@@ -47,6 +47,7 @@ from swimmer_ros.nodes.parameters import (
     dataclass_specs,
     gait_table_specs,
 )
+from swimmer_ros.nodes.publisher_watch import watch_publishers
 
 _PID_DOCS = {
     "kp": ("proportional gain K_P [s/m]", 0.0, 1e3),
@@ -121,6 +122,7 @@ class SpeedControllerNode(Node):
 
     def __init__(self, **kwargs: Any) -> None:
         super().__init__("speed_controller", **kwargs)
+        watch_publishers(self)
         self._params = ParameterBinding(self, _specs(), speed_controller_config, self._reconfigure)
         cfg = self._params.config
         self._controller = make_speed_controller(cfg.table, cfg.controller)
