@@ -13,6 +13,7 @@ from std_msgs.msg import Float64MultiArray  # noqa: E402
 from swimmer_ros.control.closed_loop import ClosedLoop  # noqa: E402
 from swimmer_ros.gaits.table import GaitTable  # noqa: E402
 from swimmer_ros.nodes import conversions as conv  # noqa: E402
+from swimmer_ros.nodes import qos  # noqa: E402
 from swimmer_ros.nodes.client import RELIABLE, GraphClient  # noqa: E402
 from swimmer_ros.nodes.launching import GraphOptions, GraphProcesses  # noqa: E402
 from swimmer_ros.resources import config_path  # noqa: E402
@@ -52,7 +53,7 @@ def test_a_speed_step_through_the_nodes_meets_the_targets_like_the_in_process_lo
 
     try:
         client.create_subscription(Float64MultiArray, "gait/speed_command", on_command, RELIABLE)
-        client.create_subscription(Float64MultiArray, "power", on_power, 10)
+        client.create_subscription(Float64MultiArray, "power", on_power, qos.SENSOR)
         client.keep_odometry = True
         assert client.spin_until(lambda: client.odometry_count >= 5, 30.0)
         client.send_speed_goal(GOAL)

@@ -294,18 +294,24 @@ class FeedforwardSpeedController:
                     "Hz", error=ControlParameterError)
         self._pid.reset()
         self._slope.reset()
-        self._last: tuple[float, float] | None = None
+        self._last: tuple[float, float, float] | None = None   # t, speed, window frequency
         self._frequency = float(frequency)
+        self._braking = False
+        self._brake_free_at = -math.inf
 
     def _predict(self, speed: float, t: float) -> tuple[float, float]:
         """(v_hat, slope): the cycle-mean speed now [m/s], from the lagging measurement and its
         slope [m/s^2]."""
         speed = require_finite("SpeedController", "speed", speed)
-        if self._last is None or t <= self._last[0]:
-            slope = self._slope.update(0.0, t) if self._last is None else self._slope.value
+        window = self._frequency   # the measurement averaged over 1 / this frequency
+        if self._last is None:
+            slope = self._slope.update(0.0, t)
+        elif t <= self._last[0] or not math.isclose(window, self._last[2], rel_tol=0.1):
+            # a new averaging window jumps the mean without the swimmer changing speed
+            slope = self._slope.value
         else:
             slope = self._slope.update((speed - self._last[1]) / (t - self._last[0]), t)
-        self._last = (t, speed)
+        self._last = (t, speed, window)
         if self._frequency <= 0.0:
             return speed, slope
         return speed + self.params.feedforward.prediction * slope * 0.5 / self._frequency, slope
@@ -324,9 +330,14 @@ class FeedforwardSpeedController:
         set_point = min(max(base + gain * u, 0.0), 1.0)
         frequency = feedforward + max(u, 0.0) * (table.frequency_limit - feedforward)
         brake = 0.0
-        if table.has_brake:
+        if table.has_brake and t >= self._brake_free_at:
             brake = min(max((-u - p.brake_onset) / p.brake_span, 0.0), 1.0)
             frequency += brake * (table.brake_frequency - frequency)
+        if self._braking and brake == 0.0 and frequency > 0.0:
+            # released: the averaging window now grows to the new gait's period; brake again
+            # only once the measurement has seen one whole such period
+            self._brake_free_at = t + 1.0 / frequency
+        self._braking = brake > 0.0
         self._frequency = frequency
         burst = u >= 1.0
         return SpeedCommand(
