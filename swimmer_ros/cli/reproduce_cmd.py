@@ -19,6 +19,9 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--figures", default="docs/figures", metavar="DIR")
     p.add_argument("--benchmark", default="benchmarks/results/optim.json", metavar="FILE",
                    help="optimiser benchmark result to include, if it exists")
+    p.add_argument("--scenarios", metavar="FILE",
+                   help="scenarios.json of `swimmer scenario all --compare` for the control "
+                        "section (without it the section says how to make one)")
     p.add_argument("--notes", default="docs/reproduction_discussion.md", metavar="FILE",
                    help="hand-written discussion appended verbatim, if it exists")
 
@@ -27,6 +30,6 @@ def run(args: argparse.Namespace) -> int:
     if not Path(args.studies).is_dir():
         raise SwimmerError(f"--studies {args.studies}: no such directory")
     path = write_report(args.studies, args.out, args.figures, command=command_line(),
-                        benchmark=args.benchmark, notes=args.notes)
+                        benchmark=args.benchmark, notes=args.notes, scenarios=args.scenarios)
     print(f"wrote {path} and figures in {args.figures}")
     return 0

@@ -315,8 +315,68 @@ def _benchmark(path: Path | None) -> list[str]:
     return out + [""]
 
 
+_CONTROLLERS = (("feedforward", "ours: `feedforward` (default)"),
+                ("thesis", "ours: `thesis` (Fig. 5.8 structure)"))
+
+
+def _control(path: Path | None) -> list[str]:
+    """Thesis Figs. 5.9 and 5.13 beside both of our speed controllers, from the scenarios.json of
+    ``swimmer scenario all --compare``."""
+    head = ["## Speed control (thesis Ch. 5.4, Figs. 5.9 and 5.13)", ""]
+    if path is None or not path.is_file():
+        return head + ["No scenario results (run `swimmer scenario all --compare --out DIR` and pass "
+                       "`--scenarios DIR/scenarios.json`).", ""]
+    runs = json.loads(path.read_text())["controllers"]
+    out = head + [f"From `{path.name}` of `swimmer scenario all --compare` on the committed gait "
+                  "table (in process). Times are of the cycle-mean speed; design and discussion "
+                  "in docs/control.md.", "",
+                  "Steps from rest (Fig. 5.9; the thesis: \"in all cases attains its desired "
+                  "velocity in roughly 1 s\", read off the figure, no other figures given):", "",
+                  "| set speed | controller | time to 90 % [s] | overshoot [%] | settling (±5 %) [s] |",
+                  "|---|---|---|---|---|"]
+    for i, step in enumerate(runs["feedforward"]["steps"]):
+        out.append(f"| {step['set_speed']:g} m/s | thesis (Fig. 5.9) | ≈ 1 (to the set speed) | "
+                   "n/a | n/a |")
+        for name, label in _CONTROLLERS:
+            m = runs[name]["steps"][i]
+            out.append(f"| | {label} | {_fmt(m['time_to_90_percent'])} | "
+                       f"{_fmt(m['overshoot_percent'], 2)} | {_fmt(m['settling_time'])} |")
+    out += ["", "Steps down and the mission's speed changes (the thesis: braking is coasting on the "
+            "slowest gait, no figures):", "",
+            "| change | " + " | ".join(f"{label}: t90 [s] / undershoot [%]" for _, label in
+                                       _CONTROLLERS) + " |", "|---|---|---|"]
+    for key in ("steps_down", "transitions"):
+        for i, m in enumerate(runs["feedforward"][key]):
+            cells = [f"{_fmt(runs[name][key][i]['time_to_90_percent'])} / "
+                     f"{_fmt(runs[name][key][i]['undershoot_percent'], 2)}"
+                     for name, _ in _CONTROLLERS]
+            out.append(f"| {m['start_speed']:g} -> {m['set_speed']:g} m/s | " + " | ".join(cells) + " |")
+    out += ["", "Steady state at 0.1-1.0 m/s (the thesis notes \"continuous small oscillations "
+            "of the control signal\"):", "",
+            "| controller | largest speed ripple [%] | largest set-point ripple | steady energy "
+            "vs the efficient gait's own [%] |", "|---|---|---|---|"]
+    for name, label in _CONTROLLERS:
+        rows = runs[name]["ripple"]
+        excess = [r["energy_excess_percent"] for r in rows]
+        out.append(f"| {label} | {_fmt(max(r['speed_ripple_percent'] for r in rows), 2)} | "
+                   f"{_fmt(max(r['set_point_ripple'] for r in rows), 2)} | "
+                   f"{_fmt(min(excess), 2)} to {_fmt(max(excess), 2)} |")
+    out += ["", "Fig. 5.13 mission (our coordinates of the thesis's waypoints, "
+            "config/mission_fig513.yaml; the thesis gives the path and speed plots only):", "",
+            "| controller | completes | time [s] | cross-track mean / max [m] | speed RMS error "
+            "[m/s] | energy [J/m] |", "|---|---|---|---|---|---|"]
+    for name, label in _CONTROLLERS:
+        m = runs[name]["mission"]
+        out.append(f"| {label} | {'yes' if m['completed'] else 'no'} | "
+                   f"{_fmt(m['time_to_complete'])} | {_fmt(m['cross_track_mean'], 2)} / "
+                   f"{_fmt(m['cross_track_max'], 2)} | {_fmt(m['speed_rms_error'], 2)} | "
+                   f"{_fmt(m['energy_per_metre'])} |")
+    return out + [""]
+
+
 def write_report(studies: str | Path, out: str | Path, figures: str | Path, *, command: str,
                  benchmark: str | Path | None = None, notes: str | Path | None = None,
+                 scenarios: str | Path | None = None,
                  log: Callable[[str], None] = print) -> Path:
     """Write the markdown report at ``out`` and its PNGs under ``figures``; returns ``out``."""
     out, figures = Path(out), Path(figures)
@@ -340,7 +400,8 @@ def write_report(studies: str | Path, out: str | Path, figures: str | Path, *, c
             "subtracted (the thesis prints `F = V/P + C_v`, which would reward slow gaits; its text "
             "says C_v penalises them).", "",
             "## Thesis figures beside ours", "", *report.comparison()]
-    text = head + report.lines + _benchmark(None if benchmark is None else Path(benchmark))
+    text = (head + report.lines + _control(None if scenarios is None else Path(scenarios))
+            + _benchmark(None if benchmark is None else Path(benchmark)))
     if notes is not None and Path(notes).is_file():
         text += ["## Discussion", "", Path(notes).read_text(encoding="utf-8").strip(), ""]
     out.write_text("\n".join(text) + "\n", encoding="utf-8")
