@@ -34,7 +34,7 @@ gait_generator:
     set_point_time_constant: 0.1  # [s]
     frequency_time_constant: 0.1
     offset_time_constant: 0.2
-    engagement_time_constant: 0.12
+    engagement_time_constant: 0.1
     brake_time_constant: 0.1      # blend into the table's braking gait [s]
     max_offset: 0.3               # [rad]
 
@@ -49,7 +49,7 @@ speed_controller:
     pid.output_max: 1.0
     frequency_rate: 0.5           # [Hz/s] thesis controller only
     feedforward.pid.kp: 5.5       # [s/m] effort around the table's efficient set point
-    feedforward.pid.ki: 0.5       # [1/m]
+    feedforward.pid.ki: 0.3       # [1/m]
     feedforward.pid.kd: 0.0
     feedforward.pid.derivative_time_constant: 0.05
     feedforward.pid.output_min: -2.0

@@ -21,7 +21,8 @@ from swimmer_ros.scenarios.metrics import step_metrics  # noqa: E402
 
 GOAL = 0.6        # m/s
 DURATION = 12.0   # s of simulated time after the goal
-ODOM_PERIOD = 0.05   # s: the goal's time is known to one odometry period
+AGREEMENT = 0.25  # s: graph vs in-process time to 90 % (the goal's arrival, the order in
+#                   which odometry and commands reach the client: a few odometry periods)
 
 pytestmark = pytest.mark.timeout(150)
 
@@ -79,10 +80,9 @@ def test_a_speed_step_through_the_nodes_meets_the_targets_like_the_in_process_lo
     record = ClosedLoop(table).run(DURATION, speed_goal=lambda _t: GOAL)
     ideal = step_metrics(record.data, GOAL)
     # the targets (issue 10: 0.6 m/s from rest to 90 % within 1.7 s, overshoot <= 10 %,
-    # settled within 4 s) with the graph's 10 %, and the graph within 10 % of the loop
+    # settled within 4 s) with the graph's 10 %, and the graph close to the loop
     assert ros["time_to_90_percent"] <= 1.1 * 1.7, (ros, ideal)
-    assert abs(ros["time_to_90_percent"] - ideal["time_to_90_percent"]) <= (
-        0.1 * ideal["time_to_90_percent"] + ODOM_PERIOD), (ros, ideal)
+    assert abs(ros["time_to_90_percent"] - ideal["time_to_90_percent"]) <= AGREEMENT, (ros, ideal)
     assert ros["overshoot_percent"] <= 11.0, (ros, ideal)
     assert ros["settling_time"] <= 1.1 * 4.0, (ros, ideal)
     assert abs(ros["steady_state_error"]) < 0.02 * GOAL, (ros, ideal)

@@ -25,13 +25,16 @@ class Feedback:
 
 class SwimmerFeedback:
     """``update(t, vx, vy, heading, frequency) -> Feedback``; a frequency of 0 averages over
-    ``max_period`` [s]."""
+    ``max_period`` [s]. The first update with a frequency above 0 after one of 0 (a start
+    from rest) restarts the windows, so until one period has passed the mean is over the
+    samples since the start, wherever the swimmer rested before."""
 
     def __init__(self, max_period: float = 5.0) -> None:
         self._vx = CycleAverageFilter(max_period)
         self._vy = CycleAverageFilter(max_period)
         self._heading = CycleAverageFilter(max_period)
         self._unwrapped: float | None = None
+        self._frequency = 0.0
 
     def update(self, t: float, vx: float, vy: float, heading: float, frequency: float) -> Feedback:
         """Centre-of-mass velocity [m/s], head angle [rad] and current gait frequency [Hz] at t [s]."""
@@ -39,6 +42,12 @@ class SwimmerFeedback:
             self._unwrapped = float(heading)
         else:
             self._unwrapped += wrap_angle(heading - self._unwrapped)
+        if frequency > 0.0 and self._frequency == 0.0:
+            # a start from rest: the windows begin with the gait (at rest there is no ripple
+            # to average out, and a window reaching back into the rest only adds lag)
+            for f in (self._vx, self._vy, self._heading):
+                f.reset()
+        self._frequency = frequency
         period = 1.0 / frequency if frequency > 0.0 else math.inf
         mvx = self._vx.update(vx, t, period)
         mvy = self._vy.update(vy, t, period)

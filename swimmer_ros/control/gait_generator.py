@@ -34,7 +34,7 @@ class GaitGeneratorParams:
     set_point_time_constant: float = 0.1
     frequency_time_constant: float = 0.1
     offset_time_constant: float = 0.2
-    engagement_time_constant: float = 0.12
+    engagement_time_constant: float = 0.1
     brake_time_constant: float = 0.1
     max_offset: float = 0.3
 

@@ -104,7 +104,7 @@ class FeedforwardParams:
     """Tuning of :class:`FeedforwardSpeedController`."""
 
     pid: PidGains = field(default_factory=lambda: PidGains(
-        kp=5.5, ki=0.5, kd=0.0, output_min=-2.0, output_max=1.0, integral_limit=0.1))
+        kp=5.5, ki=0.3, kd=0.0, output_min=-2.0, output_max=1.0, integral_limit=0.1))
     """PID on the predicted speed error [m/s]; its output u is an effort [-] added to the
     table's efficient set point for the goal (gains kp [s/m], ki [1/m], kd [s^2/m]). The
     integral only trims (|I| <= integral_limit <= brake_onset)."""
