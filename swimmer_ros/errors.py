@@ -21,6 +21,10 @@ class SimulationError(SwimmerError, RuntimeError):
     """The simulation could not proceed (non-finite state, no steady state)."""
 
 
+class ClusterError(SwimmerError, RuntimeError):
+    """Workers or a scheduler were lost, refused, or made no progress within the timeout."""
+
+
 def check_range(owner: str, name: str, value: float, low: float, high: float,
                 unit: str = "", *, low_open: bool = False, high_open: bool = False,
                 error: type[ParameterError] = ParameterError) -> None:

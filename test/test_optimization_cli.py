@@ -5,6 +5,7 @@ import json
 import pytest
 import yaml
 
+from swimmer_ros.cli import exit_codes
 from swimmer_ros.cli.main import main
 from swimmer_ros.gaits.families import SplineA, gait_from_dict
 from swimmer_ros.optimization.objectives import EfficiencyObjective
@@ -84,9 +85,10 @@ def test_study_skips_finished_runs_and_builds_a_table(tmp_path, capsys):
     args = ["study", "all", "--out", str(tmp_path), "--no-progress", "--work", "absolute",
             "--budget", "efficiency=6x2", "--budget", "acceleration=6x2x2",
             "--budget", "parameterisations=4x1", "--budget", "algorithms=4x1x1"]
-    assert main(args) == 0
+    assert main(args) == exit_codes.NO_RESULT   # budgets this small reach no desired speed
     first = capsys.readouterr().out
-    assert "already finished" not in first and first.count("fitness") == 10 + 2 + 12 + 6
+    assert "already finished" not in first and first.count(": fitness ") == 10 + 2 + 12 + 6
+    assert "no result: no gait reached the desired speed" in first
     assert main(args) == 0
     assert capsys.readouterr().out.count("already finished") == 30
     table = tmp_path / "table.yaml"

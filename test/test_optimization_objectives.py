@@ -6,8 +6,10 @@ import pytest
 from swimmer_ros.errors import ParameterError
 from swimmer_ros.optimization.objectives import (
     FAILED_FITNESS,
+    INFEASIBLE_FITNESS,
     AccelerationObjective,
     EfficiencyObjective,
+    infeasible_counts,
     make_objective,
     shortfall_penalty,
 )
@@ -17,6 +19,7 @@ from swimmer_ros.physics.evaluate import (
     simulate,
     steady_state_dicts,
 )
+from swimmer_ros.physics.limits import JointLimits
 
 COL = {name: i for i, name in enumerate(STEADY_COLUMNS)}
 
@@ -26,6 +29,7 @@ def rows(*entries):
     out = np.zeros((len(entries), len(STEADY_COLUMNS)))
     for i, entry in enumerate(entries):
         out[i, COL["converged"]] = 1.0
+        out[i, COL["cycles"]] = 5.0
         for key, value in entry.items():
             out[i, COL[key]] = value
     return out
@@ -51,16 +55,30 @@ def test_net_work_mode_divides_by_net_power():
     assert f[0] == pytest.approx(20.0)
 
 
-@pytest.mark.parametrize("entry", [
-    {"speed": 0.4, "power_abs": 0.1, "converged": 0.0},
-    {"speed": 0.4, "power_abs": 0.0},
-    {"speed": np.nan, "power_abs": 0.1},
-    {"speed": 0.4, "power_abs": np.inf},
+@pytest.mark.parametrize("entry, reason", [
+    ({"speed": 0.4, "power_abs": 0.1, "converged": 0.0}, "no_steady_state"),
+    ({"speed": 0.4, "power_abs": 0.0}, "non_positive_power"),
+    ({"speed": np.nan, "power_abs": 0.1}, "diverged"),
+    ({"speed": 0.4, "power_abs": 0.1, "tail_amplitude": -2e300}, "diverged"),
+    ({"speed": 0.4, "power_abs": np.inf}, "diverged"),
+    ({"speed": np.nan, "converged": 0.0, "cycles": 0.0}, "joint_limit"),
 ])
-def test_failed_or_unsteady_simulations_get_the_finite_failure_fitness(entry):
+def test_failed_or_unsteady_simulations_get_the_finite_fitness_of_their_reason(entry, reason):
     f = EfficiencyObjective("spline-a", 0.3).fitness_from(rows(entry))
-    assert f[0] == FAILED_FITNESS and np.isfinite(f[0])
-    assert FAILED_FITNESS < -1e10 * 1.0 ** 2  # below a swimmer at rest asked for 1 m/s
+    assert f[0] == INFEASIBLE_FITNESS[reason] and np.isfinite(f[0])
+    assert infeasible_counts(f)[reason] == 1 and sum(infeasible_counts(f).values()) == 1
+    assert f[0] <= FAILED_FITNESS < -1e10 * 1.0 ** 2  # below a swimmer at rest asked for 1 m/s
+
+
+def test_gaits_beyond_the_joint_limit_are_refused_and_diverging_ones_flagged():
+    # exponential, amplitude 0.334 and exponent 9.03 (both in range): ~1000 rad at the tail
+    objective = EfficiencyObjective("exponential", 0.3)
+    x = np.array([[9.03, 0.334, 1.0, 1.0], [5.0, 0.002, 1.3, 2.0]])   # beta, A, lambda, T
+    f = objective(x)
+    assert f[0] == INFEASIBLE_FITNESS["joint_limit"]
+    assert f[1] > FAILED_FITNESS
+    tight = EfficiencyObjective("exponential", 0.3, limits=JointLimits(max_joint_angle=0.01))
+    assert tight(x[1:])[0] == INFEASIBLE_FITNESS["joint_limit"]   # the limit is read, not fixed
 
 
 def test_acceleration_penalises_joint_power_above_10_w():
@@ -70,7 +88,7 @@ def test_acceleration_penalises_joint_power_above_10_w():
                                 {"accel_avg": np.nan, "window_joint_power_peak": 1.0}])
     assert f[0] == pytest.approx(0.7)
     assert f[1] == pytest.approx(0.7 - 1e10 * 4.0)
-    assert f[2] == FAILED_FITNESS
+    assert f[2] == INFEASIBLE_FITNESS["diverged"]
 
 
 def test_efficiency_objective_matches_evaluating_the_gait_object():

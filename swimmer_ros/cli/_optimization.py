@@ -4,26 +4,42 @@ from __future__ import annotations
 
 import argparse
 import contextlib
+import math
 import shlex
 import signal
 import sys
 from collections.abc import Callable, Iterator
+from pathlib import Path
 
 from tqdm import tqdm
 
 from swimmer_ros.errors import SwimmerError
-from swimmer_ros.optim import DaskExecutor, Executor, Optimizer, ProcessExecutor
+from swimmer_ros.optim import DaskExecutor, Executor, Optimizer, ProcessExecutor, cluster
+from swimmer_ros.optim.cluster import DEFAULT_CONNECT_TIMEOUT, DEFAULT_TIMEOUT
 from swimmer_ros.optimization.plots import PENALISED_BELOW
 
 
 def add_execution_arguments(p: argparse.ArgumentParser) -> None:
-    g = p.add_argument_group("execution")
+    g = p.add_argument_group("execution (exit codes: docs/optimisation.md)")
     g.add_argument("--workers", type=int, default=1,
                    help="local worker processes evaluating each population (default 1: this "
                         "process, whose compiled kernel already runs one thread per core)")
     g.add_argument("--scheduler", metavar="tcp://HOST:PORT",
                    help="evaluate on a Dask distributed cluster instead of local workers")
+    g.add_argument("--connect-timeout", type=float, default=DEFAULT_CONNECT_TIMEOUT, metavar="S",
+                   help="give up on the scheduler after this many seconds "
+                        f"(default {DEFAULT_CONNECT_TIMEOUT:g})")
+    g.add_argument("--timeout", type=float, default=DEFAULT_TIMEOUT, metavar="S",
+                   help="stop, checkpointed, when workers finish nothing for this many seconds "
+                        f"(default {DEFAULT_TIMEOUT:g}; exit 4)")
     g.add_argument("--no-progress", action="store_true", help="no progress bar")
+
+
+def out_directory(text: str) -> Path:
+    """``--out`` as a path; an empty one would silently mean the current directory."""
+    if not text.strip():
+        raise SwimmerError("--out is empty; give a directory for the run's files")
+    return Path(text)
 
 
 def command_line(argv: list[str] | None = None) -> str:
@@ -31,24 +47,33 @@ def command_line(argv: list[str] | None = None) -> str:
     return shlex.join(["swimmer", *(sys.argv[1:] if argv is None else argv)])
 
 
-@contextlib.contextmanager
-def executor_from(args: argparse.Namespace) -> Iterator[Executor | None]:
-    """None (evaluate in this process), local workers, or a Dask client, closed afterwards."""
+def check_execution(args: argparse.Namespace) -> None:
+    """Refuse impossible execution options at once, before anything is started."""
     if args.workers < 1:
         raise SwimmerError(f"--workers={args.workers} must be at least 1")
     if args.scheduler and args.workers != 1:
         raise SwimmerError("--workers and --scheduler exclude each other")
+    for name in ("timeout", "connect_timeout"):
+        value = getattr(args, name)
+        if not (math.isfinite(value) and value > 0):
+            raise SwimmerError(f"--{name.replace('_', '-')}={value!r} must be a positive number "
+                               "of seconds")
     if args.scheduler:
-        if not args.scheduler.startswith("tcp://"):
-            raise SwimmerError(f"--scheduler={args.scheduler!r} must look like tcp://host:8786")
-        try:
-            executor: Executor | None = DaskExecutor(args.scheduler)
-        except (OSError, TimeoutError) as exc:
-            raise SwimmerError(f"--scheduler {args.scheduler}: cannot connect ({exc})") from None
+        cluster.check_address(args.scheduler)
+
+
+@contextlib.contextmanager
+def executor_from(args: argparse.Namespace) -> Iterator[Executor | None]:
+    """None (evaluate in this process), local workers, or a Dask client, closed afterwards."""
+    check_execution(args)
+    if args.scheduler:
+        executor: Executor | None = DaskExecutor(args.scheduler, connect_timeout=args.connect_timeout,
+                                                 timeout=args.timeout)
     else:
-        executor = ProcessExecutor(args.workers) if args.workers > 1 else None
+        executor = ProcessExecutor(args.workers, timeout=args.timeout) if args.workers > 1 else None
     try:
-        yield executor
+        with cluster.quiet():
+            yield executor
     finally:
         if executor is not None:
             executor.close()

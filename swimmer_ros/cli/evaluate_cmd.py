@@ -7,10 +7,13 @@ import math
 import sys
 from dataclasses import fields
 
+from swimmer_ros.cli import exit_codes
 from swimmer_ros.errors import SwimmerError
 from swimmer_ros.gaits.families import GAIT_FAMILIES, Gait, gait_from_dict
 from swimmer_ros.physics.evaluate import SimSettings, maneuver_metrics, simulate, steady_state_dicts
+from swimmer_ros.physics.limits import MAX_JOINT_ANGLE, JointLimits
 from swimmer_ros.physics.params import ACCEL_PERP_MODES, INERTIA_MODES, LATERAL_DRAG_MODES, SwimmerParams
+from swimmer_ros.yaml_io import load_yaml
 
 NAME = "evaluate"
 HELP = "Evaluate gaits from rest to steady state and print speed, power and transport economy."
@@ -51,12 +54,18 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     s.add_argument("--tol", type=float, default=SimSettings.tol,
                    help="relative cycle-to-cycle speed change that counts as steady (default 0.01)")
     s.add_argument("--max-cycles", type=int, default=SimSettings.max_cycles)
+    m.add_argument("--max-joint-angle", type=float, default=MAX_JOINT_ANGLE, metavar="RAD",
+                   help="gaits asking for a larger |joint angle| are refused before simulating "
+                        f"(the plant node's limit; default {MAX_JOINT_ANGLE:g} rad)")
     s.add_argument("--window", type=float,
                    help="also report start-from-rest acceleration metrics over this many seconds "
                         f"(default {_ACCELERATION_WINDOW} s for the acceleration gait)")
     p.add_argument("--batch", metavar="FILE",
                    help="JSON lines, one gait per line with the option names as keys ('-' = stdin); "
                         "prints one JSON line of metrics per gait, in order")
+    p.add_argument("--gait-file", metavar="FILE",
+                   help="the gait from a YAML or JSON file: a gait.yaml written by swimmer "
+                        "optimize (its 'gait:' entry) or one gait object")
     p.add_argument("--json", action="store_true", help="print one JSON object")
 
 
@@ -74,21 +83,35 @@ def _gait_from_args(args: argparse.Namespace) -> Gait:
     return gait_from_dict(spec, where="options")
 
 
+def _gait_from_file(path: str) -> Gait:
+    data = load_yaml(path, "--gait-file", SwimmerError)
+    if isinstance(data, dict) and isinstance(data.get("gait"), dict):
+        data = data["gait"]   # a gait.yaml from swimmer optimize
+    return gait_from_dict(data, where=f"--gait-file {path}")
+
+
 def _read_batch(path: str) -> list[Gait]:
     try:
-        stream = sys.stdin if path == "-" else open(path, encoding="utf-8")
+        stream = sys.stdin.buffer if path == "-" else open(path, "rb")
     except OSError as exc:
         raise SwimmerError(f"--batch {path}: cannot open: {exc.strerror}") from None
     gaits = []
     with stream:
-        for lineno, line in enumerate(stream, 1):
+        for lineno, raw in enumerate(stream, 1):
+            where = f"--batch {path}: line {lineno}"
+            try:
+                line = raw.decode("utf-8")
+            except UnicodeDecodeError as exc:
+                raise SwimmerError(f"{where}: not UTF-8 text (byte {exc.start})") from None
             if not line.strip():
                 continue
             try:
                 spec = json.loads(line)
             except json.JSONDecodeError as exc:
-                raise SwimmerError(f"--batch {path}: line {lineno}: not valid JSON ({exc.msg})") from None
-            gaits.append(gait_from_dict(spec, where=f"--batch {path}: line {lineno}"))
+                raise SwimmerError(f"{where}: not valid JSON ({exc.msg})") from None
+            except RecursionError:
+                raise SwimmerError(f"{where}: nested too deeply to be a gait") from None
+            gaits.append(gait_from_dict(spec, where=where))
     if not gaits:
         raise SwimmerError(f"--batch {path}: no gaits in the file")
     return gaits
@@ -103,23 +126,42 @@ def run(args: argparse.Namespace) -> int:
                            lateral_drag=args.lateral_drag, inertia=args.inertia)
     settings = SimSettings(steps_per_cycle=args.steps_per_cycle, tol=args.tol,
                            max_cycles=args.max_cycles)
-    gaits = _read_batch(args.batch) if args.batch else [_gait_from_args(args)]
-    rows = steady_state_dicts(gaits, params, settings)
+    limits = JointLimits(args.max_joint_angle)
+    given = [name for name in _GAIT_OPTIONS if getattr(args, name) is not None]
+    if args.batch and args.gait_file:
+        raise SwimmerError("--batch and --gait-file exclude each other")
+    if (args.batch or args.gait_file) and given:
+        raise SwimmerError(f"--{given[0].replace('_', '-')} does not apply with "
+                           f"{'--batch' if args.batch else '--gait-file'} (the file holds the gait)")
+    if args.batch:
+        gaits = _read_batch(args.batch)
+    else:
+        gaits = [_gait_from_file(args.gait_file) if args.gait_file else _gait_from_args(args)]
+    rows = steady_state_dicts(gaits, params, settings, limits)
+    if not args.batch and rows[0]["status"] == "joint_limit":
+        raise SwimmerError(f"gait refused: {rows[0]['reason']}")
     for gait, row in zip(gaits, rows):
         window = args.window if args.window is not None else (
             _ACCELERATION_WINDOW if gait.name == "acceleration" else None)
-        if window is not None:
+        if window is not None and row["status"] in ("steady", "no_steady_state"):
             traj = simulate([gait], window, params, settings.steps_per_cycle)[0]
             row.update(maneuver_metrics(traj, window))
     if args.batch:
         for row in rows:
             print(json.dumps(_jsonable(row)))
-    elif args.json:
-        print(json.dumps(_jsonable({"gait": gaits[0].to_dict(), **rows[0]})))
+        return exit_codes.OK
+    row = rows[0]
+    if args.json:
+        print(json.dumps(_jsonable({"gait": gaits[0].to_dict(), **row})))
     else:
         print(f"gait: {json.dumps(gaits[0].to_dict())}")
-        for key, value in rows[0].items():
-            print(f"  {key:17s} {value:.6g}" if isinstance(value, float) else f"  {key:17s} {value}")
-        if not rows[0]["converged"]:
-            print(f"  warning: no steady state within {settings.max_cycles} cycles", file=sys.stderr)
-    return 0
+        for key, value in row.items():
+            if value is not None and key != "reason":
+                print(f"  {key:17s} {value:.6g}" if isinstance(value, float)
+                      else f"  {key:17s} {value}")
+    if row["status"] == "diverged":
+        print(f"swimmer evaluate: diverged: {row['reason']}; no metrics", file=sys.stderr)
+        return exit_codes.NO_RESULT
+    if row["status"] == "no_steady_state":
+        print(f"  warning: no steady state: {row['reason']}", file=sys.stderr)
+    return exit_codes.OK

@@ -2,7 +2,8 @@
 
 Each subcommand lives in its own module exposing ``NAME``, ``HELP``,
 ``add_arguments(parser)`` and ``run(args) -> int``. A :class:`SwimmerError`
-(bad option, bad file) is printed as one line and exits 2, never a traceback.
+(bad option, bad file) is printed as one line and exits 2, never a traceback; the other
+exit codes are in ``exit_codes``.
 """
 from __future__ import annotations
 
@@ -13,7 +14,8 @@ import sys
 from collections.abc import Sequence
 
 from swimmer_ros import __version__
-from swimmer_ros.errors import SwimmerError
+from swimmer_ros.cli import exit_codes
+from swimmer_ros.errors import ClusterError, SwimmerError
 
 _DESCRIPTION = ("swimmer_ros: simulate, optimise and control a multi-link anguilliform swimmer "
                 "(thesis models, optimisers, controllers, ROS 2 graph, MCAP recording).")
@@ -64,15 +66,22 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = build_parser(first if first in known else None).parse_args(argv)
     try:
         return int(args._run(args) or 0)
+    except ClusterError as exc:
+        print(f"swimmer {args.command}: cluster error: {exc}", file=sys.stderr)
+        return exit_codes.CLUSTER
     except SwimmerError as exc:
         print(f"swimmer {args.command}: error: {exc}", file=sys.stderr)
-        return 2
+        return exit_codes.USAGE
     except KeyboardInterrupt:
         print(f"swimmer {args.command}: interrupted", file=sys.stderr)
-        return 130
+        return exit_codes.INTERRUPTED
     except BrokenPipeError:   # output piped into e.g. `head`, which stopped reading
         os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
-        return 141
+        return exit_codes.BROKEN_PIPE
+    except OSError as exc:    # a file that cannot be written mid-run (disk full, removed)
+        where = f"{exc.filename}: " if exc.filename else ""
+        print(f"swimmer {args.command}: error: {where}{exc.strerror or exc}", file=sys.stderr)
+        return exit_codes.USAGE
 
 
 if __name__ == "__main__":

@@ -3,16 +3,18 @@ from __future__ import annotations
 
 import argparse
 import sys
-from pathlib import Path
 
+from swimmer_ros.cli import exit_codes
 from swimmer_ros.cli._optimization import (
     add_execution_arguments,
+    check_execution,
     command_line,
     executor_from,
+    out_directory,
     progress_bar,
     sigterm_as_interrupt,
 )
-from swimmer_ros.errors import ParameterError, SwimmerError
+from swimmer_ros.errors import ClusterError, ParameterError, SwimmerError
 from swimmer_ros.optim import available_optimizers
 from swimmer_ros.optimization.objectives import OBJECTIVES, WORK_MODES
 from swimmer_ros.optimization.parameterisations import PARAMETERISATIONS
@@ -57,15 +59,20 @@ def _spec(args: argparse.Namespace) -> RunSpec:
         raise SwimmerError(str(exc).replace("RunSpec: ", "option ")) from None
 
 
+def _number(value: float | None, fmt: str) -> str:
+    return "n/a" if value is None else format(value, fmt)
+
+
 def run(args: argparse.Namespace) -> int:
     spec = _spec(args)
-    out = Path(args.out)
+    out = out_directory(args.out)
+    check_execution(args)
     update, close = progress_bar(spec.iterations, spec.algorithm, not args.no_progress)
     with executor_from(args) as executor, sigterm_as_interrupt():
         try:
             doc = optimise(spec, out, command=command_line(), resume=args.resume,
                            executor=executor, progress=update)
-        except KeyboardInterrupt:
+        except (KeyboardInterrupt, ClusterError):
             close()
             print(f"swimmer optimize: checkpoint saved in {out}; continue with the same command "
                   "and --resume", file=sys.stderr)
@@ -73,9 +80,12 @@ def run(args: argparse.Namespace) -> int:
         close()
     steady = doc["metrics"]["steady"]
     print(f"best fitness {doc['best_fitness']:.6g} after {doc['provenance']['budget']['evaluations']} "
-          f"evaluations; steady speed {steady['speed']:.4f} m/s, "
-          f"{steady['frequency']:.3f} Hz, transport economy {steady['te_abs']:.4g} m/J (absolute) / "
-          f"{steady['te_net']:.4g} m/J (net)")
+          f"evaluations; steady speed {_number(steady['speed'], '.4f')} m/s, "
+          f"{steady['frequency']:.3f} Hz, transport economy {_number(steady['te_abs'], '.4g')} m/J "
+          f"(absolute) / {_number(steady['te_net'], '.4g')} m/J (net)")
     for name in (GAIT, HISTORY, PLOT):
         print(f"wrote {out / name}")
-    return 0
+    if doc["problem"]:
+        print(f"swimmer optimize: no result: {doc['problem']}", file=sys.stderr)
+        return exit_codes.NO_RESULT
+    return exit_codes.OK

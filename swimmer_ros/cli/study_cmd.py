@@ -4,17 +4,30 @@ from __future__ import annotations
 import argparse
 import sys
 import time
+from pathlib import Path
 
+from swimmer_ros.cli import exit_codes
 from swimmer_ros.cli._optimization import (
     add_execution_arguments,
+    check_execution,
     command_line,
     executor_from,
+    out_directory,
     progress_bar,
     sigterm_as_interrupt,
 )
-from swimmer_ros.errors import SwimmerError
+from swimmer_ros.errors import ClusterError, SwimmerError
+from swimmer_ros.optim import cluster
+from swimmer_ros.optimization.distributed import run_on_cluster
 from swimmer_ros.optimization.objectives import WORK_MODES
-from swimmer_ros.optimization.studies import ALL_ORDER, DEFAULT_BUDGETS, STUDIES, Budget, run_study
+from swimmer_ros.optimization.studies import (
+    ALL_ORDER,
+    DEFAULT_BUDGETS,
+    STUDIES,
+    Budget,
+    run_study,
+    study_runs,
+)
 
 NAME = "study"
 HELP = ("Run the thesis's studies (algorithms, parameterisations, efficiency, acceleration, or "
@@ -32,6 +45,9 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    help="efficiency study: which work mode(s) (default both)")
     p.add_argument("--seed", type=int, default=1, help="seed of a study's first run (k-th: +k)")
     add_execution_arguments(p)
+    p.add_argument("--distribute", choices=("runs", "populations"),
+                   help="with --scheduler: send whole runs to the cluster, 10 iterations a "
+                        "task (the default there), or each population of one run after another")
 
 
 def _budgets(items: list[str]) -> dict[str, Budget]:
@@ -45,17 +61,21 @@ def _budgets(items: list[str]) -> dict[str, Budget]:
     return budgets
 
 
-def _reporter(study: str):
+def _reporter(study: str, problems: list[str]):
     started = [time.perf_counter()]
 
     def report(name: str, doc: dict | None) -> None:
         if doc is None:
             print(f"{study}/{name}: already finished, skipped", flush=True)
         else:
-            steady = doc["metrics"]["steady"]
+            speed = doc["metrics"]["steady"]["speed"]
             print(f"{study}/{name}: fitness {doc['best_fitness']:.6g}, steady speed "
-                  f"{steady['speed']:.4f} m/s, {doc['provenance']['compute_seconds']:.0f} s compute, "
+                  f"{'n/a' if speed is None else format(speed, '.4f')} m/s, "
+                  f"{doc['provenance']['compute_seconds']:.0f} s compute, "
                   f"{time.perf_counter() - started[0]:.0f} s wall", flush=True)
+            if doc["problem"]:
+                problems.append(f"{study}/{name}: {doc['problem']}")
+                print(f"{study}/{name}: no result: {doc['problem']}", flush=True)
         started[0] = time.perf_counter()
 
     return report
@@ -75,26 +95,73 @@ def run(args: argparse.Namespace) -> int:
     budgets = _budgets(args.budget)
     if args.seed < 0:
         raise SwimmerError(f"--seed={args.seed} must be >= 0")
+    out = out_directory(args.out)
+    check_execution(args)
+    if args.distribute and not args.scheduler:
+        raise SwimmerError(f"--distribute {args.distribute} needs --scheduler (local --workers "
+                           "always share out populations)")
     works = WORK_MODES if args.work == "both" else (args.work,)
     if args.study == "all":
         order = [(s, (w,) if w else works) for s, w in ALL_ORDER if w is None or w in works]
     else:
         order = [(args.study, works)]
     command = command_line()
+    problems: list[str] = []
+    with sigterm_as_interrupt():
+        try:
+            if args.scheduler and args.distribute != "populations":
+                _on_cluster(args, order, budgets, out, command, problems)
+            else:
+                _here(args, order, budgets, out, command, problems)
+        except (KeyboardInterrupt, ClusterError):
+            print("swimmer study: stopped; every run's checkpoint is saved, run the same command "
+                  "again to resume", file=sys.stderr)
+            raise
+    if problems:
+        print(f"swimmer study: {len(problems)} run(s) without a usable result (listed above)",
+              file=sys.stderr)
+        return exit_codes.NO_RESULT
+    return exit_codes.OK
+
+
+def _here(args: argparse.Namespace, order: list, budgets: dict[str, Budget], out: Path,
+          command: str, problems: list[str]) -> None:
+    """Run after run in this process, populations on local workers or the cluster."""
     show = not args.no_progress and sys.stderr.isatty()
     closers: list = []
-    with executor_from(args) as executor, sigterm_as_interrupt():
+    with executor_from(args) as executor:
         try:
             for study, study_works in order:
-                run_study(study, args.out, budgets[study], seed=args.seed, works=study_works,
+                run_study(study, out, budgets[study], seed=args.seed, works=study_works,
                           command=command, executor=executor,
                           progress=_bars(study, budgets[study], show, closers),
-                          report=_reporter(study))
-        except KeyboardInterrupt:
-            print("swimmer study: interrupted; checkpoint saved, run the same command again "
-                  "to resume", file=sys.stderr)
-            raise
+                          report=_reporter(study, problems))
         finally:
             for close in closers:
                 close()
-    return 0
+
+
+def _on_cluster(args: argparse.Namespace, order: list, budgets: dict[str, Budget], out: Path,
+                command: str, problems: list[str]) -> None:
+    """Every unfinished run of every study at once, as whole runs on the cluster."""
+    jobs = []
+    reporters = {}
+    for study, study_works in order:
+        reporters[study] = _reporter(study, problems)
+        for name, spec, directory, finished in study_runs(study, out, budgets[study],
+                                                          seed=args.seed, works=study_works):
+            if finished:
+                reporters[study](name, None)
+            else:
+                jobs.append((f"{study}/{name}", spec, directory))
+
+    def report(label: str, doc: dict) -> None:
+        study, name = label.split("/", 1)
+        reporters[study](name, doc)
+
+    client = cluster.connect(args.scheduler, args.connect_timeout)
+    try:
+        with cluster.quiet():
+            run_on_cluster(jobs, client, command=command, timeout=args.timeout, report=report)
+    finally:
+        cluster.close(client)

@@ -311,7 +311,7 @@ def gait_from_dict(spec: dict, where: str = "gait") -> Gait:
         raise GaitParameterError(f"{where}: expected an object with a 'gait' key, got {spec!r}")
     data = dict(spec)
     family = data.pop("gait", None)
-    if family not in GAIT_FAMILIES:
+    if not isinstance(family, str) or family not in GAIT_FAMILIES:
         raise GaitParameterError(
             f"{where}: gait={family!r} is not one of {', '.join(GAIT_FAMILIES)}")
     cls = GAIT_FAMILIES[family]

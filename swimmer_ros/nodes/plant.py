@@ -46,6 +46,7 @@ from swimmer_ros.errors import ParameterError, SimulationError, check_range
 from swimmer_ros.nodes import conversions as conv
 from swimmer_ros.nodes import qos
 from swimmer_ros.nodes.parameters import ParameterBinding, Spec, build_dataclass, dataclass_specs
+from swimmer_ros.physics.limits import MAX_JOINT_ANGLE, MAX_JOINT_ANGLE_RANGE
 from swimmer_ros.physics.params import SwimmerParams
 from swimmer_ros.physics.simulator import Swimmer
 
@@ -71,7 +72,7 @@ class PlantSettings:
     initial_x: float = 0.0
     initial_y: float = 0.0
     initial_heading: float = 0.0
-    max_joint_angle: float = 2.0
+    max_joint_angle: float = MAX_JOINT_ANGLE   # the limit gait evaluation applies too
     max_lead: float = 10.0
     lockstep: bool = False
     lockstep_timeout: float = 0.5
@@ -87,7 +88,8 @@ class PlantSettings:
                                  f"period (1/publish_rate = {1.0 / self.publish_rate:g} s)")
         for name in ("initial_x", "initial_y", "initial_heading"):
             check_range(o, name, getattr(self, name), -1e6, 1e6)
-        check_range(o, "max_joint_angle", self.max_joint_angle, 0.0, math.pi, "rad", low_open=True)
+        check_range(o, "max_joint_angle", self.max_joint_angle, *MAX_JOINT_ANGLE_RANGE, "rad",
+                    low_open=True)
         check_range(o, "max_lead", self.max_lead, 0.0, 3600.0, "s")
         check_range(o, "lockstep_timeout", self.lockstep_timeout, 0.0, 60.0, "s", low_open=True)
 
@@ -129,7 +131,8 @@ _SETTINGS_DOCS = {
     "initial_x": ("initial head-link x [m]", -1e6, 1e6),
     "initial_y": ("initial head-link y [m]", -1e6, 1e6),
     "initial_heading": ("initial heading [rad]", -10.0, 10.0),
-    "max_joint_angle": ("trajectories with |angle| above this are refused [rad]", 0.01, math.pi),
+    "max_joint_angle": ("trajectories with |angle| above this are refused [rad]", 0.01,
+                        MAX_JOINT_ANGLE_RANGE[1]),
     "max_lead": ("trajectories stamped further ahead of the plant clock are refused [s]", 0.0,
                  3600.0),
     "lockstep": ("wait for the answer to each odometry before stepping on", None, None),

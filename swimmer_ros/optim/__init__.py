@@ -20,13 +20,14 @@ from .base import (
     run,
     save_checkpoint,
 )
+from .cluster import ClusterError
 from .cmaes import CMAES, CMAESOptions
 from .executors import DaskExecutor, Executor, ProcessExecutor, SerialExecutor
 from .ga import GAOptions, GeneticAlgorithm
 from .pso import ParticleSwarm, PSOOptions
 
 __all__ = [
-    "CMAES", "Bounds", "CMAESOptions", "DaskExecutor", "Executor", "GAOptions",
+    "CMAES", "Bounds", "CMAESOptions", "ClusterError", "DaskExecutor", "Executor", "GAOptions",
     "GeneticAlgorithm", "History", "Objective", "OptimizationResult", "Optimizer",
     "OptimizerParameterError", "PSOOptions", "ParticleSwarm", "ProcessExecutor",
     "SerialExecutor", "available_optimizers", "load_checkpoint", "make_optimizer", "run",

@@ -163,6 +163,7 @@ class Optimizer(ABC):
         self._best_x: np.ndarray | None = None
         self._best_fitness = -math.inf
         self._pending: np.ndarray | None = None
+        self._last_fitness: np.ndarray | None = None
         self._history: dict[str, list] = {key: [] for key in _HISTORY_KEYS}
 
     # ---- the cycle -------------------------------------------------------------------
@@ -190,6 +191,7 @@ class Optimizer(ABC):
             self._best_fitness = float(f[i])
             self._best_x = self._pending[i].copy()
         self._update(self._pending, f)
+        self._last_fitness = f.copy()
         self._pending = None
         self._iteration += 1
         self._evaluations += f.size
@@ -234,6 +236,11 @@ class Optimizer(ABC):
     def best_fitness(self) -> float:
         """Fitness of ``best_x`` (-inf before the first ``tell``)."""
         return self._best_fitness
+
+    @property
+    def last_fitness(self) -> np.ndarray | None:
+        """(n,) fitness of the latest iteration told in this session (None before it)."""
+        return None if self._last_fitness is None else self._last_fitness.copy()
 
     @property
     def history(self) -> History:

@@ -17,9 +17,11 @@ over a 1.5 s manoeuvre from rest with T = 1 s; a_avg is the forward centre-of-ma
 at 1.5 s over 1.5 s, P_max the largest single-joint |P_j| during the manoeuvre (the
 thesis prints ``+ C_P``; subtracted for the same reason).
 
-A gait whose simulation fails (non-finite result, no steady state within the step
-budget, or non-positive power) gets ``FAILED_FITNESS``, finite and below every
-penalised gait the bounds allow, so optimisers can rank it.
+An infeasible gait gets a finite fitness below every penalised gait the bounds allow, one
+value per reason (``INFEASIBLE_FITNESS``), so optimisers can rank it and a run's history
+can count why (``infeasible_counts``): no steady state within the cycle budget, a
+non-positive (or non-finite) power, a diverged integration, or a joint angle beyond the
+plant's limit (refused before simulating). The closer to feasible, the higher the value.
 """
 from __future__ import annotations
 
@@ -40,16 +42,34 @@ from swimmer_ros.physics.evaluate import (
     SimSettings,
     maneuver_metrics,
     simulate,
+    statuses,
     steady_state,
+)
+from swimmer_ros.physics.limits import (
+    DIVERGED,
+    JOINT_LIMIT,
+    NO_STEADY_STATE,
+    JointLimits,
+    peak_joint_angles,
 )
 from swimmer_ros.physics.params import SwimmerParams
 
 PENALTY = 1e10                 # eqs. 3.2 and 5.4
-FAILED_FITNESS = -1e12         # below any penalised gait: 1e10 * (1 m/s)^2 = 1e10
+INFEASIBLE_FITNESS = {         # all below any penalised gait: 1e10 * (1 m/s)^2 = 1e10
+    "no_steady_state": -1e12, "non_positive_power": -2e12, "diverged": -3e12,
+    "joint_limit": -4e12,
+}
+FAILED_FITNESS = max(INFEASIBLE_FITNESS.values())   # every infeasible gait is at or below it
 POWER_LIMIT = 10.0             # [W] per joint, eq. 5.4
 MANEUVER_TIME = 1.5            # [s] Ch. 5.2.2
 WORK_MODES = ("absolute", "net")
 _COL = {name: i for i, name in enumerate(STEADY_COLUMNS)}
+
+
+def infeasible_counts(fitness: np.ndarray) -> dict[str, int]:
+    """How many of ``fitness`` (n,) are infeasible, per reason of ``INFEASIBLE_FITNESS``."""
+    f = np.asarray(fitness)
+    return {reason: int(np.count_nonzero(f == value)) for reason, value in INFEASIBLE_FITNESS.items()}
 
 
 def shortfall_penalty(value: np.ndarray, limit: float) -> np.ndarray:
@@ -76,6 +96,7 @@ class EfficiencyObjective:
     work: str = "absolute"
     params: SwimmerParams = field(default_factory=SwimmerParams)
     settings: SimSettings = field(default_factory=SimSettings)
+    limits: JointLimits = field(default_factory=JointLimits)
 
     def __post_init__(self) -> None:
         check_range("EfficiencyObjective", "desired_speed", self.desired_speed, 0.0, 5.0, "m/s",
@@ -94,7 +115,8 @@ class EfficiencyObjective:
 
     def details(self, x: np.ndarray) -> np.ndarray:
         """Steady-state rows (n, len(STEADY_COLUMNS)) of the gaits x (n, d)."""
-        return steady_state(self.space.coefficients(x, self.params), self.params, self.settings)
+        return steady_state(self.space.coefficients(x, self.params), self.params, self.settings,
+                            self.limits)
 
     def fitness_from(self, rows: np.ndarray) -> np.ndarray:
         """Fitness (n,) from steady-state rows."""
@@ -102,9 +124,12 @@ class EfficiencyObjective:
         power = rows[:, _COL["power_abs" if self.work == "absolute" else "power_net"]]
         with np.errstate(divide="ignore", invalid="ignore"):
             fitness = speed / power - shortfall_penalty(speed, self.desired_speed)
-        ok = ((rows[:, _COL["converged"]] > 0) & (power > 0) & np.isfinite(power)
-              & np.isfinite(fitness))
-        return np.where(ok, fitness, FAILED_FITNESS)
+        powered = (power > 0) & np.isfinite(power) & np.isfinite(fitness)
+        code = statuses(rows, self.params)
+        bad = INFEASIBLE_FITNESS
+        return np.select([code == JOINT_LIMIT, code == DIVERGED, code == NO_STEADY_STATE, ~powered],
+                         [bad["joint_limit"], bad["diverged"], bad["no_steady_state"],
+                          bad["non_positive_power"]], fitness)
 
     def __call__(self, x: np.ndarray) -> np.ndarray:
         return self.fitness_from(self.details(x))
@@ -121,6 +146,7 @@ class AccelerationObjective:
     params: SwimmerParams = field(default_factory=SwimmerParams)
     steps_per_cycle: int = SimSettings.steps_per_cycle
     parameterisation: str = "acceleration"
+    limits: JointLimits = field(default_factory=JointLimits)
 
     def __post_init__(self) -> None:
         if self.parameterisation != "acceleration":
@@ -132,18 +158,25 @@ class AccelerationObjective:
     def space(self) -> Parameterisation:
         return _space(self.parameterisation, self.params)
 
-    def details(self, x: np.ndarray) -> list[dict]:
+    def details(self, x: np.ndarray) -> list[dict | None]:
+        """One ``maneuver_metrics`` dict per gait, None for a gait beyond ``limits`` (not
+        simulated)."""
         coefs: list[GaitCoefficients] = self.space.coefficients(x, self.params)
-        trajectories = simulate(coefs, MANEUVER_TIME + ACCEL_PERIOD / self.steps_per_cycle,
-                                self.params, self.steps_per_cycle)
-        return [maneuver_metrics(t, MANEUVER_TIME) for t in trajectories]
+        allowed = peak_joint_angles(coefs) <= self.limits.max_joint_angle
+        kept = [c for c, ok in zip(coefs, allowed) if ok]
+        trajectories = iter(simulate(kept, MANEUVER_TIME + ACCEL_PERIOD / self.steps_per_cycle,
+                                     self.params, self.steps_per_cycle) if kept else [])
+        return [maneuver_metrics(next(trajectories), MANEUVER_TIME) if ok else None
+                for ok in allowed]
 
-    def fitness_from(self, rows: list[dict]) -> np.ndarray:
-        accel = np.array([r["accel_avg"] for r in rows])
-        peak = np.array([r["window_joint_power_peak"] for r in rows])
+    def fitness_from(self, rows: list[dict | None]) -> np.ndarray:
+        refused = np.array([r is None for r in rows], dtype=bool)
+        accel = np.array([np.nan if r is None else r["accel_avg"] for r in rows])
+        peak = np.array([np.nan if r is None else r["window_joint_power_peak"] for r in rows])
         with np.errstate(invalid="ignore"):
             fitness = accel - PENALTY * np.maximum(peak - POWER_LIMIT, 0.0) ** 2
-        return np.where(np.isfinite(fitness), fitness, FAILED_FITNESS)
+        fitness = np.where(np.isfinite(fitness), fitness, INFEASIBLE_FITNESS["diverged"])
+        return np.where(refused, INFEASIBLE_FITNESS["joint_limit"], fitness)
 
     def __call__(self, x: np.ndarray) -> np.ndarray:
         return self.fitness_from(self.details(x))

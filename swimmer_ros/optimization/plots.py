@@ -22,12 +22,18 @@ def _feasible(values: Sequence[float]) -> np.ndarray:
     return np.where(v >= PENALISED_BELOW, v, np.nan)
 
 
-def convergence_figure(history: dict, title: str) -> Figure:
-    """Best-so-far and iteration-best fitness against evaluations, from ``History.as_dict()``."""
+def convergence_figure(history: dict, title: str, empty_note: str | None = None) -> Figure:
+    """Best-so-far and iteration-best fitness against evaluations, from ``History.as_dict()``.
+    If every value is penalised the axes say so, with ``empty_note`` (the reason) below."""
     fig, ax = plt.subplots(figsize=(6, 3.6), layout="constrained")
     evals = np.asarray(history["evaluations"])
+    best = _feasible(history["best_so_far"])
     ax.plot(evals, _feasible(history["iteration_best"]), lw=0.8, alpha=0.6, label="iteration best")
-    ax.plot(evals, _feasible(history["best_so_far"]), lw=1.6, label="best so far")
+    ax.plot(evals, best, lw=1.6, label="best so far")
+    if np.isnan(best).all():
+        note = "nothing to draw: every fitness is penalised"
+        ax.text(0.5, 0.5, note + (f"\n{empty_note}" if empty_note else ""), transform=ax.transAxes,
+                ha="center", va="center", fontsize=8, wrap=True)
     ax.set_xlabel("evaluations")
     ax.set_ylabel("fitness")
     ax.set_title(title, fontsize=9)

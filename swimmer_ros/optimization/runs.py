@@ -4,8 +4,11 @@ A run directory holds::
 
     spec.json         the RunSpec (what is optimised, how, with which budget and seed)
     checkpoint.pkl    optimiser state every ``CHECKPOINT_EVERY`` iterations and on interrupt
-    elapsed.json      compute seconds spent so far (kept across resumes)
-    history.json      best point, fitness, per-iteration history, metrics of the best gait
+    elapsed.json      compute seconds spent so far (kept across resumes) and, per iteration,
+                      how many gaits were infeasible for each reason (written before the
+                      checkpoint, so it covers at least the checkpointed iterations)
+    history.json      best point, fitness, per-iteration history, metrics of the best gait,
+                      and ``problem``: why the result is not usable (None when it is)
     convergence.png   best-so-far and iteration-best fitness against evaluations
     gait.yaml         the best gait (``gait:``), its metrics and provenance; written last,
                       so its presence marks a finished run
@@ -17,6 +20,7 @@ from __future__ import annotations
 
 import json
 import math
+import os
 import time
 from collections.abc import Callable
 from dataclasses import asdict, dataclass, fields
@@ -40,10 +44,14 @@ from swimmer_ros.optim import (
 )
 from swimmer_ros.optimization import plots
 from swimmer_ros.optimization.objectives import (
+    FAILED_FITNESS,
+    INFEASIBLE_FITNESS,
     OBJECTIVES,
+    POWER_LIMIT,
     WORK_MODES,
     AccelerationObjective,
     EfficiencyObjective,
+    infeasible_counts,
     make_objective,
 )
 from swimmer_ros.optimization.parameterisations import PARAMETERISATIONS, ga_bits
@@ -124,14 +132,21 @@ def _write_text(path: Path, text: str) -> None:
     tmp.replace(path)
 
 
-def _elapsed(directory: Path) -> float:
-    path = directory / ELAPSED
-    return float(json.loads(path.read_text())["seconds"]) if path.is_file() else 0.0
+def _usable_directory(directory: Path) -> None:
+    """Create ``directory`` or refuse it in one line (a file, /dev/null, under /proc...)."""
+    if directory.exists() and not directory.is_dir():
+        raise RunError(f"--out {directory}: exists and is not a directory")
+    try:
+        directory.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise RunError(f"--out {directory}: cannot create the directory: {exc.strerror}") from None
+    if not os.access(directory, os.W_OK | os.X_OK):
+        raise RunError(f"--out {directory}: the directory is not writable")
 
 
 def _prepare(spec: RunSpec, directory: Path, resume: bool) -> Optimizer:
     """A fresh optimiser, or the checkpointed one when resuming."""
-    directory.mkdir(parents=True, exist_ok=True)
+    _usable_directory(directory)
     spec_path, ckpt = directory / SPEC, directory / CHECKPOINT
     if spec_path.is_file():
         old = RunSpec.from_dict(json.loads(spec_path.read_text()), str(spec_path))
@@ -159,12 +174,29 @@ def gait_metrics(spec: RunSpec, best_x: np.ndarray) -> dict:
     return {"steady": steady}
 
 
+def result_problem(spec: RunSpec, best_fitness: float, metrics: dict) -> str | None:
+    """Why a finished run's best gait is not a usable result, or None if it is."""
+    if best_fitness <= FAILED_FITNESS:
+        return "every gait evaluated was infeasible (see history.infeasible for the reasons)"
+    if spec.objective == "efficiency":
+        speed = metrics["steady"]["speed"]
+        if speed is None or speed < spec.desired_speed:
+            reached = "no steady speed" if speed is None else f"{speed:.4g} m/s at best"
+            return (f"no gait reached the desired speed {spec.desired_speed:g} m/s ({reached}); "
+                    "the fitness is the speed penalty, not a transport economy")
+    elif metrics["maneuver"]["window_joint_power_peak"] > POWER_LIMIT:
+        return f"no gait kept every joint within the {POWER_LIMIT:g} W limit"
+    return None
+
+
 def write_outputs(spec: RunSpec, result: OptimizationResult, directory: Path, command: str,
-                  elapsed: float) -> dict:
-    """history.json, convergence.png and (last) gait.yaml; returns the history document."""
+                  elapsed: float, infeasible: dict[str, list[int]] | None = None) -> dict:
+    """history.json, convergence.png and (last) gait.yaml; returns the history document.
+    ``infeasible``: per reason, the per-iteration count of infeasible gaits."""
     objective = spec.objective_fn()
     gait: Gait = objective.space.gait(result.best_x)
     metrics = gait_metrics(spec, result.best_x)
+    problem = result_problem(spec, result.best_fitness, metrics)
     budget = {"population": spec.population, "iterations": result.iterations,
               "evaluations": result.evaluations}
     provenance = {"command": command, "seed": spec.seed, "algorithm": spec.algorithm,
@@ -172,14 +204,17 @@ def write_outputs(spec: RunSpec, result: OptimizationResult, directory: Path, co
                   "parameterisation": spec.parameterisation, "desired_speed": spec.desired_speed,
                   "work": spec.work, "swimmer_ros_version": __version__,
                   "compute_seconds": round(elapsed, 2)}
+    history = result.history.as_dict()
+    history["infeasible"] = infeasible or {}
     doc = {"spec": asdict(spec), "provenance": provenance,
            "parameter_names": list(objective.space.names), "best_x": result.best_x.tolist(),
            "best_fitness": result.best_fitness, "gait": gait.to_dict(), "metrics": metrics,
-           "history": result.history.as_dict()}
+           "problem": problem, "history": history}
     _write_text(directory / HISTORY, json.dumps(doc, indent=1))
-    plots.save(plots.convergence_figure(doc["history"], _title(spec)), directory / PLOT)
-    text = yaml.safe_dump({"gait": gait.to_dict(), "metrics": metrics, "provenance": provenance},
-                          sort_keys=False, width=100)
+    plots.save(plots.convergence_figure(doc["history"], _title(spec), empty_note=problem),
+               directory / PLOT)
+    text = yaml.safe_dump({"gait": gait.to_dict(), "metrics": metrics, "problem": problem,
+                           "provenance": provenance}, sort_keys=False, width=100)
     _write_text(directory / GAIT, text)
     return doc
 
@@ -190,37 +225,82 @@ def _title(spec: RunSpec) -> str:
     return f"{spec.algorithm} {spec.parameterisation} {spec.objective}{where}, seed {spec.seed}"
 
 
+class RunProgress:
+    """One run directory's optimiser with its bookkeeping: compute seconds and per-iteration
+    infeasible counts, checkpointed together and continued across sessions."""
+
+    def __init__(self, spec: RunSpec, directory: str | Path, resume: bool) -> None:
+        self.spec = spec
+        self.directory = Path(directory)
+        self.optimizer = _prepare(spec, self.directory, resume)
+        path = self.directory / ELAPSED
+        saved = json.loads(path.read_text()) if path.is_file() else {}
+        self.seconds = float(saved.get("seconds", 0.0))
+        done = self.optimizer.iteration
+        old = saved.get("infeasible", {})
+        self.infeasible = {reason: (list(old.get(reason, [])) + [0] * done)[:done]
+                           for reason in INFEASIBLE_FITNESS}
+
+    def record(self, fitness: np.ndarray) -> None:
+        """Count the infeasible gaits of the iteration just told."""
+        for reason, count in infeasible_counts(fitness).items():
+            self.infeasible[reason].append(count)
+
+    def checkpoint(self) -> None:
+        _write_text(self.directory / ELAPSED,
+                    json.dumps({"seconds": self.seconds, "infeasible": self.infeasible}))
+        save_checkpoint(self.optimizer, self.directory / CHECKPOINT)
+
+    def finish(self, command: str) -> dict:
+        """Checkpoint, then write the outputs of the finished run."""
+        self.checkpoint()
+        return write_outputs(self.spec, self.optimizer.result(), self.directory, command,
+                             self.seconds, self.infeasible)
+
+
+def advance(spec: RunSpec, state: dict, stop: int) -> tuple[dict, list[dict[str, int]], float]:
+    """Continue the optimiser saved in ``state`` (``Optimizer.state_dict()``) up to iteration
+    ``stop``, in this process: what a cluster worker runs for one piece of a run. Returns
+    the new state, each iteration's ``infeasible_counts`` and the compute seconds."""
+    start = time.perf_counter()
+    optimizer = spec.optimizer()
+    optimizer.load_state_dict(state)
+    counts: list[dict[str, int]] = []
+    run(optimizer, spec.objective_fn(), stop,
+        callback=lambda opt: counts.append(infeasible_counts(opt.last_fitness)))
+    return optimizer.state_dict(), counts, time.perf_counter() - start
+
+
 def optimise(spec: RunSpec, directory: str | Path, *, command: str, resume: bool = False,
              executor: Executor | None = None,
              progress: Callable[[Optimizer], None] | None = None) -> dict:
     """Run (or continue) ``spec`` in ``directory`` and write its outputs; returns the history
     document. ``progress(optimizer)`` is called after every iteration. On KeyboardInterrupt
-    the optimiser is checkpointed before the interrupt propagates."""
-    directory = Path(directory)
-    optimizer = _prepare(spec, directory, resume)
-    objective = spec.objective_fn()
-    spent = _elapsed(directory)
+    or a lost cluster (ClusterError) the optimiser is checkpointed before the error
+    propagates."""
+    state = RunProgress(spec, directory, resume)
+    spent = state.seconds
     start = time.perf_counter()
 
     def checkpoint() -> None:
-        save_checkpoint(optimizer, directory / CHECKPOINT)
-        seconds = spent + time.perf_counter() - start
-        _write_text(directory / ELAPSED, json.dumps({"seconds": seconds}))
+        state.seconds = spent + time.perf_counter() - start
+        state.checkpoint()
 
     def after_iteration(opt: Optimizer) -> None:
+        state.record(opt.last_fitness)
         if progress is not None:
             progress(opt)
         if opt.iteration % CHECKPOINT_EVERY == 0:
             checkpoint()
 
     try:
-        result = run(optimizer, objective, spec.iterations, executor=executor,
-                     callback=after_iteration)
-    except KeyboardInterrupt:
+        run(state.optimizer, spec.objective_fn(), spec.iterations, executor=executor,
+            callback=after_iteration)
+    except (KeyboardInterrupt, SwimmerError):
         checkpoint()
         raise
-    checkpoint()
-    return write_outputs(spec, result, directory, command, _elapsed(directory))
+    state.seconds = spent + time.perf_counter() - start
+    return state.finish(command)
 
 
 def read_history(directory: str | Path) -> dict:

@@ -113,6 +113,14 @@ def run_finished(directory: Path, spec: RunSpec) -> bool:
     return done >= spec.iterations
 
 
+def study_runs(study: str, out: str | Path, budget: Budget, *, seed: int = 1,
+               works: tuple[str, ...] = WORK_MODES) -> list[tuple[str, RunSpec, Path, bool]]:
+    """(name, spec, directory, finished) of every run of ``study`` under ``out/study``."""
+    root = Path(out) / study
+    return [(name, spec, root / name, run_finished(root / name, spec))
+            for name, spec in plan(study, budget, seed, works)]
+
+
 def run_study(study: str, out: str | Path, budget: Budget, *, seed: int = 1,
               works: tuple[str, ...] = WORK_MODES, command: str,
               executor: Executor | None = None,
@@ -121,10 +129,8 @@ def run_study(study: str, out: str | Path, budget: Budget, *, seed: int = 1,
     """Run every unfinished run of ``study`` under ``out/study``. ``progress(name)`` gives a
     per-iteration callback for that run; ``report(name, doc)`` is told each outcome (doc
     None: skipped as already finished)."""
-    root = Path(out) / study
-    for name, spec in plan(study, budget, seed, works):
-        directory = root / name
-        if run_finished(directory, spec):
+    for name, spec, directory, finished in study_runs(study, out, budget, seed=seed, works=works):
+        if finished:
             if report is not None:
                 report(name, None)
             continue

@@ -5,6 +5,9 @@ Steady state is the thesis's (Ch. 2.4): the cycle-mean speed (centre-of-mass
 displacement over one period, divided by the period) changes by less than
 ``tol`` (1 % by default) from one cycle to the next, judged from the first
 cycle that starts after the start ramp. Metrics come from that last cycle.
+
+Gaits beyond the joint-angle limit (``limits``) are refused before simulating, and each
+row is classified (``statuses``): steady, no steady state, diverged, or refused.
 """
 from __future__ import annotations
 
@@ -17,6 +20,16 @@ from swimmer_ros.errors import ParameterError, check_range
 from swimmer_ros.gaits.coefficients import GaitCoefficients, stack
 from swimmer_ros.gaits.families import Gait
 from swimmer_ros.physics import _kernel
+from swimmer_ros.physics.limits import (
+    DIVERGED,
+    JOINT_LIMIT,
+    NO_STEADY_STATE,
+    STATUSES,
+    STEADY,
+    JointLimits,
+    diverged_rows,
+    peak_joint_angles,
+)
 from swimmer_ros.physics.params import SwimmerParams
 
 STEADY_COLUMNS = _kernel.STEADY_COLUMNS
@@ -46,7 +59,8 @@ def _coefficients(gaits: Sequence[Gait | GaitCoefficients], params: SwimmerParam
 
 
 def steady_state(gaits: Sequence[Gait | GaitCoefficients], params: SwimmerParams = SwimmerParams(),
-                 settings: SimSettings = SimSettings()) -> np.ndarray:
+                 settings: SimSettings = SimSettings(),
+                 limits: JointLimits = JointLimits()) -> np.ndarray:
     """Evaluate gaits from rest to steady state in one compiled, parallel call.
 
     Returns a (B, len(STEADY_COLUMNS)) array: speed [m/s], power_abs and power_net [W]
@@ -54,27 +68,61 @@ def steady_state(gaits: Sequence[Gait | GaitCoefficients], params: SwimmerParams
     strouhal [-] (eq. 4.7, tail-tip peak-to-peak), t_steady [s], joint_power_peak [W]
     (largest |P_j| in the cycle), tail_amplitude [m], turn_rate [rad/s] (head heading
     change over the cycle / T), converged (1/0) and cycles simulated.
-    Deterministic: each gait is integrated independently of the others.
+    Deterministic: each gait is integrated independently of the others. A gait beyond
+    ``limits`` is not simulated: its row is NaN with converged 0 and cycles 0.
     """
     if len(gaits) == 0:
         return np.empty((0, len(STEADY_COLUMNS)))
-    arrays = stack(_coefficients(gaits, params))
+    coefs = _coefficients(gaits, params)
+    arrays = stack(coefs)
     if arrays[0].shape[1] != params.n_joints:
         raise ParameterError(f"gaits have {arrays[0].shape[1]} joints but the swimmer has "
                              f"{params.n_joints}")
-    return _kernel.steady_batch(*arrays, params.as_kernel_array(), settings.steps_per_cycle,
-                                settings.tol, settings.max_cycles)
+    allowed = peak_joint_angles(coefs) <= limits.max_joint_angle
+    rows = np.full((len(gaits), len(STEADY_COLUMNS)), np.nan)
+    rows[:, STEADY_COLUMNS.index("converged")] = 0.0
+    rows[:, STEADY_COLUMNS.index("cycles")] = 0.0
+    if allowed.any():
+        rows[allowed] = _kernel.steady_batch(*(a[allowed] for a in arrays),
+                                             params.as_kernel_array(), settings.steps_per_cycle,
+                                             settings.tol, settings.max_cycles)
+    return rows
+
+
+def statuses(rows: np.ndarray, params: SwimmerParams = SwimmerParams()) -> np.ndarray:
+    """(B,) status codes (indices into ``limits.STATUSES``) of ``steady_state`` rows."""
+    code = np.where(rows[:, STEADY_COLUMNS.index("converged")] > 0, STEADY, NO_STEADY_STATE)
+    code = np.where(diverged_rows(rows, STEADY_COLUMNS, params.body_length), DIVERGED, code)
+    return np.where(rows[:, STEADY_COLUMNS.index("cycles")] == 0, JOINT_LIMIT, code)
 
 
 def steady_state_dicts(gaits: Sequence[Gait | GaitCoefficients],
                        params: SwimmerParams = SwimmerParams(),
-                       settings: SimSettings = SimSettings()) -> list[dict]:
-    """``steady_state`` as one dict per gait (converged as bool, cycles as int)."""
+                       settings: SimSettings = SimSettings(),
+                       limits: JointLimits = JointLimits()) -> list[dict]:
+    """``steady_state`` as one dict per gait (converged as bool, cycles as int), with its
+    ``status`` (a ``STATUSES`` name) and, unless steady, a one-line ``reason``. A diverged
+    or refused gait has None for every metric: there are no numbers to report."""
+    coefs = _coefficients(gaits, params)
+    values = steady_state(coefs, params, settings, limits)
+    peaks = peak_joint_angles(coefs)
     rows = []
-    for values in steady_state(gaits, params, settings):
-        row = dict(zip(STEADY_COLUMNS, (float(v) for v in values)))
+    for row_values, code, peak in zip(values, statuses(values, params), peaks):
+        row: dict = dict(zip(STEADY_COLUMNS, (float(v) for v in row_values)))
+        if code in (DIVERGED, JOINT_LIMIT):
+            row.update(dict.fromkeys(STEADY_COLUMNS[:STEADY_COLUMNS.index("converged")]))
         row["converged"] = bool(row["converged"])
         row["cycles"] = int(row["cycles"])
+        row["status"] = STATUSES[code]
+        if code == NO_STEADY_STATE:
+            row["reason"] = (f"the cycle-mean speed still changed by more than tol={settings.tol:g} "
+                             f"after {settings.max_cycles} cycles")
+        elif code == DIVERGED:
+            row["reason"] = (f"the integration diverged within {row['cycles']} cycles "
+                             "(non-finite or unphysical state)")
+        elif code == JOINT_LIMIT:
+            row["reason"] = (f"a joint angle of {peak:.3g} rad exceeds max_joint_angle="
+                             f"{limits.max_joint_angle:g} rad; not simulated")
         rows.append(row)
     return rows
 

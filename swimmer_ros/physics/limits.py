@@ -1,0 +1,65 @@
+"""Physical limits a gait must respect, and how a simulated steady state is classified.
+
+One source for the joint-angle limit: the plant node refuses trajectories beyond it and
+gait evaluation refuses gaits beyond it before simulating (a gait from an in-range
+exponential with a large exponent can ask for ~1000 rad at the tail).
+"""
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from swimmer_ros.errors import check_range
+from swimmer_ros.gaits.coefficients import GaitCoefficients
+
+MAX_JOINT_ANGLE = 2.0                    # [rad] default limit, ~115 degrees
+MAX_JOINT_ANGLE_RANGE = (0.0, math.pi)   # [rad] (open at 0): beyond pi two links overlap
+
+STATUSES = ("steady", "no_steady_state", "diverged", "joint_limit")
+"""Outcome of one steady-state evaluation, by code (the index): 0 a steady state; 1 none
+within max_cycles (the numbers are the last cycle's); 2 the integration diverged (no
+numbers); 3 refused before simulating, a joint angle beyond ``max_joint_angle``."""
+STEADY, NO_STEADY_STATE, DIVERGED, JOINT_LIMIT = range(len(STATUSES))
+
+# A row is "absurd" beyond these multiples of the body length: no swimming gait moves its
+# tail or its centre of mass by more, so such values come from a diverged integration.
+_ABSURD_BODY_LENGTHS = 10.0         # tail-tip excursion [body lengths]
+_ABSURD_BODY_LENGTHS_PER_S = 100.0  # cycle-mean speed [body lengths / s]
+
+
+@dataclass(frozen=True)
+class JointLimits:
+    """max_joint_angle [rad] in (0, pi]: the largest |joint angle| a gait may command."""
+
+    max_joint_angle: float = MAX_JOINT_ANGLE
+
+    def __post_init__(self) -> None:
+        check_range("JointLimits", "max_joint_angle", self.max_joint_angle,
+                    *MAX_JOINT_ANGLE_RANGE, "rad", low_open=True)
+
+
+def peak_joint_angles(coefficients: Sequence[GaitCoefficients]) -> np.ndarray:
+    """(B,) largest |phi_j(t)| [rad] of each gait over all joints and times.
+
+    phi_j = R(t) (a_j sin(omega t + p_j) + o_j) with the ramp 0 <= R <= 1, so the peak is
+    exactly max_j(|a_j| + |o_j|), reached once the ramp has ended."""
+    return np.array([float(np.max(np.abs(c.amplitude) + np.abs(c.offset), initial=0.0))
+                     for c in coefficients])
+
+
+def diverged_rows(rows: np.ndarray, columns: Sequence[str], body_length: float) -> np.ndarray:
+    """(B,) True where a steady-state row (B, len(columns)) holds non-finite or absurd
+    values: what a diverged integration leaves (NaN speed, -2e300 tail amplitude)."""
+    col = {name: i for i, name in enumerate(columns)}
+    finite = ("speed", "power_abs", "power_net", "joint_power_peak", "tail_amplitude",
+              "turn_rate")
+    values = rows[:, [col[name] for name in finite]]
+    tail = rows[:, col["tail_amplitude"]]
+    speed = rows[:, col["speed"]]
+    with np.errstate(invalid="ignore"):
+        absurd = ((tail < 0.0) | (tail > _ABSURD_BODY_LENGTHS * body_length)
+                  | (np.abs(speed) > _ABSURD_BODY_LENGTHS_PER_S * body_length))
+    return ~np.isfinite(values).all(axis=1) | absurd
