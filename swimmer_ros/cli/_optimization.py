@@ -51,14 +51,14 @@ def check_execution(args: argparse.Namespace) -> None:
     """Refuse impossible execution options at once, before anything is started."""
     if args.workers < 1:
         raise SwimmerError(f"--workers={args.workers} must be at least 1")
-    if args.scheduler and args.workers != 1:
+    if args.scheduler is not None and args.workers != 1:
         raise SwimmerError("--workers and --scheduler exclude each other")
     for name in ("timeout", "connect_timeout"):
         value = getattr(args, name)
         if not (math.isfinite(value) and value > 0):
             raise SwimmerError(f"--{name.replace('_', '-')}={value!r} must be a positive number "
                                "of seconds")
-    if args.scheduler:
+    if args.scheduler is not None:
         cluster.check_address(args.scheduler)
 
 
@@ -66,7 +66,7 @@ def check_execution(args: argparse.Namespace) -> None:
 def executor_from(args: argparse.Namespace) -> Iterator[Executor | None]:
     """None (evaluate in this process), local workers, or a Dask client, closed afterwards."""
     check_execution(args)
-    if args.scheduler:
+    if args.scheduler is not None:
         executor: Executor | None = DaskExecutor(args.scheduler, connect_timeout=args.connect_timeout,
                                                  timeout=args.timeout)
     else:

@@ -13,6 +13,7 @@ import concurrent.futures
 import contextlib
 import logging
 import threading
+import time
 from collections.abc import Iterator, Sequence
 from typing import Any
 from urllib.parse import urlsplit
@@ -23,6 +24,7 @@ SCHEMES = ("tcp", "tls")
 DEFAULT_CONNECT_TIMEOUT = 10.0   # [s]
 DEFAULT_TIMEOUT = 60.0           # [s] without any task finishing
 _CLOSE_TIMEOUT = 3.0             # [s] closing a client whose scheduler may be gone
+_POLL = 0.25                     # [s] between checks that the scheduler is still connected
 
 
 class AddressError(SwimmerError, ValueError):
@@ -144,9 +146,16 @@ def _first_completed(client: Any, pending: set[Any], timeout: float) -> set[Any]
     finished = threading.Event()
     for future in pending:
         future.add_done_callback(lambda _: finished.set())
-    if not finished.wait(timeout):
-        raise ClusterError(f"no task finished within {timeout:g} s (--timeout); the cluster "
-                           f"has {_worker_count(client)} worker(s)")
+    deadline = time.monotonic() + timeout
+    while not finished.wait(min(_POLL, max(0.0, deadline - time.monotonic()))):
+        if client.status != "running":   # the scheduler connection dropped: do not wait it out
+            raise ClusterError(f"lost the scheduler {client.scheduler.address} "
+                               f"(client {client.status})")
+        if time.monotonic() >= deadline:
+            workers = _worker_count(client)
+            raise ClusterError(f"no task finished within {timeout:g} s (--timeout); "
+                               + ("no worker is left" if workers == "0"
+                                  else f"the cluster has {workers} worker(s)"))
     return {future for future in pending if future.done()}
 
 
@@ -175,8 +184,12 @@ def _translated(client: Any) -> Iterator[None]:
 @contextlib.contextmanager
 def quiet() -> Iterator[None]:
     """Silence Dask's and asyncio's logged tracebacks (a lost scheduler logs several from the
-    client's background thread) while the failure is reported in one line instead."""
-    loggers = [logging.getLogger(name) for name in ("distributed", "asyncio", "tornado")]
+    client's background thread) while the failure is reported in one line instead. Dask
+    sets levels on its child loggers, so each one is silenced, not just the parent."""
+    prefixes = ("distributed", "asyncio", "tornado")
+    names = [name for name in list(logging.root.manager.loggerDict)
+             if name.split(".")[0] in prefixes] + list(prefixes)
+    loggers = [logging.getLogger(name) for name in dict.fromkeys(names)]
     levels = [logger.level for logger in loggers]
     for logger in loggers:
         logger.setLevel(logging.CRITICAL)
