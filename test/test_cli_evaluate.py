@@ -60,6 +60,10 @@ def test_bad_options_give_one_clear_line(capsys, argv, needle):
 
 
 @pytest.mark.parametrize("content,needle", [
+    ('{"gait": ["spline"]}\n', "line 1: gait=['spline'] is not one of"),
+    ('{"gait": {"a": 1}}\n', "line 1: gait={'a': 1} is not one of"),
+    ('[1, 2]\n', "line 1: expected an object"),
+    (b'{"gait": "spline"}\n\xff\xfe\n', "line 2: not UTF-8 text"),
     ('{"gait": "spline", "nodes": [0.05, 9]}\n', "line 1: SplineA: nodes[1]=9.0"),
     ('{"gait": "spline"}\nnot json\n', "line 2: not valid JSON"),
     ('{"gait": "spline", "colour": 3}\n', "line 1: unknown field(s) colour"),
@@ -67,7 +71,7 @@ def test_bad_options_give_one_clear_line(capsys, argv, needle):
 ])
 def test_bad_batch_lines_are_named(tmp_path, capsys, content, needle):
     path = tmp_path / "bad.jsonl"
-    path.write_text(content)
+    path.write_bytes(content if isinstance(content, bytes) else content.encode())
     code, out, err = _run(capsys, "evaluate", "--batch", str(path))
     assert code == 2 and needle in err and out == ""
 
@@ -77,3 +81,50 @@ def test_console_script_exits_nonzero_without_traceback():
                           capture_output=True, text=True)
     assert proc.returncode == 2
     assert "period=9.0 s is outside [1, 5] s" in proc.stderr and "Traceback" not in proc.stderr
+
+
+DIVERGENT = ["--gait", "exponential", "--amplitude", "0.334", "--exponent", "9.03"]
+
+
+def test_a_gait_beyond_the_joint_limit_is_refused_before_simulating(capsys):
+    code, out, err = _run(capsys, "evaluate", *DIVERGENT)
+    assert code == 2 and out == ""
+    assert "exceeds max_joint_angle=2 rad; not simulated" in err and "Traceback" not in err
+
+
+def test_refused_gaits_in_a_batch_carry_no_numbers(tmp_path, capsys):
+    path = tmp_path / "gaits.jsonl"
+    path.write_text('{"gait": "exponential", "amplitude": 0.334, "exponent": 9.03}\n'
+                    '{"gait": "exponential"}\n')
+    code, out, _ = _run(capsys, "evaluate", "--batch", str(path))
+    refused, steady = (json.loads(line) for line in out.splitlines())
+    assert code == 0 and refused["status"] == "joint_limit" and steady["status"] == "steady"
+    assert all(refused[k] is None for k in KEYS) and "max_joint_angle" in refused["reason"]
+    assert all(isinstance(steady[k], float) for k in KEYS)
+
+
+def test_the_gait_yaml_optimize_writes_evaluates_again(tmp_path, capsys):
+    out = tmp_path / "run"
+    assert main(["optimize", "--speed", "0.3", "--population", "6", "--iterations", "3",
+                 "--no-progress", "--out", str(out)]) in (0, 3)
+    stored = json.loads((out / "history.json").read_text())["metrics"]["steady"]
+    capsys.readouterr()
+    code, text, _ = _run(capsys, "evaluate", "--gait-file", str(out / "gait.yaml"), "--json")
+    row = json.loads(text)
+    assert code == 0 and row["speed"] == stored["speed"] and row["te_abs"] == stored["te_abs"]
+    gait_json = tmp_path / "gait.json"
+    gait_json.write_text(json.dumps(row["gait"]))
+    code, again, _ = _run(capsys, "evaluate", "--gait-file", str(gait_json), "--json")
+    assert code == 0 and json.loads(again) == row
+
+
+@pytest.mark.parametrize("content, needle", [
+    ("gait: [1, 2]\n", "is not one of"), ("[1, 2]\n", "expected an object"),
+    ("{", "not valid YAML"),
+    ("gait: {gait: spline, nodes: [9]}\n", "nodes[0]=9.0"),
+])
+def test_a_bad_gait_file_is_one_line(tmp_path, capsys, content, needle):
+    path = tmp_path / "gait.yaml"
+    path.write_text(content)
+    code, _, err = _run(capsys, "evaluate", "--gait-file", str(path))
+    assert code == 2 and needle in err and "Traceback" not in err

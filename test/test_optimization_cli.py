@@ -73,6 +73,13 @@ def test_resume_after_interrupt_equals_an_uninterrupted_run(tmp_path, monkeypatc
     (["study", "efficiency", "--out", "X", "--budget", "efficiency=lots"], "POPxITERS"),
     (["study", "efficiency", "--out", "X", "--budget", "speed=10x10"], "STUDY one of"),
     (["table", "--studies", "no/such/dir"], "no such directory"),
+    (["optimize", "--out", "", "--speed", "0.3"], "--out is empty"),
+    (["study", "efficiency", "--out", " "], "--out is empty"),
+    (["optimize", "--out", "/proc/x", "--speed", "0.3"], "cannot create the directory"),
+    (["optimize", "--out", "/etc/passwd/x", "--speed", "0.3"], "cannot create the directory"),
+    (["optimize", "--out", "/etc/passwd", "--speed", "0.3"], "exists and is not a directory"),
+    (["optimize", "--out", "/dev/null", "--speed", "0.3"], "exists and is not a directory"),
+    (["study", "efficiency", "--out", "X", "--distribute", "runs"], "needs --scheduler"),
 ])
 def test_bad_input_exits_2_with_a_clear_message(tmp_path, monkeypatch, capsys, argv, message):
     monkeypatch.chdir(tmp_path)
@@ -103,3 +110,39 @@ def test_study_skips_finished_runs_and_builds_a_table(tmp_path, capsys):
                  "fig_4_5_frequency.png", "fig_5_3_acceleration_amplitudes.png"):
         assert f"(figures/{name})" in text
         assert (tmp_path / "docs" / "figures" / name).stat().st_size > 1000
+
+
+def test_an_unreachable_speed_is_no_result_and_says_so(tmp_path, capsys):
+    out = tmp_path / "run"
+    assert main(["optimize", "--speed", "5", "--population", "4", "--iterations", "2",
+                 "--no-progress", "--out", str(out)]) == exit_codes.NO_RESULT
+    err = capsys.readouterr().err
+    assert "no gait reached the desired speed 5 m/s" in err and "Traceback" not in err
+    doc = json.loads((out / "history.json").read_text())
+    assert "desired speed 5 m/s" in doc["problem"]
+    assert "desired speed 5 m/s" in yaml.safe_load((out / "gait.yaml").read_text())["problem"]
+
+
+def test_history_counts_infeasible_gaits_by_reason_across_a_resume(tmp_path, monkeypatch):
+    # the thesis's exponential box: most random gaits ask for far more than 2 rad at the tail
+    argv = ["optimize", "--speed", "0.3", "--parameterisation", "exponential", "--population",
+            "10", "--iterations", "12", "--seed", "2", "--no-progress"]
+    assert main([*argv, "--out", str(tmp_path / "straight")]) in (0, exit_codes.NO_RESULT)
+    calls = {"n": 0}
+    original = EfficiencyObjective.__call__
+
+    def interrupt_on_eleventh_call(self, x):
+        calls["n"] += 1
+        if calls["n"] == 11:
+            raise KeyboardInterrupt
+        return original(self, x)
+
+    monkeypatch.setattr(EfficiencyObjective, "__call__", interrupt_on_eleventh_call)
+    assert main([*argv, "--out", str(tmp_path / "broken")]) == exit_codes.INTERRUPTED
+    monkeypatch.setattr(EfficiencyObjective, "__call__", original)
+    main([*argv, "--out", str(tmp_path / "broken"), "--resume"])
+    a = json.loads((tmp_path / "straight" / "history.json").read_text())["history"]
+    b = json.loads((tmp_path / "broken" / "history.json").read_text())["history"]
+    assert a == b
+    refused = a["infeasible"]["joint_limit"]
+    assert len(refused) == 12 and refused[0] > 0 and all(0 <= n <= 10 for n in refused)

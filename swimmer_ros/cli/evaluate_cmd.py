@@ -8,7 +8,7 @@ import sys
 from dataclasses import fields
 
 from swimmer_ros.cli import exit_codes
-from swimmer_ros.errors import SwimmerError
+from swimmer_ros.errors import SwimmerError, check_range
 from swimmer_ros.gaits.families import GAIT_FAMILIES, Gait, gait_from_dict
 from swimmer_ros.physics.evaluate import SimSettings, maneuver_metrics, simulate, steady_state_dicts
 from swimmer_ros.physics.limits import MAX_JOINT_ANGLE, JointLimits
@@ -26,6 +26,7 @@ _GAIT_OPTIONS = {
     "amplitudes": _LIST, "phases": _LIST, "offsets": _LIST, "spline_bc": str,
 }
 _ACCELERATION_WINDOW = 1.5  # [s] the thesis's manoeuvre length (Ch. 5.2.2)
+_MAX_WINDOW = 600.0         # [s] a longer record would hold millions of steps in memory
 
 
 def _float_list(text: str) -> list[float]:
@@ -137,6 +138,8 @@ def run(args: argparse.Namespace) -> int:
         gaits = _read_batch(args.batch)
     else:
         gaits = [_gait_from_file(args.gait_file) if args.gait_file else _gait_from_args(args)]
+    if args.window is not None:
+        check_range("evaluate", "--window", args.window, 0.0, _MAX_WINDOW, "s", low_open=True)
     rows = steady_state_dicts(gaits, params, settings, limits)
     if not args.batch and rows[0]["status"] == "joint_limit":
         raise SwimmerError(f"gait refused: {rows[0]['reason']}")
