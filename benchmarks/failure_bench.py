@@ -5,8 +5,10 @@ default ``--timeout`` and ``--connect-timeout``, as a user meets them (a fresh p
 
 Each scenario starts real processes (``dask scheduler``, ``dask worker`` without a nanny,
 the CLI) on 127.0.0.1, injects the fault by PID once the run has checkpointed 10
-iterations (or at once, for the connection faults), and records the exit code, the
-seconds from the fault to the exit, and the last line of stderr. Takes ~3 minutes.
+iterations (or at once, for the connection faults, whose time then includes the start-up
+of Python and the package: the baseline scenario measures that alone), and records the
+exit code, the seconds from the fault to the exit, and the last line of stderr. Takes
+~4 minutes.
 """
 from __future__ import annotations
 
@@ -29,6 +31,11 @@ from swimmer_ros.optim.cluster import DEFAULT_CONNECT_TIMEOUT, DEFAULT_TIMEOUT
 DASK = str(Path(sys.executable).with_name("dask"))
 RUN = ["optimize", "--speed", "0.1", "--population", "8", "--iterations", "3000", "--seed", "3",
        "--no-progress"]
+
+
+class _QuietHandler(http.server.BaseHTTPRequestHandler):
+    def log_message(self, *args) -> None:   # the Dask handshake it refuses is expected
+        pass
 
 
 def _free_port() -> int:
@@ -90,12 +97,14 @@ def main() -> int:
     args = p.parse_args()
     results = []
     nothing = lambda _proc: None  # noqa: E731 - the fault is in the arguments
+    results.append(_scenario("baseline: a refused option (start-up)", ["--population", "1"],
+                             nothing, wait_for_progress=False))
     results.append(_scenario("malformed address tcp://127.0.0.1:notaport",
                              ["--scheduler", "tcp://127.0.0.1:notaport"], nothing,
                              wait_for_progress=False))
     results.append(_scenario("closed port on 127.0.0.1", ["--scheduler",
                              f"tcp://127.0.0.1:{_free_port()}"], nothing, wait_for_progress=False))
-    server = http.server.HTTPServer(("127.0.0.1", 0), http.server.BaseHTTPRequestHandler)
+    server = http.server.HTTPServer(("127.0.0.1", 0), _QuietHandler)
     threading.Thread(target=server.serve_forever, daemon=True).start()
     results.append(_scenario("an HTTP server, not a scheduler",
                              ["--scheduler", f"tcp://127.0.0.1:{server.server_address[1]}"],

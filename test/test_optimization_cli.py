@@ -8,7 +8,8 @@ import yaml
 from swimmer_ros.cli import exit_codes
 from swimmer_ros.cli.main import main
 from swimmer_ros.gaits.families import SplineA, gait_from_dict
-from swimmer_ros.optimization.objectives import EfficiencyObjective
+from swimmer_ros.optimization.objectives import FAILED_FITNESS, EfficiencyObjective
+from swimmer_ros.optimization.runs import RunSpec, result_problem
 
 TINY = ["--speed", "0.3", "--population", "8", "--iterations", "6", "--seed", "5",
         "--no-progress"]
@@ -146,3 +147,15 @@ def test_history_counts_infeasible_gaits_by_reason_across_a_resume(tmp_path, mon
     assert a == b
     refused = a["infeasible"]["joint_limit"]
     assert len(refused) == 12 and refused[0] > 0 and all(0 <= n <= 10 for n in refused)
+
+
+def test_a_hair_below_the_desired_speed_still_counts_as_reaching_it():
+    spec = RunSpec("efficiency", "spline-a", "pso", 0.5, "absolute", 4, 1, 1)
+
+    def steady(speed):
+        return {"steady": {"speed": speed}}
+
+    assert result_problem(spec, 1.0, steady(0.5 * (1 - 1e-5))) is None
+    assert "desired speed 0.5 m/s (0.4 m/s at best)" in result_problem(spec, -1e8, steady(0.4))
+    assert "no steady speed" in result_problem(spec, -1e8, steady(None))
+    assert "infeasible" in result_problem(spec, FAILED_FITNESS, steady(None))

@@ -40,12 +40,14 @@ def check_address(address: str) -> str:
     try:
         port = parts.port
     except ValueError:
+        port = -1
+    if port is not None and not 1 <= port <= 65535:
         raise AddressError(f"scheduler address {address!r}: the port is not a number in "
-                           f"[0, 65535]; {usage}") from None
+                           f"[1, 65535]; {usage}")
     if parts.scheme not in SCHEMES:
         raise AddressError(f"scheduler address {address!r}: scheme {parts.scheme!r} is not one "
                            f"of {', '.join(SCHEMES)}; {usage}")
-    if not parts.hostname or port is None or port == 0 or parts.path or parts.query:
+    if not parts.hostname or port is None or parts.path or parts.query:
         raise AddressError(f"scheduler address {address!r}: {usage}")
     return address
 

@@ -58,6 +58,9 @@ from swimmer_ros.optimization.parameterisations import PARAMETERISATIONS, ga_bit
 from swimmer_ros.physics.evaluate import steady_state_dicts
 
 CHECKPOINT_EVERY = 10   # iterations between checkpoints
+# The penalty (eq. 3.2) leaves an optimum a hair below V_d (1e-5 m/s short costs 1 in
+# fitness); a shortfall within this fraction of V_d still counts as reaching it.
+SPEED_SHORTFALL_TOLERANCE = 1e-3
 SPEC, CHECKPOINT, ELAPSED, HISTORY, PLOT, GAIT = (
     "spec.json", "checkpoint.pkl", "elapsed.json", "history.json", "convergence.png", "gait.yaml")
 
@@ -180,7 +183,7 @@ def result_problem(spec: RunSpec, best_fitness: float, metrics: dict) -> str | N
         return "every gait evaluated was infeasible (see history.infeasible for the reasons)"
     if spec.objective == "efficiency":
         speed = metrics["steady"]["speed"]
-        if speed is None or speed < spec.desired_speed:
+        if speed is None or speed < spec.desired_speed * (1.0 - SPEED_SHORTFALL_TOLERANCE):
             reached = "no steady speed" if speed is None else f"{speed:.4g} m/s at best"
             return (f"no gait reached the desired speed {spec.desired_speed:g} m/s ({reached}); "
                     "the fitness is the speed penalty, not a transport economy")
