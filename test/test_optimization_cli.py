@@ -159,3 +159,13 @@ def test_a_hair_below_the_desired_speed_still_counts_as_reaching_it():
     assert "desired speed 0.5 m/s (0.4 m/s at best)" in result_problem(spec, -1e8, steady(0.4))
     assert "no steady speed" in result_problem(spec, -1e8, steady(None))
     assert "infeasible" in result_problem(spec, FAILED_FITNESS, steady(None))
+
+
+def test_an_empty_convergence_plot_says_why():
+    from swimmer_ros.optimization.plots import convergence_figure
+
+    history = {"evaluations": [4, 8], "best_so_far": [-2e11, -2e11], "iteration_best": [-3e11, -2e11]}
+    texts = [t.get_text() for t in convergence_figure(history, "t", "no gait reached").axes[0].texts]
+    assert any("every fitness is penalised" in t and "no gait reached" in t for t in texts)
+    feasible = {**history, "best_so_far": [0.5, 0.9]}
+    assert not convergence_figure(feasible, "t", "unused").axes[0].texts
