@@ -12,6 +12,7 @@ from swimmer_ros.physics.limits import (
     MAX_JOINT_ANGLE,
     STATUSES,
     STEADY,
+    THESIS_LIMITS,
     JointLimits,
     diverged_rows,
     peak_joint_angles,
@@ -60,3 +61,9 @@ def test_non_finite_or_absurd_rows_are_diverged():
         False, True, True, True]
     assert [STATUSES[c] for c in statuses(rows, PARAMS)] == ["steady"] + ["diverged"] * 3
     assert DIVERGED == STATUSES.index("diverged")
+
+
+def test_the_thesis_way_simulates_every_gait_its_bounds_allow():
+    beyond = Exponential(amplitude=0.334, exponent=9.03)
+    row = steady_state_dicts([beyond], PARAMS, limits=THESIS_LIMITS)[0]
+    assert row["status"] != "joint_limit" and row["cycles"] > 0

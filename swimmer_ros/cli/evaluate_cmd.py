@@ -57,7 +57,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     s.add_argument("--max-cycles", type=int, default=SimSettings.max_cycles)
     m.add_argument("--max-joint-angle", type=float, default=MAX_JOINT_ANGLE, metavar="RAD",
                    help="gaits asking for a larger |joint angle| are refused before simulating "
-                        f"(the plant node's limit; default {MAX_JOINT_ANGLE:g} rad)")
+                        f"(the plant node's limit; default {MAX_JOINT_ANGLE:g} rad; inf: none, "
+                        "as in the thesis)")
     s.add_argument("--window", type=float,
                    help="also report start-from-rest acceleration metrics over this many seconds "
                         f"(default {_ACCELERATION_WINDOW} s for the acceleration gait)")

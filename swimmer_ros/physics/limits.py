@@ -32,13 +32,18 @@ _ABSURD_BODY_LENGTHS_PER_S = 100.0  # cycle-mean speed [body lengths / s]
 
 @dataclass(frozen=True)
 class JointLimits:
-    """max_joint_angle [rad] in (0, pi]: the largest |joint angle| a gait may command."""
+    """max_joint_angle [rad] in (0, pi], the largest |joint angle| a gait may command; or
+    inf: no limit, the thesis's way (it simulated every gait its bounds allowed)."""
 
     max_joint_angle: float = MAX_JOINT_ANGLE
 
     def __post_init__(self) -> None:
-        check_range("JointLimits", "max_joint_angle", self.max_joint_angle,
-                    *MAX_JOINT_ANGLE_RANGE, "rad", low_open=True)
+        if self.max_joint_angle != math.inf:
+            check_range("JointLimits", "max_joint_angle", self.max_joint_angle,
+                        *MAX_JOINT_ANGLE_RANGE, "rad", low_open=True)
+
+
+THESIS_LIMITS = JointLimits(math.inf)
 
 
 def peak_joint_angles(coefficients: Sequence[GaitCoefficients]) -> np.ndarray:
