@@ -151,7 +151,7 @@ def _first_completed(client: Any, pending: set[Any], timeout: float) -> set[Any]
     deadline = time.monotonic() + timeout
     while not finished.wait(min(_POLL, max(0.0, deadline - time.monotonic()))):
         if client.status != "running":   # the scheduler connection dropped: do not wait it out
-            raise ClusterError(f"lost the scheduler {client.scheduler.address} "
+            raise ClusterError(f"scheduler {client.scheduler.address}: lost the scheduler "
                                f"(client {client.status})")
         if time.monotonic() >= deadline:
             workers = _worker_count(client)
@@ -179,7 +179,8 @@ def _translated(client: Any) -> Iterator[None]:
     except distributed.KilledWorker as exc:
         raise ClusterError(f"scheduler {address}: workers died running the same task "
                            f"repeatedly ({_reason(exc)})") from None
-    except (concurrent.futures.CancelledError, asyncio.CancelledError, OSError) as exc:
+    except (concurrent.futures.CancelledError, asyncio.CancelledError,
+            distributed.comm.CommClosedError) as exc:
         raise ClusterError(f"scheduler {address}: lost the scheduler ({_reason(exc)})") from None
 
 
