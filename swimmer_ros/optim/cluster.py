@@ -12,6 +12,7 @@ import asyncio
 import concurrent.futures
 import contextlib
 import logging
+import socket
 import threading
 import time
 from collections.abc import Iterator, Sequence
@@ -82,13 +83,26 @@ def probe(address: str, connect_timeout: float = DEFAULT_CONNECT_TIMEOUT) -> dic
             info = asyncio.run(asyncio.wait_for(_identity(address, connect_timeout),
                                                 connect_timeout))
     except (TimeoutError, asyncio.TimeoutError):
-        raise ClusterError(f"scheduler {address}: no Dask scheduler answered within "
-                           f"{connect_timeout:g} s (--connect-timeout)") from None
+        what = ("no Dask scheduler answered" if _accepts_connections(address)
+                else "cannot connect: nothing accepted a connection")
+        raise ClusterError(f"scheduler {address}: {what} within {connect_timeout:g} s "
+                           "(--connect-timeout)") from None
     except (OSError, EOFError, ValueError, TypeError) as exc:
         raise ClusterError(f"scheduler {address}: cannot connect ({_reason(exc)})") from None
     if not isinstance(info, dict) or info.get("type") != "Scheduler":
         raise ClusterError(f"scheduler {address}: the listener there is not a Dask scheduler")
     return info
+
+
+def _accepts_connections(address: str) -> bool:
+    """Whether anything accepts a TCP connection at ``address`` now (to say which of the
+    two ways a probe timed out: no listener, or one that does not speak Dask)."""
+    parts = urlsplit(address)
+    try:
+        socket.create_connection((parts.hostname, parts.port), timeout=1.0).close()
+    except OSError:
+        return False
+    return True
 
 
 def connect(address: str, connect_timeout: float = DEFAULT_CONNECT_TIMEOUT) -> Any:
