@@ -1,9 +1,7 @@
 """ament_python package that also installs with plain pip (see README)."""
-from glob import glob
-
 from setuptools import find_packages, setup
 
-PACKAGE = "swimmer_ros"
+from swimmer_ros.ament_layout import PACKAGE, data_files
 
 # Console scripts: `swimmer` is the project's own tool; the node executables are
 # what `ros2 run swimmer_ros <node>` looks up (setup.cfg puts them in lib/swimmer_ros).
@@ -33,12 +31,7 @@ setup(
     name=PACKAGE,
     version="0.1.0",
     packages=find_packages(exclude=["test", "test.*", "benchmarks"]),
-    data_files=[
-        ("share/ament_index/resource_index/packages", [f"resource/{PACKAGE}"]),
-        (f"share/{PACKAGE}", ["package.xml"]),
-        (f"share/{PACKAGE}/config", glob("config/*.yaml")),
-        (f"share/{PACKAGE}/launch", glob("launch/*.launch.py")),
-    ],
+    data_files=data_files(),   # the ament layout (see swimmer_ros/ament_layout.py)
     python_requires=">=3.10",
     install_requires=[
         "numpy>=1.26,<3",
@@ -48,9 +41,9 @@ setup(
         "matplotlib>=3.8,<4",
         "tqdm>=4.66,<5",
         "cma>=3.3,<5",
-        "mcap>=1.2,<2",
+        "mcap>=1.6,<2",              # the floor tested: Writer.flush(), StreamReader CRCs
         "zstandard>=0.22,<1",
-        "rosbags>=0.10,<1",          # ROS-free CDR decoding for offline analysis of recordings
+        "rosbags>=0.11.9,<1",        # CDR decoding, .msg parsing and type hashes (tested floor)
     ],
     extras_require={
         "ros": ROS_WHEELS,

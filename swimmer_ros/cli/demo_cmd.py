@@ -4,11 +4,16 @@ The four nodes run as separate ROS 2 processes (``swimmer launch``), a recorder
 records every topic to an MCAP bag, the thesis's Fig. 5.13 mission is sent to the
 navigator, and once it completes (or times out) everything is stopped cleanly and
 the bag is analysed offline (``swimmer report``): summary printed, plots written.
+
+The run is isolated: a free ROS domain id of its own and localhost-only discovery
+(both printed, to attach ``swimmer status`` or ``ros2 topic echo`` to it), so two
+demos at once, or a demo beside another ROS 2 graph, never mix.
 """
 from __future__ import annotations
 
 import argparse
 import json
+import os
 import signal
 import subprocess
 import sys
@@ -21,6 +26,7 @@ from swimmer_ros.resources import config_path
 from swimmer_ros.scenarios.report import report
 
 NAME = "demo"
+_TAIL = 1.0   # s of simulated time recorded after the mission ends
 HELP = ("The main job: launch the node graph, fly the default mission (thesis Fig. 5.13), record "
         "it to MCAP, then print a summary and write the path and speed plots.")
 
@@ -36,24 +42,42 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    from swimmer_ros.nodes.isolation import claim_free_domain
+
+    with claim_free_domain() as claim:
+        return _run(args, claim.domain_id)
+
+
+def _run(args: argparse.Namespace, domain_id: int) -> int:
     import rclpy
 
     from swimmer_ros.nodes.client import GraphClient, wait_for_mission
+    from swimmer_ros.nodes.isolation import describe, graph_environment
     from swimmer_ros.nodes.launching import GraphOptions, GraphProcesses
 
     mission_file = args.mission or config_path("mission_fig513.yaml")
     plan = load_mission(mission_file)
     out = Path(args.out)
-    run_dir = out / time.strftime("run_%Y%m%d-%H%M%S")
+    stamp = time.strftime("run_%Y%m%d-%H%M%S")
+    for run_dir in (out / stamp, *(out / f"{stamp}.{n}" for n in range(2, 100))):
+        try:
+            (run_dir / "logs").mkdir(parents=True)
+            break
+        except FileExistsError:   # another demo started in the same second
+            continue
     logs = run_dir / "logs"
-    logs.mkdir(parents=True)
     bag = run_dir / "bag"
     # Lockstep: the plant waits for the answer to each odometry message, so the run is the
     # same whatever the machine's load (and matches the in-process closed loop).
     options = GraphOptions(real_time_factor=args.real_time_factor, gait_table=args.gait_table,
-                           log_dir=logs, parameters={"plant": {"lockstep": True}})
+                           log_dir=logs, parameters={"plant": {"lockstep": True}},
+                           domain_id=domain_id)
+    # this process's client and the recorder join the graph's domain (read at rclpy.init)
+    env = graph_environment(domain_id)
+    os.environ.update(env)
     print(f"swimmer demo: mission {mission_file}, real-time factor {args.real_time_factor:g}, "
           f"output {run_dir}/", flush=True)
+    print(f"swimmer demo: {describe(env)}", flush=True)
     with open(logs / "recorder.log", "w", encoding="utf-8") as rec_log, GraphProcesses(options):
         recorder = subprocess.Popen([sys.executable, "-m", "swimmer_ros.nodes.recorder", "--all",
                                      "-o", str(bag)], stdout=rec_log, stderr=subprocess.STDOUT)
@@ -70,6 +94,10 @@ def run(args: argparse.Namespace) -> int:
             client.send_mission(plan, timeout=30.0)
             print("swimmer demo: mission sent", flush=True)
             status = wait_for_mission(client, args.timeout)
+            # a second of simulated time more, so the recorder has the completion too (it
+            # arrives on its own topic, in no set order with the client's)
+            end = client.snapshot.t + _TAIL
+            client.spin_until(lambda: client.snapshot.t >= end, 10.0)
         finally:
             client.destroy_node()
             rclpy.try_shutdown()

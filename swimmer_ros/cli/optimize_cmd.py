@@ -16,7 +16,7 @@ from swimmer_ros.cli._optimization import (
 )
 from swimmer_ros.errors import ClusterError, ParameterError, SwimmerError
 from swimmer_ros.optim import available_optimizers
-from swimmer_ros.optimization.objectives import OBJECTIVES, WORK_MODES
+from swimmer_ros.optimization.objectives import MANOEUVRES, OBJECTIVES, WORK_MODES
 from swimmer_ros.optimization.parameterisations import PARAMETERISATIONS
 from swimmer_ros.optimization.runs import GAIT, HISTORY, PLOT, RunSpec, optimise
 
@@ -47,9 +47,9 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 
 def _spec(args: argparse.Namespace) -> RunSpec:
     parameterisation = args.parameterisation or (
-        "acceleration" if args.objective == "acceleration" else "spline-a")
-    if args.objective == "efficiency" and args.speed is None:
-        raise SwimmerError("--speed is required with --objective efficiency")
+        args.objective if args.objective in MANOEUVRES else "spline-a")
+    if args.objective != "acceleration" and args.speed is None:
+        raise SwimmerError(f"--speed is required with --objective {args.objective}")
     if args.objective == "acceleration" and args.speed is not None:
         raise SwimmerError("--speed does not apply to --objective acceleration (T is fixed at 1 s)")
     try:
@@ -78,11 +78,17 @@ def run(args: argparse.Namespace) -> int:
                   "and --resume", file=sys.stderr)
             raise
         close()
-    steady = doc["metrics"]["steady"]
-    print(f"best fitness {doc['best_fitness']:.6g} after {doc['provenance']['budget']['evaluations']} "
-          f"evaluations; steady speed {_number(steady['speed'], '.4f')} m/s, "
-          f"{steady['frequency']:.3f} Hz, transport economy {_number(steady['te_abs'], '.4g')} m/J "
-          f"(absolute) / {_number(steady['te_net'], '.4g')} m/J (net)")
+    if "steady" not in doc["metrics"]:   # braking
+        m = doc["metrics"]["maneuver"]
+        print(f"best fitness {doc['best_fitness']:.6g}: from {m['start_speed']:.3f} to "
+              f"{m['end_speed']:.3f} m/s in 1 s, deceleration {m['decel_avg']:.4f} m/s^2")
+    else:
+        steady = doc["metrics"]["steady"]
+        print(f"best fitness {doc['best_fitness']:.6g} after "
+              f"{doc['provenance']['budget']['evaluations']} evaluations; steady speed "
+              f"{_number(steady['speed'], '.4f')} m/s, {steady['frequency']:.3f} Hz, transport "
+              f"economy {_number(steady['te_abs'], '.4g')} m/J (absolute) / "
+              f"{_number(steady['te_net'], '.4g')} m/J (net)")
     for name in (GAIT, HISTORY, PLOT):
         print(f"wrote {out / name}")
     if doc["problem"]:

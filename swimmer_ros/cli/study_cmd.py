@@ -68,9 +68,12 @@ def _reporter(study: str, problems: list[str]):
         if doc is None:
             print(f"{study}/{name}: already finished, skipped", flush=True)
         else:
-            speed = doc["metrics"]["steady"]["speed"]
-            print(f"{study}/{name}: fitness {doc['best_fitness']:.6g}, steady speed "
-                  f"{'n/a' if speed is None else format(speed, '.4f')} m/s, "
+            steady = doc["metrics"].get("steady")
+            speed = steady and steady["speed"]
+            what = (f"steady speed {'n/a' if speed is None else format(speed, '.4f')} m/s"
+                    if steady else
+                    f"deceleration {doc['metrics']['maneuver']['decel_avg']:.4f} m/s^2")
+            print(f"{study}/{name}: fitness {doc['best_fitness']:.6g}, {what}, "
                   f"{doc['provenance']['compute_seconds']:.0f} s compute, "
                   f"{time.perf_counter() - started[0]:.0f} s wall", flush=True)
             if doc["problem"]:
