@@ -5,9 +5,11 @@ import json
 import pytest
 import yaml
 
+from swimmer_ros.cli import exit_codes
 from swimmer_ros.cli.main import main
 from swimmer_ros.gaits.families import SplineA, gait_from_dict
-from swimmer_ros.optimization.objectives import EfficiencyObjective
+from swimmer_ros.optimization.objectives import FAILED_FITNESS, EfficiencyObjective
+from swimmer_ros.optimization.runs import RunSpec, result_problem
 
 TINY = ["--speed", "0.3", "--population", "8", "--iterations", "6", "--seed", "5",
         "--no-progress"]
@@ -72,6 +74,13 @@ def test_resume_after_interrupt_equals_an_uninterrupted_run(tmp_path, monkeypatc
     (["study", "efficiency", "--out", "X", "--budget", "efficiency=lots"], "POPxITERS"),
     (["study", "efficiency", "--out", "X", "--budget", "speed=10x10"], "STUDY one of"),
     (["table", "--studies", "no/such/dir"], "no such directory"),
+    (["optimize", "--out", "", "--speed", "0.3"], "--out is empty"),
+    (["study", "efficiency", "--out", " "], "--out is empty"),
+    (["optimize", "--out", "/proc/x", "--speed", "0.3"], "cannot create the directory"),
+    (["optimize", "--out", "/etc/passwd/x", "--speed", "0.3"], "cannot create the directory"),
+    (["optimize", "--out", "/etc/passwd", "--speed", "0.3"], "exists and is not a directory"),
+    (["optimize", "--out", "/dev/null", "--speed", "0.3"], "exists and is not a directory"),
+    (["study", "efficiency", "--out", "X", "--distribute", "runs"], "needs --scheduler"),
 ])
 def test_bad_input_exits_2_with_a_clear_message(tmp_path, monkeypatch, capsys, argv, message):
     monkeypatch.chdir(tmp_path)
@@ -84,9 +93,10 @@ def test_study_skips_finished_runs_and_builds_a_table(tmp_path, capsys):
     args = ["study", "all", "--out", str(tmp_path), "--no-progress", "--work", "absolute",
             "--budget", "efficiency=6x2", "--budget", "acceleration=6x2x2",
             "--budget", "parameterisations=4x1", "--budget", "algorithms=4x1x1"]
-    assert main(args) == 0
+    assert main(args) == exit_codes.NO_RESULT   # budgets this small reach no desired speed
     first = capsys.readouterr().out
-    assert "already finished" not in first and first.count("fitness") == 10 + 2 + 12 + 6
+    assert "already finished" not in first and first.count(": fitness ") == 10 + 2 + 12 + 6
+    assert "no result: no gait reached the desired speed" in first
     assert main(args) == 0
     assert capsys.readouterr().out.count("already finished") == 30
     # 6 x 2 runs are far from converged: their acceleration gait is slower than the efficient
@@ -102,3 +112,61 @@ def test_study_skips_finished_runs_and_builds_a_table(tmp_path, capsys):
                  "fig_4_5_frequency.png", "fig_5_3_acceleration_amplitudes.png"):
         assert f"(figures/{name})" in text
         assert (tmp_path / "docs" / "figures" / name).stat().st_size > 1000
+
+
+def test_an_unreachable_speed_is_no_result_and_says_so(tmp_path, capsys):
+    out = tmp_path / "run"
+    assert main(["optimize", "--speed", "5", "--population", "4", "--iterations", "2",
+                 "--no-progress", "--out", str(out)]) == exit_codes.NO_RESULT
+    err = capsys.readouterr().err
+    assert "no gait reached the desired speed 5 m/s" in err and "Traceback" not in err
+    doc = json.loads((out / "history.json").read_text())
+    assert "desired speed 5 m/s" in doc["problem"]
+    assert "desired speed 5 m/s" in yaml.safe_load((out / "gait.yaml").read_text())["problem"]
+
+
+def test_history_counts_infeasible_gaits_by_reason_across_a_resume(tmp_path, monkeypatch):
+    # the thesis's exponential box: most random gaits ask for far more than 2 rad at the tail
+    argv = ["optimize", "--speed", "0.3", "--parameterisation", "exponential", "--population",
+            "10", "--iterations", "12", "--seed", "2", "--no-progress"]
+    assert main([*argv, "--out", str(tmp_path / "straight")]) in (0, exit_codes.NO_RESULT)
+    calls = {"n": 0}
+    original = EfficiencyObjective.__call__
+
+    def interrupt_on_eleventh_call(self, x):
+        calls["n"] += 1
+        if calls["n"] == 11:
+            raise KeyboardInterrupt
+        return original(self, x)
+
+    monkeypatch.setattr(EfficiencyObjective, "__call__", interrupt_on_eleventh_call)
+    assert main([*argv, "--out", str(tmp_path / "broken")]) == exit_codes.INTERRUPTED
+    monkeypatch.setattr(EfficiencyObjective, "__call__", original)
+    main([*argv, "--out", str(tmp_path / "broken"), "--resume"])
+    a = json.loads((tmp_path / "straight" / "history.json").read_text())["history"]
+    b = json.loads((tmp_path / "broken" / "history.json").read_text())["history"]
+    assert a == b
+    refused = a["infeasible"]["joint_limit"]
+    assert len(refused) == 12 and refused[0] > 0 and all(0 <= n <= 10 for n in refused)
+
+
+def test_a_hair_below_the_desired_speed_still_counts_as_reaching_it():
+    spec = RunSpec("efficiency", "spline-a", "pso", 0.5, "absolute", 4, 1, 1)
+
+    def steady(speed):
+        return {"steady": {"speed": speed}}
+
+    assert result_problem(spec, 1.0, steady(0.5 * (1 - 1e-5))) is None
+    assert "desired speed 0.5 m/s (0.4 m/s at best)" in result_problem(spec, -1e8, steady(0.4))
+    assert "no steady speed" in result_problem(spec, -1e8, steady(None))
+    assert "infeasible" in result_problem(spec, FAILED_FITNESS, steady(None))
+
+
+def test_an_empty_convergence_plot_says_why():
+    from swimmer_ros.optimization.plots import convergence_figure
+
+    history = {"evaluations": [4, 8], "best_so_far": [-2e11, -2e11], "iteration_best": [-3e11, -2e11]}
+    texts = [t.get_text() for t in convergence_figure(history, "t", "no gait reached").axes[0].texts]
+    assert any("every fitness is penalised" in t and "no gait reached" in t for t in texts)
+    feasible = {**history, "best_so_far": [0.5, 0.9]}
+    assert not convergence_figure(feasible, "t", "unused").axes[0].texts

@@ -28,7 +28,7 @@ from swimmer_ros.control.gait_generator import GaitGenerator, GaitGeneratorParam
 from swimmer_ros.errors import SimulationError, check_range
 from swimmer_ros.gaits.families import JOINT_AMPLITUDE_RANGE, Braking
 from swimmer_ros.gaits.table import GaitTable
-from swimmer_ros.optimization.objectives import FAILED_FITNESS, PENALTY, POWER_LIMIT, _space
+from swimmer_ros.optimization.objectives import INFEASIBLE_FITNESS, PENALTY, POWER_LIMIT, _space
 from swimmer_ros.optimization.parameterisations import Parameterisation
 from swimmer_ros.physics.params import SwimmerParams
 from swimmer_ros.physics.simulator import Swimmer
@@ -158,7 +158,7 @@ class BrakingObjective:
         turn = np.maximum(np.abs([r["heading_change"] for r in rows]) - HEADING_LIMIT, 0.0)
         with np.errstate(invalid="ignore"):
             fitness = decel - PENALTY * (over ** 2 + back ** 2 + turn ** 2)
-        return np.where(np.isfinite(fitness), fitness, FAILED_FITNESS)
+        return np.where(np.isfinite(fitness), fitness, INFEASIBLE_FITNESS["diverged"])
 
     def __call__(self, x: np.ndarray) -> np.ndarray:
         return self.fitness_from(self.details(x))
