@@ -122,7 +122,8 @@ def test_results_converge_as_the_time_step_shrinks():
 
 
 def test_steady_state_converges_as_tolerance_shrinks():
-    speeds = [steady_state([FIG26], PARAMS, SimSettings(tol=tol))[0][0] for tol in (1e-2, 1e-3, 1e-4, 1e-5)]
+    speeds = [steady_state([FIG26], PARAMS, SimSettings(tol=tol, steady="thesis"))[0][0]
+              for tol in (1e-2, 1e-3, 1e-4, 1e-5)]
     gaps = np.abs(np.diff(speeds))
     assert np.all(np.diff(speeds) > 0)     # approaching from below, from rest
     assert gaps[2] < gaps[0]

@@ -6,7 +6,7 @@ import pytest
 
 from swimmer_ros.gaits import Exponential
 from swimmer_ros.physics import _kernel, reference
-from swimmer_ros.physics.evaluate import steady_state_dicts
+from swimmer_ros.physics.evaluate import SimSettings, steady_state_dicts
 from swimmer_ros.physics.params import SwimmerParams
 
 MODES = list(itertools.product(("projected", "link_frame"), ("centre", "strip"), ("cylinder", "rod")))
@@ -56,7 +56,7 @@ def test_model_options_change_the_answer():
 def test_steady_state_matches_literal_rk45_method():
     gait = Exponential(period=1.0, amplitude=0.001, exponent=7.0, wavelength=1.0)
     ref = reference.steady_state_reference(gait.coefficients(SwimmerParams()), rtol=1e-8, atol=1e-10)
-    fast = steady_state_dicts([gait])[0]
+    fast = steady_state_dicts([gait], settings=SimSettings(steady="thesis"))[0]
     assert fast["cycles"] == ref["cycles"]
     assert fast["speed"] == pytest.approx(ref["speed"], rel=1e-3)
     assert fast["power_abs"] == pytest.approx(ref["power_abs"], rel=5e-3)

@@ -400,38 +400,24 @@ def simulate_span(state, t0, dt, n_steps, amp, phase, offset, omega, t_ramp, p, 
         F0[:, :] = F1
 
 
-# Columns of steady_batch's output.
+# Columns of the steady-state output (steady_batch and _periodic.periodic_batch).
 STEADY_COLUMNS = ("speed", "power_abs", "power_net", "te_abs", "te_net", "strouhal",
                   "t_steady", "joint_power_peak", "tail_amplitude", "turn_rate",
-                  "converged", "cycles")
+                  "converged", "cycles", "status", "residual")
+# Codes of the status column: why a gait has, or has no, steady state.
+STATUS_NOT_CONVERGED, STATUS_LIMIT_CYCLE, STATUS_TURNING, STATUS_DIVERGED = range(4)
+STATUS_NAMES = ("not_converged", "limit_cycle", "turning", "diverged")
+# A steady cycle whose heading changes by more than this [rad] per period is a turn: its
+# speed is the chord of a circle, not a straight-line speed.
+TURNING_PER_CYCLE = 1e-3
 
 
 @njit(cache=True)
-def _steady_one(amp, phase, offset, omega, t_ramp, p, steps, tol, max_cycles, out):
-    nj = amp.size
-    period = 2.0 * math.pi / omega
-    dt = period / steps
-    state = np.zeros(6)
-    rec = np.empty((steps + 1, N_REC))
-    jpow = np.empty((steps + 1, nj))
-    # First cycle that starts after the ramp has ended: steady state is judged from there.
-    first = int(math.ceil(t_ramp / period - 1e-12))
-    prev = -1.0
-    converged = 0.0
-    cycle = 0
-    for cycle in range(max_cycles):
-        simulate_span(state, cycle * period, dt, steps, amp, phase, offset, omega, t_ramp, p,
-                      rec, jpow)
-        if cycle < first:
-            continue
-        dx = rec[steps, R_COMX] - rec[0, R_COMX]
-        dy = rec[steps, R_COMY] - rec[0, R_COMY]
-        speed = math.sqrt(dx * dx + dy * dy) / period
-        if prev >= 0.0 and abs(speed - prev) <= tol * speed + 1e-9:
-            converged = 1.0
-            break
-        prev = speed
-    # Metrics of the last simulated cycle (trapezoid rule over the step nodes).
+def cycle_metrics(rec, jpow, steps, period, status, cycles, residual, out):
+    """STEADY_COLUMNS of one recorded period (rec, jpow over steps + 1 nodes) into out, powers
+    by the trapezoid rule over the step nodes (on a periodic integrand its errors cancel but
+    for the kinks of |P_j|: O(h^2), a few 1e-4 at 64 steps)."""
+    nj = jpow.shape[1]
     dx = rec[steps, R_COMX] - rec[0, R_COMX]
     dy = rec[steps, R_COMY] - rec[0, R_COMY]
     dist = math.sqrt(dx * dx + dy * dy)
@@ -455,18 +441,59 @@ def _steady_one(amp, phase, offset, omega, t_ramp, p, steps, tol, max_cycles, ou
         lo = min(lo, lat)
         hi = max(hi, lat)
     tail = hi - lo
+    turn = rec[steps, R_TH] - rec[0, R_TH]
+    if status == STATUS_LIMIT_CYCLE and abs(turn) > TURNING_PER_CYCLE:
+        status = STATUS_TURNING
     out[0] = speed
     out[1] = p_abs
     out[2] = p_net
     out[3] = speed / p_abs if p_abs > 0.0 else 0.0
     out[4] = speed / p_net if p_net > 0.0 else math.inf
     out[5] = tail / period / speed if speed > 0.0 else math.inf
-    out[6] = (cycle + 1) * period
+    out[6] = cycles * period
     out[7] = peak
     out[8] = tail
-    out[9] = (rec[steps, R_TH] - rec[0, R_TH]) / period
-    out[10] = converged
-    out[11] = cycle + 1
+    out[9] = turn / period
+    out[10] = 1.0 if status == STATUS_LIMIT_CYCLE or status == STATUS_TURNING else 0.0
+    out[11] = cycles
+    out[12] = status
+    out[13] = residual
+
+
+@njit(cache=True)
+def _steady_one(amp, phase, offset, omega, t_ramp, p, steps, tol, max_cycles, out):
+    """The thesis's rule: from rest, period after period, until the cycle-mean speed changes by
+    less than tol (relative) from one cycle to the next, judged after the ramp."""
+    nj = amp.size
+    period = 2.0 * math.pi / omega
+    dt = period / steps
+    state = np.zeros(6)
+    rec = np.empty((steps + 1, N_REC))
+    jpow = np.empty((steps + 1, nj))
+    # First cycle that starts after the ramp has ended: steady state is judged from there.
+    first = int(math.ceil(t_ramp / period - 1e-12))
+    prev = -1.0
+    status = STATUS_NOT_CONVERGED
+    change = math.inf
+    cycle = 0
+    for cycle in range(max_cycles):
+        simulate_span(state, cycle * period, dt, steps, amp, phase, offset, omega, t_ramp, p,
+                      rec, jpow)
+        if not math.isfinite(rec[steps, R_COMX] + rec[steps, R_COMY]):
+            status = STATUS_DIVERGED
+            break
+        if cycle < first:
+            continue
+        dx = rec[steps, R_COMX] - rec[0, R_COMX]
+        dy = rec[steps, R_COMY] - rec[0, R_COMY]
+        speed = math.sqrt(dx * dx + dy * dy) / period
+        if prev >= 0.0:
+            change = abs(speed - prev) / speed if speed > 0.0 else math.inf
+            if abs(speed - prev) <= tol * speed + 1e-9:
+                status = STATUS_LIMIT_CYCLE
+                break
+        prev = speed
+    cycle_metrics(rec, jpow, steps, period, status, cycle + 1, change, out)
 
 
 @njit(cache=True, parallel=True)

@@ -1,10 +1,16 @@
 """Gait evaluation: batched steady state (the optimiser's workhorse), recorded trajectories,
 and manoeuvre metrics (average/peak acceleration over a window).
 
-Steady state is the thesis's (Ch. 2.4): the cycle-mean speed (centre-of-mass
-displacement over one period, divided by the period) changes by less than
-``tol`` (1 % by default) from one cycle to the next, judged from the first
-cycle that starts after the start ramp. Metrics come from that last cycle.
+Two ways to the steady state (``SimSettings.steady``; docs/physics.md compares them):
+
+- ``"periodic"`` (default): the limit cycle itself, as the fixed point of the period map of
+  the head-frame velocity (``_periodic.py``), closed to ``orbit_tol``;
+- ``"thesis"``: the thesis's rule (Ch. 2.4), from rest, period after period, until the
+  cycle-mean speed (centre-of-mass displacement over one period, divided by the period)
+  changes by less than ``tol`` (1 %) from one cycle to the next, judged from the first cycle
+  that starts after the start ramp.
+
+Metrics come from the last period either way.
 """
 from __future__ import annotations
 
@@ -16,65 +22,113 @@ import numpy as np
 from swimmer_ros.errors import ParameterError, check_range
 from swimmer_ros.gaits.coefficients import GaitCoefficients, stack
 from swimmer_ros.gaits.families import Gait
-from swimmer_ros.physics import _kernel
+from swimmer_ros.physics import _kernel, _periodic
 from swimmer_ros.physics.params import SwimmerParams
 
 STEADY_COLUMNS = _kernel.STEADY_COLUMNS
+STATUS_NAMES = _kernel.STATUS_NAMES
+STEADY_MODES = ("periodic", "thesis")
+N_CYCLE = _periodic.N_CYCLE
 
 
 @dataclass(frozen=True)
 class SimSettings:
     """Integration and steady-state settings.
 
-    steps_per_cycle: fixed RK4 steps per gait period; tol: relative change of the
-    cycle-mean speed that counts as steady (thesis: 0.01); max_cycles: give up
-    after this many periods (the result then has converged = False).
+    steps_per_cycle: fixed RK4 steps per gait period; steady: "periodic" (the limit cycle,
+    closed to orbit_tol) or "thesis" (the 1 % rule, tol); tol: relative change of the
+    cycle-mean speed that counts as steady under the thesis rule (0.01); orbit_tol: relative
+    change of the head-frame velocity over one period at which the periodic orbit counts as
+    closed; coarse_steps: steps per period of the periodic solver's rough first pass (cold
+    starts only; steps_per_cycle or more turns it off); max_cycles: give up after this many
+    periods (the result then has converged = False).
     """
 
     steps_per_cycle: int = 64
     tol: float = 0.01
     max_cycles: int = 120
+    steady: str = "periodic"
+    orbit_tol: float = 1e-8
+    coarse_steps: int = 16
 
     def __post_init__(self) -> None:
         check_range("SimSettings", "steps_per_cycle", self.steps_per_cycle, 8, 100000)
         check_range("SimSettings", "tol", self.tol, 0.0, 1.0, low_open=True)
         check_range("SimSettings", "max_cycles", self.max_cycles, 2, 100000)
+        if self.steady not in STEADY_MODES:
+            raise ParameterError(f"SimSettings: steady={self.steady!r} is not one of "
+                                 f"{', '.join(STEADY_MODES)}")
+        check_range("SimSettings", "orbit_tol", self.orbit_tol, 1e-14, 1e-2)
+        check_range("SimSettings", "coarse_steps", self.coarse_steps, 4, 100000)
 
 
 def _coefficients(gaits: Sequence[Gait | GaitCoefficients], params: SwimmerParams):
     return [g if isinstance(g, GaitCoefficients) else g.coefficients(params) for g in gaits]
 
 
-def steady_state(gaits: Sequence[Gait | GaitCoefficients], params: SwimmerParams = SwimmerParams(),
-                 settings: SimSettings = SimSettings()) -> np.ndarray:
-    """Evaluate gaits from rest to steady state in one compiled, parallel call.
+def limit_cycles(gaits: Sequence[Gait | GaitCoefficients], params: SwimmerParams = SwimmerParams(),
+                 settings: SimSettings = SimSettings(), start: np.ndarray | None = None
+                 ) -> tuple[np.ndarray, np.ndarray]:
+    """``steady_state`` rows and the limit cycles found, for warm starts.
 
-    Returns a (B, len(STEADY_COLUMNS)) array: speed [m/s], power_abs and power_net [W]
-    (cycle means of sum |P_j| and sum P_j), te_abs and te_net [m/J] (speed / power),
-    strouhal [-] (eq. 4.7, tail-tip peak-to-peak), t_steady [s], joint_power_peak [W]
-    (largest |P_j| in the cycle), tail_amplitude [m], turn_rate [rad/s] (head heading
-    change over the cycle / T), converged (1/0) and cycles simulated.
-    Deterministic: each gait is integrated independently of the others.
+    cycles (B, N_CYCLE): the head-link velocity in the head frame at phase 0 of the cycle,
+    (u [m/s], v [m/s], omega [rad/s]), then the period map's Jacobian d z_next / d z (3x3, row
+    by row). ``start`` (B, N_CYCLE): such rows as first guesses, e.g. the cycles of nearby
+    gaits; a row with a NaN starts cold. Thesis rule: no limit cycle is solved for (cycles
+    NaN) and ``start`` must be None.
     """
     if len(gaits) == 0:
-        return np.empty((0, len(STEADY_COLUMNS)))
+        return np.empty((0, len(STEADY_COLUMNS))), np.empty((0, N_CYCLE))
     arrays = stack(_coefficients(gaits, params))
     if arrays[0].shape[1] != params.n_joints:
         raise ParameterError(f"gaits have {arrays[0].shape[1]} joints but the swimmer has "
                              f"{params.n_joints}")
-    return _kernel.steady_batch(*arrays, params.as_kernel_array(), settings.steps_per_cycle,
-                                settings.tol, settings.max_cycles)
+    p = params.as_kernel_array()
+    if settings.steady == "thesis":
+        if start is not None:
+            raise ParameterError("limit_cycles: a warm start needs steady='periodic'")
+        rows = _kernel.steady_batch(*arrays, p, settings.steps_per_cycle, settings.tol,
+                                    settings.max_cycles)
+        return rows, np.full((len(rows), N_CYCLE), np.nan)
+    if start is None:
+        start = np.full((len(gaits), N_CYCLE), np.nan)
+    start = np.asarray(start, dtype=np.float64)
+    if start.shape != (len(gaits), N_CYCLE):
+        raise ParameterError(f"limit_cycles: start has shape {start.shape}, expected "
+                             f"({len(gaits)}, {N_CYCLE})")
+    return _periodic.periodic_batch(*arrays[:4], p, settings.steps_per_cycle,
+                                    settings.coarse_steps, settings.orbit_tol,
+                                    settings.max_cycles, start)
+
+
+def steady_state(gaits: Sequence[Gait | GaitCoefficients], params: SwimmerParams = SwimmerParams(),
+                 settings: SimSettings = SimSettings()) -> np.ndarray:
+    """Evaluate gaits to steady state in one compiled, parallel call.
+
+    Returns a (B, len(STEADY_COLUMNS)) array: speed [m/s], power_abs and power_net [W]
+    (cycle means of sum |P_j| and sum P_j), te_abs and te_net [m/J] (speed / power),
+    strouhal [-] (eq. 4.7, tail-tip peak-to-peak), t_steady [s] (thesis rule: time from rest
+    to the end of the steady cycle; periodic: NaN, nothing starts from rest), joint_power_peak
+    [W] (largest |P_j| in the cycle), tail_amplitude [m], turn_rate [rad/s] (head heading
+    change over the cycle / T), converged (1/0: a steady cycle, straight or turning), cycles
+    (periods integrated), status (an index into STATUS_NAMES: not_converged, limit_cycle,
+    turning = steady but the heading changes by more than TURNING_PER_CYCLE rad a period,
+    diverged) and residual (the last cycle-to-cycle change measured: of the speed, thesis; of
+    the head-frame velocity, periodic; relative).
+    Deterministic: each gait is integrated independently of the others.
+    """
+    return limit_cycles(gaits, params, settings)[0]
 
 
 def steady_state_dicts(gaits: Sequence[Gait | GaitCoefficients],
                        params: SwimmerParams = SwimmerParams(),
                        settings: SimSettings = SimSettings()) -> list[dict]:
-    """``steady_state`` as one dict per gait (converged as bool, cycles as int)."""
+    """``steady_state`` as one dict per gait (converged as bool, status as its name)."""
     rows = []
     for values in steady_state(gaits, params, settings):
         row = dict(zip(STEADY_COLUMNS, (float(v) for v in values)))
         row["converged"] = bool(row["converged"])
-        row["cycles"] = int(row["cycles"])
+        row["status"] = STATUS_NAMES[int(row["status"])]
         rows.append(row)
     return rows
 

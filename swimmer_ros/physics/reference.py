@@ -11,6 +11,7 @@ It shares only the link kinematics and velocity-dependent fluid loads with the k
 """
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import numpy as np
@@ -102,6 +103,27 @@ def full_system(state: np.ndarray, q: np.ndarray, params: SwimmerParams) -> dict
     }
 
 
+def _rhs(coef: GaitCoefficients, params: SwimmerParams, counter: list[int]):
+    def rhs(t, y):
+        counter[0] += 1
+        sol = full_system(y, coef.joints(t), params)
+        return np.array([y[3], y[4], y[5], sol["acc"][0, 0], sol["acc"][0, 1], sol["thdd"][0]])
+    return rhs
+
+
+def _cycle(res, coef: GaitCoefficients, params: SwimmerParams, t0: float, t1: float,
+           samples: int) -> dict:
+    """Speed and powers of one integrated period [t0, t1] (dense output ``res.sol``)."""
+    period = t1 - t0
+    com_start, com_end = (_centre_of_mass(res.sol(t), coef.joints(t), params) for t in (t0, t1))
+    ts = np.linspace(t0, t1, samples + 1)
+    powers = np.array([-full_system(res.sol(t), coef.joints(t), params)["torque"]
+                       * coef.joints(t)[1] for t in ts])
+    return {"speed": float(np.linalg.norm(com_end - com_start) / period),
+            "power_abs": float(np.trapezoid(np.abs(powers).sum(axis=1), ts) / period),
+            "power_net": float(np.trapezoid(powers.sum(axis=1), ts) / period)}
+
+
 def steady_state_reference(coef: GaitCoefficients, params: SwimmerParams = SwimmerParams(),
                            tol: float = 0.01, rtol: float = 1e-6, atol: float = 1e-9,
                            max_cycles: int = 120, samples_per_cycle: int = 512) -> dict:
@@ -113,14 +135,8 @@ def steady_state_reference(coef: GaitCoefficients, params: SwimmerParams = Swimm
     power_net, cycles and the number of right-hand-side evaluations.
     """
     period = coef.period
-    nfev = 0
-
-    def rhs(t, y):
-        nonlocal nfev
-        nfev += 1
-        sol = full_system(y, coef.joints(t), params)
-        return np.array([y[3], y[4], y[5], sol["acc"][0, 0], sol["acc"][0, 1], sol["thdd"][0]])
-
+    nfev = [0]
+    rhs = _rhs(coef, params, nfev)
     first = int(math.ceil(coef.ramp_time / period - 1e-12))
     y = np.zeros(6)
     prev = -1.0
@@ -132,20 +148,49 @@ def steady_state_reference(coef: GaitCoefficients, params: SwimmerParams = Swimm
         y = res.y[:, -1]
         if cycle < first:
             continue
-        ts = np.linspace(t0, t1, samples_per_cycle + 1)
         com_start, com_end = (_centre_of_mass(res.sol(t), coef.joints(t), params) for t in (t0, t1))
         speed = float(np.linalg.norm(com_end - com_start) / period)
         converged = prev >= 0.0 and abs(speed - prev) <= tol * speed + 1e-9
         prev = speed
         if converged or cycle == max_cycles - 1:
-            powers = np.array([-full_system(res.sol(t), coef.joints(t), params)["torque"]
-                               * coef.joints(t)[1] for t in ts])
-            return {
-                "speed": speed,
-                "power_abs": float(np.trapezoid(np.abs(powers).sum(axis=1), ts) / period),
-                "power_net": float(np.trapezoid(powers.sum(axis=1), ts) / period),
-                "cycles": cycle + 1, "converged": bool(converged), "nfev": nfev,
-            }
+            return {**_cycle(res, coef, params, t0, t1, samples_per_cycle),
+                    "cycles": cycle + 1, "converged": bool(converged), "nfev": nfev[0]}
+    raise SimulationError("reference: no cycle simulated")
+
+
+def limit_cycle_reference(coef: GaitCoefficients, params: SwimmerParams = SwimmerParams(),
+                          start: np.ndarray | None = None, tol: float = 1e-7,
+                          rtol: float = 1e-8, atol: float = 1e-11, max_cycles: int = 400,
+                          samples_per_cycle: int = 512) -> dict:
+    """The literal method's own limit cycle: RK45 on the full system, the ramp over, period
+    after period until the head-frame velocity at phase 0, z = (u, v, omega), changes by
+    less than ``tol`` (relative) over a period: plain iteration of the period map, no solver.
+
+    start: z to begin from (default rest); where it begins changes the cost, not the answer.
+    Returns speed, power_abs, power_net of the last period, z (3,), cycles, change, nfev.
+    """
+    steady = dataclasses.replace(coef, ramp_time=0.0)
+    period = coef.period
+    nfev = [0]
+    rhs = _rhs(steady, params, nfev)
+    z = np.zeros(3) if start is None else np.asarray(start, dtype=float).copy()
+    link = params.link_length
+    for cycle in range(max_cycles):
+        y0 = np.array([0.0, 0.0, 0.0, *z])
+        res = solve_ivp(rhs, (0.0, period), y0, method="RK45", rtol=rtol, atol=atol,
+                        dense_output=True)
+        if not res.success:
+            raise SimulationError(f"reference integration failed: {res.message}")
+        th, vx, vy, om = res.y[2:, -1]
+        z_next = np.array([math.cos(th) * vx + math.sin(th) * vy,
+                           -math.sin(th) * vx + math.cos(th) * vy, om])
+        scale = np.array([1.0, 1.0, link])
+        change = float(np.max(np.abs((z_next - z) * scale)) / max(np.max(np.abs(z * scale)), 1e-6))
+        if change <= tol or cycle == max_cycles - 1:
+            return {**_cycle(res, steady, params, 0.0, period, samples_per_cycle), "z": z,
+                    "cycles": cycle + 1, "change": change, "converged": change <= tol,
+                    "nfev": nfev[0]}
+        z = z_next
     raise SimulationError("reference: no cycle simulated")
 
 
