@@ -1,0 +1,115 @@
+"""The periodic-orbit steady state: it is the limit cycle (closed, and where the thesis rule goes
+with a tolerance that shrinks), agrees with the literal method's own limit cycle, warm starts
+change the cost and not the answer, and gaits without a limit cycle say why."""
+import numpy as np
+import pytest
+
+from swimmer_ros.errors import ParameterError
+from swimmer_ros.gaits import Exponential, SplineA
+from swimmer_ros.physics import _kernel, reference
+from swimmer_ros.physics.evaluate import (
+    N_CYCLE,
+    STEADY_COLUMNS,
+    SimSettings,
+    limit_cycles,
+    steady_state,
+    steady_state_dicts,
+)
+from swimmer_ros.physics.params import SwimmerParams
+
+PARAMS = SwimmerParams()
+COL = {name: i for i, name in enumerate(STEADY_COLUMNS)}
+# The issue's reference case, a slow gait on which the thesis's 1 % rule stops early.
+SLOW = Exponential(period=2.0, amplitude=0.002, exponent=5.0, wavelength=1.3)
+SPLINE = SplineA(nodes=(0.12, 0.01, 0.02, 0.15, 0.48), wavelength=1.28, period=1.0)
+
+
+def _cycle_speeds(gait, z, periods, steps=64):
+    """Cycle-mean speeds of ``periods`` periods from head-frame velocity z at phase 0."""
+    c = gait.coefficients(PARAMS)
+    n = periods * steps
+    rec = np.empty((n + 1, _kernel.N_REC))
+    jpow = np.empty((n + 1, c.n_joints))
+    state = np.array([0.0, 0.0, 0.0, *z])
+    _kernel.simulate_span(state, 0.0, c.period / steps, n, c.amplitude, c.phase, c.offset,
+                          c.omega, 0.0, PARAMS.as_kernel_array(), rec, jpow)
+    com = rec[::steps, _kernel.R_COMX:_kernel.R_COMY + 1]
+    return np.linalg.norm(np.diff(com, axis=0), axis=1) / c.period
+
+
+@pytest.mark.parametrize("gait", [SLOW, SPLINE])
+def test_the_result_is_a_closed_orbit(gait):
+    rows, cycles = limit_cycles([gait], PARAMS)
+    row = dict(zip(STEADY_COLUMNS, rows[0]))
+    assert row["status"] == _kernel.STATUS_LIMIT_CYCLE and row["residual"] <= 1e-8
+    speeds = _cycle_speeds(gait, cycles[0, :3], 5)
+    # Swimming on from the solved state, nothing changes from one cycle to the next.
+    assert np.abs(np.diff(speeds)).max() < 1e-6 * speeds[0]
+    assert speeds[0] == pytest.approx(row["speed"], rel=1e-12)
+
+
+def test_the_thesis_rule_approaches_the_limit_cycle_from_below():
+    orbit = steady_state([SLOW])[0, COL["speed"]]
+    thesis = [steady_state([SLOW], settings=SimSettings(steady="thesis", tol=tol))[0, COL["speed"]]
+              for tol in (1e-2, 1e-4, 1e-7)]
+    assert thesis[0] < thesis[1] < thesis[2] <= orbit * (1 + 1e-7)
+    assert thesis[0] < 0.99 * orbit                       # the 1 % rule stops > 1 % short here
+    assert thesis[2] == pytest.approx(orbit, rel=1e-6)   # a tight rule ends on the orbit
+
+
+@pytest.mark.parametrize("gait", [SLOW, SPLINE])
+def test_integration_error_against_the_literal_limit_cycle(gait):
+    """The literal method (6n-3 system, RK45 at rtol 1e-8), iterated period after period to
+    its own limit cycle, against the kernel's at 16, 32 and the default 64 steps."""
+    z = limit_cycles([gait], PARAMS)[1][0, :3]
+    ref = reference.limit_cycle_reference(gait.coefficients(PARAMS), PARAMS, start=z)
+    assert ref["converged"]
+    err = {}
+    for steps in (16, 32, 64):
+        row = steady_state([gait], PARAMS, SimSettings(steps_per_cycle=steps, coarse_steps=8))[0]
+        err[steps] = np.abs(row[:3] / [ref["speed"], ref["power_abs"], ref["power_net"]] - 1)
+    assert err[64][0] < 1e-4 and err[64][1] < 2e-3 and err[64][2] < 1e-3
+    assert err[32][0] > err[64][0] and err[16][0] > err[32][0]    # shrinking with the step
+    # The literal orbit's start and the kernel's agree to the integration error too.
+    np.testing.assert_allclose(ref["z"], z, rtol=0, atol=1e-4 * np.abs(z).max())
+
+
+def test_a_warm_start_changes_the_cost_not_the_answer():
+    near = SplineA(nodes=(0.125, 0.01, 0.02, 0.15, 0.47), wavelength=1.29, period=1.02)
+    cold_rows, cold_cycles = limit_cycles([SPLINE, near], PARAMS)
+    start = np.vstack([cold_cycles[0], cold_cycles[0]])     # near starts from SPLINE's cycle
+    warm_rows, warm_cycles = limit_cycles([SPLINE, near], PARAMS, start=start)
+    np.testing.assert_allclose(warm_rows[:, :3], cold_rows[:, :3], rtol=1e-7)
+    assert warm_rows[0, COL["cycles"]] == 1                 # already closed: one period
+    assert warm_rows[1, COL["cycles"]] < cold_rows[1, COL["cycles"]]
+    assert np.all(warm_rows[:, COL["status"]] == _kernel.STATUS_LIMIT_CYCLE)
+    # A guess that leads nowhere falls back to the cold solve.
+    bad = np.full((1, N_CYCLE), 0.0)
+    bad[0, :3] = (50.0, -50.0, 100.0)
+    assert limit_cycles([near], PARAMS, start=bad)[0][0, COL["speed"]] == pytest.approx(
+        cold_rows[1, COL["speed"]], rel=1e-7)
+
+
+def test_gaits_without_a_limit_cycle_say_why():
+    turning, straight = steady_state_dicts([SplineA(wavelength=1.3, offset=0.1),
+                                            SplineA(wavelength=1.3)])
+    assert turning["status"] == "turning" and turning["converged"]
+    assert straight["status"] == "limit_cycle" and abs(straight["turn_rate"]) < 1e-7
+    short = steady_state_dicts([SLOW], settings=SimSettings(max_cycles=2))[0]
+    assert short["status"] == "not_converged" and not short["converged"]
+    wild = SplineA(nodes=(1.5, 1.5, 1.5, 1.5, 1.5), wavelength=0.5, period=1.0)
+    for steady in ("periodic", "thesis"):
+        row = steady_state_dicts([wild], settings=SimSettings(steps_per_cycle=8, coarse_steps=4,
+                                                               steady=steady))[0]
+        assert row["status"] == "diverged" and not row["converged"], steady
+
+
+def test_bad_settings_and_starts_are_refused_by_name():
+    with pytest.raises(ParameterError, match="steady='exact' is not one of periodic, thesis"):
+        SimSettings(steady="exact")
+    with pytest.raises(ParameterError, match=r"orbit_tol=0.5 is outside \[1e-14, 0.01\]"):
+        SimSettings(orbit_tol=0.5)
+    with pytest.raises(ParameterError, match=r"start has shape \(1, 3\), expected \(1, 12\)"):
+        limit_cycles([SLOW], start=np.zeros((1, 3)))
+    with pytest.raises(ParameterError, match="warm start needs steady='periodic'"):
+        limit_cycles([SLOW], settings=SimSettings(steady="thesis"), start=np.zeros((1, 12)))
