@@ -97,7 +97,7 @@ def test_gaits_without_a_limit_cycle_say_why():
     assert straight["status"] == "limit_cycle" and abs(straight["turn_rate"]) < 1e-7
     short = steady_state_dicts([SLOW], settings=SimSettings(max_cycles=2))[0]
     assert short["status"] == "not_converged" and not short["converged"]
-    wild = SplineA(nodes=(1.5, 1.5, 1.5, 1.5, 1.5), wavelength=0.5, period=1.0)
+    wild = SplineA(nodes=(1.5, 1.5, 1.5, 1.5, 1.5), wavelength=2.0, period=1.0)
     for steady in ("periodic", "thesis"):
         row = steady_state_dicts([wild], settings=SimSettings(steps_per_cycle=8, coarse_steps=4,
                                                                steady=steady))[0]
