@@ -14,6 +14,13 @@ from tqdm import tqdm
 from swimmer_ros.errors import SwimmerError
 from swimmer_ros.optim import DaskExecutor, Executor, Optimizer, ProcessExecutor
 from swimmer_ros.optimization.plots import PENALISED_BELOW
+from swimmer_ros.physics.evaluate import STEADY_MODES, SimSettings
+
+
+def add_steady_argument(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--steady", choices=STEADY_MODES, default=SimSettings.steady,
+                   help="steady state: the periodic orbit itself (default) or the thesis's rule "
+                        "(cycle-to-cycle speed change < 1 %%, from rest), to reproduce its numbers")
 
 
 def add_execution_arguments(p: argparse.ArgumentParser) -> None:

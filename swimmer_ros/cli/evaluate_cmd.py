@@ -9,7 +9,13 @@ from dataclasses import fields
 
 from swimmer_ros.errors import SwimmerError
 from swimmer_ros.gaits.families import GAIT_FAMILIES, Gait, gait_from_dict
-from swimmer_ros.physics.evaluate import SimSettings, maneuver_metrics, simulate, steady_state_dicts
+from swimmer_ros.physics.evaluate import (
+    STEADY_MODES,
+    SimSettings,
+    maneuver_metrics,
+    simulate,
+    steady_state_dicts,
+)
 from swimmer_ros.physics.params import ACCEL_PERP_MODES, INERTIA_MODES, LATERAL_DRAG_MODES, SwimmerParams
 
 NAME = "evaluate"
@@ -51,6 +57,12 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     s.add_argument("--tol", type=float, default=SimSettings.tol,
                    help="relative cycle-to-cycle speed change that counts as steady (default 0.01)")
     s.add_argument("--max-cycles", type=int, default=SimSettings.max_cycles)
+    s.add_argument("--steady", choices=STEADY_MODES, default=SimSettings.steady,
+                   help="the periodic orbit itself (default; closed to --orbit-tol) or the "
+                        "thesis's rule (--tol, from rest)")
+    s.add_argument("--orbit-tol", type=float, default=SimSettings.orbit_tol,
+                   help="relative change of the head-frame velocity over one period at which "
+                        "the orbit counts as closed (default 1e-8)")
     s.add_argument("--window", type=float,
                    help="also report start-from-rest acceleration metrics over this many seconds "
                         f"(default {_ACCELERATION_WINDOW} s for the acceleration gait)")
@@ -102,7 +114,8 @@ def run(args: argparse.Namespace) -> int:
     params = SwimmerParams(n_links=args.links, accel_perp=args.a_perp,
                            lateral_drag=args.lateral_drag, inertia=args.inertia)
     settings = SimSettings(steps_per_cycle=args.steps_per_cycle, tol=args.tol,
-                           max_cycles=args.max_cycles)
+                           max_cycles=args.max_cycles, steady=args.steady,
+                           orbit_tol=args.orbit_tol)
     gaits = _read_batch(args.batch) if args.batch else [_gait_from_args(args)]
     rows = steady_state_dicts(gaits, params, settings)
     for gait, row in zip(gaits, rows):
@@ -121,5 +134,6 @@ def run(args: argparse.Namespace) -> int:
         for key, value in rows[0].items():
             print(f"  {key:17s} {value:.6g}" if isinstance(value, float) else f"  {key:17s} {value}")
         if not rows[0]["converged"]:
-            print(f"  warning: no steady state within {settings.max_cycles} cycles", file=sys.stderr)
+            print(f"  warning: no steady state ({rows[0]['status']}) within "
+                  f"{settings.max_cycles} cycles", file=sys.stderr)
     return 0

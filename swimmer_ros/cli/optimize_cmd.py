@@ -7,6 +7,7 @@ from pathlib import Path
 
 from swimmer_ros.cli._optimization import (
     add_execution_arguments,
+    add_steady_argument,
     command_line,
     executor_from,
     progress_bar,
@@ -40,6 +41,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--resume", action="store_true",
                    help="continue the run checkpointed in --out (bit-identical to an "
                         "uninterrupted run); a larger --iterations extends it")
+    add_steady_argument(p)
     add_execution_arguments(p)
 
 
@@ -52,7 +54,7 @@ def _spec(args: argparse.Namespace) -> RunSpec:
         raise SwimmerError("--speed does not apply to --objective acceleration (T is fixed at 1 s)")
     try:
         return RunSpec(args.objective, parameterisation, args.algorithm, args.speed, args.work,
-                       args.population, args.iterations, args.seed)
+                       args.population, args.iterations, args.seed, args.steady)
     except ParameterError as exc:
         raise SwimmerError(str(exc).replace("RunSpec: ", "option ")) from None
 

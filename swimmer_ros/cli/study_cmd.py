@@ -7,6 +7,7 @@ import time
 
 from swimmer_ros.cli._optimization import (
     add_execution_arguments,
+    add_steady_argument,
     command_line,
     executor_from,
     progress_bar,
@@ -31,6 +32,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--work", choices=[*WORK_MODES, "both"], default="both",
                    help="efficiency study: which work mode(s) (default both)")
     p.add_argument("--seed", type=int, default=1, help="seed of a study's first run (k-th: +k)")
+    add_steady_argument(p)
     add_execution_arguments(p)
 
 
@@ -87,7 +89,7 @@ def run(args: argparse.Namespace) -> int:
         try:
             for study, study_works in order:
                 run_study(study, args.out, budgets[study], seed=args.seed, works=study_works,
-                          command=command, executor=executor,
+                          steady=args.steady, command=command, executor=executor,
                           progress=_bars(study, budgets[study], show, closers),
                           report=_reporter(study))
         except KeyboardInterrupt:

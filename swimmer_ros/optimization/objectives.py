@@ -35,9 +35,11 @@ from swimmer_ros.optimization.parameterisations import (
     Parameterisation,
     get_parameterisation,
 )
+from swimmer_ros.optimization.warm import NearestCycles
 from swimmer_ros.physics.evaluate import (
     STEADY_COLUMNS,
     SimSettings,
+    limit_cycles,
     maneuver_metrics,
     simulate,
     steady_state,
@@ -68,7 +70,9 @@ class EfficiencyObjective:
     """Transport economy at a desired speed (eqs. 3.1-3.2), maximised.
 
     parameterisation: a name from ``PARAMETERISATIONS``; desired_speed V_d [m/s];
-    work: "absolute" (eq. 2.27) or "net". ``details(x)`` returns the steady-state rows.
+    work: "absolute" (eq. 2.27) or "net"; warm_start: start each limit cycle from that of the
+    nearest point of the previous call (optimization/warm.py: faster, but no longer
+    bit-identical across resume or executors). ``details(x)`` returns the steady-state rows.
     """
 
     parameterisation: str
@@ -76,6 +80,8 @@ class EfficiencyObjective:
     work: str = "absolute"
     params: SwimmerParams = field(default_factory=SwimmerParams)
     settings: SimSettings = field(default_factory=SimSettings)
+    warm_start: bool = False
+    _warm: NearestCycles | None = field(default=None, init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
         check_range("EfficiencyObjective", "desired_speed", self.desired_speed, 0.0, 5.0, "m/s",
@@ -87,6 +93,11 @@ class EfficiencyObjective:
         if space.name == "acceleration":
             raise ParameterError("EfficiencyObjective: the acceleration parameterisation "
                                  "belongs to the acceleration objective")
+        if self.warm_start:
+            if self.settings.steady != "periodic":
+                raise ParameterError("EfficiencyObjective: warm_start needs settings.steady="
+                                     f"'periodic', got {self.settings.steady!r}")
+            object.__setattr__(self, "_warm", NearestCycles(space.low, space.high))
 
     @property
     def space(self) -> Parameterisation:
@@ -94,7 +105,12 @@ class EfficiencyObjective:
 
     def details(self, x: np.ndarray) -> np.ndarray:
         """Steady-state rows (n, len(STEADY_COLUMNS)) of the gaits x (n, d)."""
-        return steady_state(self.space.coefficients(x, self.params), self.params, self.settings)
+        coefs = self.space.coefficients(x, self.params)
+        if self._warm is None:
+            return steady_state(coefs, self.params, self.settings)
+        rows, cycles = limit_cycles(coefs, self.params, self.settings, self._warm.guess(x))
+        self._warm.keep(x, rows, cycles)
+        return rows
 
     def fitness_from(self, rows: np.ndarray) -> np.ndarray:
         """Fitness (n,) from steady-state rows."""

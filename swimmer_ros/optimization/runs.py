@@ -47,7 +47,7 @@ from swimmer_ros.optimization.objectives import (
     make_objective,
 )
 from swimmer_ros.optimization.parameterisations import PARAMETERISATIONS, ga_bits
-from swimmer_ros.physics.evaluate import steady_state_dicts
+from swimmer_ros.physics.evaluate import STEADY_MODES, SimSettings, steady_state_dicts
 
 CHECKPOINT_EVERY = 10   # iterations between checkpoints
 SPEC, CHECKPOINT, ELAPSED, HISTORY, PLOT, GAIT = (
@@ -62,7 +62,9 @@ class RunError(SwimmerError):
 class RunSpec:
     """objective: "efficiency" | "acceleration"; parameterisation: a PARAMETERISATIONS name;
     algorithm: "pso" | "ga" | "cmaes"; desired_speed [m/s] (efficiency only, else None);
-    work: "absolute" | "net" (efficiency); population and iterations: the budget; seed."""
+    work: "absolute" | "net" (efficiency); population and iterations: the budget; seed;
+    steady: how the steady state is found, a STEADY_MODES name ("thesis" for a spec.json
+    written before the periodic solver, which has no such key)."""
 
     objective: str
     parameterisation: str
@@ -72,10 +74,12 @@ class RunSpec:
     population: int
     iterations: int
     seed: int
+    steady: str = "periodic"
 
     def __post_init__(self) -> None:
         for name, allowed in (("objective", OBJECTIVES), ("parameterisation", PARAMETERISATIONS),
-                              ("algorithm", available_optimizers()), ("work", WORK_MODES)):
+                              ("algorithm", available_optimizers()), ("work", WORK_MODES),
+                              ("steady", STEADY_MODES)):
             if getattr(self, name) not in allowed:
                 raise ParameterError(f"RunSpec: {name}={getattr(self, name)!r} is not one of "
                                      f"{', '.join(allowed)}")
@@ -99,13 +103,16 @@ class RunSpec:
     @classmethod
     def from_dict(cls, data: dict, where: str = "run spec") -> RunSpec:
         names = {f.name for f in fields(cls)}
+        if isinstance(data, dict) and "steady" not in data:
+            data = {**data, "steady": "thesis"}
         if not isinstance(data, dict) or set(data) != names:
             raise RunError(f"{where}: expected the keys {', '.join(sorted(names))}")
         return cls(**data)
 
     def objective_fn(self) -> EfficiencyObjective | AccelerationObjective:
         return make_objective(self.objective, self.parameterisation,
-                              desired_speed=self.desired_speed, work=self.work)
+                              desired_speed=self.desired_speed, work=self.work,
+                              settings=SimSettings(steady=self.steady))
 
     def optimizer(self) -> Optimizer:
         space = self.objective_fn().space
@@ -152,7 +159,7 @@ def gait_metrics(spec: RunSpec, best_x: np.ndarray) -> dict:
     state reached by continuing the gait (acceleration)."""
     objective = spec.objective_fn()
     gait = objective.space.gait(best_x)
-    steady = steady_state_dicts([gait])[0]
+    steady = steady_state_dicts([gait], settings=SimSettings(steady=spec.steady))[0]
     steady["frequency"] = 1.0 / gait.period
     if isinstance(objective, AccelerationObjective):
         return {"maneuver": objective.details(best_x[None, :])[0], "steady": steady}

@@ -70,15 +70,15 @@ def _speed_tag(v: float) -> str:
     return f"v{v:.2f}"
 
 
-def plan(study: str, budget: Budget, seed: int = 1,
-         works: tuple[str, ...] = WORK_MODES) -> list[tuple[str, RunSpec]]:
+def plan(study: str, budget: Budget, seed: int = 1, works: tuple[str, ...] = WORK_MODES,
+         steady: str = "periodic") -> list[tuple[str, RunSpec]]:
     """(run name, spec) of every run of ``study``, in execution order. The r-th repeat of the
     g-th group (one algorithm/parameterisation/work mode at one speed) gets the seed
     ``seed + 1000 g + r``, so a run's seed does not change with ``runs`` or ``works``."""
     if study not in DEFAULT_BUDGETS:
         raise ParameterError(f"study={study!r} is not one of {', '.join(STUDIES)}")
     base = RunSpec("efficiency", "spline-a", "pso", 0.5, "absolute", budget.population,
-                   budget.iterations, seed)
+                   budget.iterations, seed, steady)
     if study == "efficiency":
         groups = [(f"{work}_{_speed_tag(v)}", dict(desired_speed=v, work=work))
                   for work in WORK_MODES for v in EFFICIENCY_SPEEDS]
@@ -114,7 +114,7 @@ def run_finished(directory: Path, spec: RunSpec) -> bool:
 
 
 def run_study(study: str, out: str | Path, budget: Budget, *, seed: int = 1,
-              works: tuple[str, ...] = WORK_MODES, command: str,
+              works: tuple[str, ...] = WORK_MODES, steady: str = "periodic", command: str,
               executor: Executor | None = None,
               progress: Callable[[str], Callable[[Optimizer], None] | None] | None = None,
               report: Callable[[str, dict | None], None] | None = None) -> None:
@@ -122,7 +122,7 @@ def run_study(study: str, out: str | Path, budget: Budget, *, seed: int = 1,
     per-iteration callback for that run; ``report(name, doc)`` is told each outcome (doc
     None: skipped as already finished)."""
     root = Path(out) / study
-    for name, spec in plan(study, budget, seed, works):
+    for name, spec in plan(study, budget, seed, works, steady):
         directory = root / name
         if run_finished(directory, spec):
             if report is not None:
