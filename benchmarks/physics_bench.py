@@ -1,10 +1,14 @@
-"""Physics benchmark: steady-state gait evaluations per second, batched and single, side by side
-with the thesis's literal method (the 6n-3 system at every step, adaptive RK45).
+"""Physics benchmark: steady-state gait evaluations per second, side by side with the thesis's
+literal method (the 6n-3 system at every step, adaptive RK45), for both ways to the steady
+state: the periodic-orbit solver (cold, and warm-started from a nearby gait as within an
+optimisation run) and the thesis's 1 % rule from rest.
 
-    .venv/bin/python benchmarks/physics_bench.py [--out benchmarks/results/physics.json]
+    .venv/bin/python benchmarks/physics_bench.py [--gaits 2000] [--out benchmarks/results/physics.json]
 
-Everything is measured in one run on the same gaits, so the ratios are fair on a
-noisy machine; each timing is the best of a few repeats.
+Everything is measured in one run on the same random spline-A gaits, so the ratios are fair
+on a noisy machine. A batch's cost is its marginal cost per gait, (t(N) - t(N/10)) / (0.9 N),
+each time the best of a few repeats, so fixed per-call costs do not flatter or hurt. Accuracy
+is judged against the literal method's own converged limit cycle (reference.py).
 """
 from __future__ import annotations
 
@@ -20,9 +24,12 @@ import numpy as np
 
 from swimmer_ros import __version__
 from swimmer_ros.gaits import SplineA
-from swimmer_ros.physics.evaluate import SimSettings, steady_state
+from swimmer_ros.physics.evaluate import STEADY_COLUMNS, SimSettings, limit_cycles
 from swimmer_ros.physics.params import SwimmerParams
-from swimmer_ros.physics.reference import steady_state_reference
+from swimmer_ros.physics.reference import limit_cycle_reference, steady_state_reference
+
+TARGETS = {"speedup": 3000, "speed_rel_diff": 1e-3, "power_rel_diff": 5e-3}
+_CYCLES = STEADY_COLUMNS.index("cycles")
 
 
 def _gaits(n: int, seed: int) -> list[SplineA]:
@@ -30,6 +37,15 @@ def _gaits(n: int, seed: int) -> list[SplineA]:
     rng = np.random.default_rng(seed)
     return [SplineA(nodes=rng.uniform(0.02, 0.6, 5), wavelength=rng.uniform(0.6, 2.0),
                     period=rng.uniform(1.0, 2.0)) for _ in range(n)]
+
+
+def _neighbours(gaits: list[SplineA], seed: int) -> list[SplineA]:
+    """Each gait moved a little (1 % of its values), as a particle between two iterations."""
+    rng = np.random.default_rng(seed + 1)
+    return [SplineA(nodes=np.clip(np.array(g.nodes) * (1 + 0.01 * rng.normal(size=5)), 0.0, 1.5),
+                    wavelength=g.wavelength * (1 + 0.01 * rng.normal()),
+                    period=float(np.clip(g.period * (1 + 0.01 * rng.normal()), 1.0, 5.0)))
+            for g in gaits]
 
 
 def _best_time(fn, repeats: int) -> float:
@@ -41,70 +57,102 @@ def _best_time(fn, repeats: int) -> float:
     return best
 
 
+def _marginal(fn, n: int, repeats: int = 3) -> float:
+    """Marginal seconds per gait of fn(k) (evaluates the first k gaits) between n/10 and n."""
+    small = n // 10
+    return (_best_time(lambda: fn(n), repeats) - _best_time(lambda: fn(small), repeats)) / (n - small)
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", default="benchmarks/results/physics.json")
-    ap.add_argument("--batch", type=int, default=200)
+    ap.add_argument("--gaits", type=int, default=2000)
     ap.add_argument("--baseline-gaits", type=int, default=4)
     ap.add_argument("--seed", type=int, default=0)
     args = ap.parse_args()
 
-    params, settings = SwimmerParams(), SimSettings()
-    gaits = _gaits(args.batch, args.seed)
+    params = SwimmerParams()
+    modes = {"periodic": SimSettings(), "thesis": SimSettings(steady="thesis")}
+    gaits = _gaits(args.gaits, args.seed)
     coefs = [g.coefficients(params) for g in gaits]
-    steady_state(coefs[:2], params, settings)          # compile outside the timings
+    moved = [g.coefficients(params) for g in _neighbours(gaits, args.seed)]
+    for settings in modes.values():
+        limit_cycles(coefs[:2], params, settings)          # compile outside the timings
+    load_before = os.getloadavg()
 
-    batch_s = _best_time(lambda: steady_state(coefs, params, settings), 3)
-    batch = steady_state(coefs, params, settings)
-    singles = coefs[:20]
-    single_s = _best_time(lambda: [steady_state([c], params, settings) for c in singles], 2)
+    rows, cycles = limit_cycles(coefs, params, modes["periodic"])
+    thesis_rows = limit_cycles(coefs, params, modes["thesis"])[0]
+    warm_rows = limit_cycles(moved, params, modes["periodic"], cycles)[0]
+    cost = {
+        "periodic_cold": _marginal(lambda k: limit_cycles(coefs[:k], params, modes["periodic"]),
+                                   len(coefs)),
+        "periodic_warm": _marginal(lambda k: limit_cycles(moved[:k], params, modes["periodic"],
+                                                          cycles[:k]), len(coefs)),
+        "thesis": _marginal(lambda k: limit_cycles(coefs[:k], params, modes["thesis"]),
+                            len(coefs)),
+    }
+    periods = {"periodic_cold": float(rows[:, _CYCLES].mean()),
+               "periodic_warm": float(warm_rows[:, _CYCLES].mean()),
+               "thesis": float(thesis_rows[:, _CYCLES].mean())}
 
     base = []
-    for g, c, row in zip(gaits, coefs, batch):
+    for g, c, row, cycle, thesis in zip(gaits, coefs, rows, cycles, thesis_rows):
         if len(base) == args.baseline_gaits:
             break
         t0 = time.perf_counter()
-        ref = steady_state_reference(c, params, tol=settings.tol, rtol=1e-6, atol=1e-9)
+        literal = steady_state_reference(c, params, tol=0.01, rtol=1e-6, atol=1e-9)
         wall = time.perf_counter() - t0
-        base.append({"gait": g.to_dict(), "wall_s": wall, "nfev": ref["nfev"],
-                     "cycles_ref": ref["cycles"], "cycles_fast": int(row[-1]),
-                     "speed_rel_diff": abs(row[0] - ref["speed"]) / ref["speed"],
-                     "power_abs_rel_diff": abs(row[1] - ref["power_abs"]) / ref["power_abs"],
-                     "power_net_rel_diff": abs(row[2] - ref["power_net"]) / abs(ref["power_net"])})
-    base_per_gait = float(np.mean([b["wall_s"] for b in base]))
-    per_gait_batch = batch_s / len(coefs)
-    per_gait_single = single_s / len(singles)
+        # The literal method's own limit cycle, iterated from the kernel's z until it closes.
+        orbit = limit_cycle_reference(c, params, start=cycle[:3], tol=1e-7, rtol=1e-8, atol=1e-11)
+        ref = np.array([orbit["speed"], orbit["power_abs"], orbit["power_net"]])
+        base.append({"gait": g.to_dict(), "literal_thesis_rule_s": wall, "nfev": literal["nfev"],
+                     "literal_cycles": literal["cycles"], "literal_orbit_cycles": orbit["cycles"],
+                     "periodic_rel_diff": (np.abs(row[:3] / ref - 1)).tolist(),
+                     "thesis_rule_rel_diff": (np.abs(thesis[:3] / ref - 1)).tolist(),
+                     "literal_thesis_rule_rel_diff": (np.abs(
+                         np.array([literal["speed"], literal["power_abs"], literal["power_net"]])
+                         / ref - 1)).tolist()})
+    literal_s = float(np.mean([b["literal_thesis_rule_s"] for b in base]))
+    diffs = np.array([b["periodic_rel_diff"] for b in base])
+    thesis_gap = (thesis_rows[:, 0] / rows[:, 0] - 1)
     result = {
         "swimmer_ros": __version__, "machine": platform.machine(), "cpus": os.cpu_count(),
         "numba_threads": numba.config.NUMBA_NUM_THREADS,
-        "settings": {"steps_per_cycle": settings.steps_per_cycle, "tol": settings.tol},
-        "batch_size": len(coefs),
-        "mean_cycles_to_steady": float(batch[:, -1].mean()),
-        "batched_ms_per_gait": 1e3 * per_gait_batch,
-        "batched_gaits_per_s": 1.0 / per_gait_batch,
-        "single_ms_per_gait": 1e3 * per_gait_single,
-        "single_gaits_per_s": 1.0 / per_gait_single,
-        "baseline": {"method": "6n-3 system + scipy RK45 rtol 1e-6 atol 1e-9", "gaits": base,
-                     "s_per_gait": base_per_gait},
-        "speedup_batched_vs_baseline": base_per_gait / per_gait_batch,
-        "speedup_single_vs_baseline": base_per_gait / per_gait_single,
-        "max_speed_rel_diff": max(b["speed_rel_diff"] for b in base),
-        "max_power_abs_rel_diff": max(b["power_abs_rel_diff"] for b in base),
-        "max_power_net_rel_diff": max(b["power_net_rel_diff"] for b in base),
-        "targets": {"speedup": 1000, "speed_rel_diff": 1e-3, "power_rel_diff": 5e-3},
+        "load_average_before": load_before, "load_average_after": os.getloadavg(),
+        "settings": {"steps_per_cycle": modes["periodic"].steps_per_cycle,
+                     "coarse_steps": modes["periodic"].coarse_steps,
+                     "orbit_tol": modes["periodic"].orbit_tol, "thesis_tol": modes["thesis"].tol},
+        "gaits": len(coefs),
+        "ms_per_gait": {k: 1e3 * v for k, v in cost.items()},
+        "periods_per_gait": periods,
+        "status_counts": {k: np.bincount(r[:, STEADY_COLUMNS.index("status")].astype(int),
+                                         minlength=4).tolist()
+                          for k, r in (("periodic_cold", rows), ("periodic_warm", warm_rows),
+                                       ("thesis", thesis_rows))},
+        "thesis_rule_speed_vs_orbit": {"mean": float(thesis_gap.mean()),
+                                       "min": float(thesis_gap.min())},
+        "baseline": {"method": "6n-3 system + scipy RK45 rtol 1e-6 atol 1e-9, thesis 1 % rule",
+                     "accuracy_reference": "6n-3 system + RK45 rtol 1e-8, iterated to its own "
+                                           "limit cycle (change < 1e-7)",
+                     "gaits": base, "s_per_gait": literal_s},
+        "speedup_vs_literal": {k: literal_s / v for k, v in cost.items()},
+        "max_speed_rel_diff": float(diffs[:, 0].max()),
+        "max_power_abs_rel_diff": float(diffs[:, 1].max()),
+        "max_power_net_rel_diff": float(diffs[:, 2].max()),
+        "targets": TARGETS,
     }
     out = Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(json.dumps(result, indent=2) + "\n")
-    print(f"batched: {result['batched_ms_per_gait']:.3f} ms/gait ({result['batched_gaits_per_s']:.0f}/s, "
-          f"{len(coefs)} gaits, {result['mean_cycles_to_steady']:.1f} cycles on average)")
-    print(f"single : {result['single_ms_per_gait']:.3f} ms/gait")
-    print(f"literal 6n-3 + RK45: {base_per_gait:.3f} s/gait")
-    print(f"speed-up batched {result['speedup_batched_vs_baseline']:.0f}x, single "
-          f"{result['speedup_single_vs_baseline']:.0f}x")
-    print(f"max differences vs literal: speed {result['max_speed_rel_diff']:.2e}, power_abs "
-          f"{result['max_power_abs_rel_diff']:.2e}, power_net {result['max_power_net_rel_diff']:.2e}")
-    print(f"written to {out}")
+    for k in cost:
+        print(f"{k:14s}: {1e3 * cost[k]:.3f} ms/gait marginal over {len(coefs)} gaits, "
+              f"{periods[k]:.2f} periods, {result['speedup_vs_literal'][k]:.0f}x the literal method")
+    print(f"literal 6n-3 + RK45 (1 % rule): {literal_s:.3f} s/gait")
+    print(f"periodic vs the literal limit cycle: speed {result['max_speed_rel_diff']:.2e}, power_abs "
+          f"{result['max_power_abs_rel_diff']:.2e}, power_net {result['max_power_net_rel_diff']:.2e} "
+          f"(targets {TARGETS['speed_rel_diff']:g} / {TARGETS['power_rel_diff']:g})")
+    print(f"thesis rule vs the orbit, speed: mean {thesis_gap.mean():+.2%}, worst {thesis_gap.min():+.2%}")
+    print(f"load average {load_before[0]:.2f} -> {os.getloadavg()[0]:.2f}; written to {out}")
 
 
 if __name__ == "__main__":
