@@ -1,12 +1,17 @@
 """Benchmark: one full-size efficiency run (thesis Ch. 4.2: 200 particles x 600 iterations,
 spline-A gait, one speed), its wall time and evaluations per second, and the best fitness
-PSO, GA and CMA-ES reach per evaluation budget on the same problem.
+PSO, GA and CMA-ES reach per evaluation budget on the same problem; and, side by side in the
+same run, PSO with each steady-state solver: the thesis's 1 % rule, the periodic orbit cold
+(the default), and the periodic orbit warm-started from the previous iteration's cycles.
 
     .venv/bin/python benchmarks/optim_bench.py [--speed 0.5] [--population 200]
-        [--iterations 600] [--algorithms pso,ga,cmaes] [--out benchmarks/results/optim.json]
+        [--iterations 600] [--algorithms pso,ga,cmaes] [--solvers thesis,periodic,warm]
+        [--out benchmarks/results/optim.json]
 
 Prints a summary and writes JSON. The thesis took 10-15 hours per run; the target here is
-under 3 minutes. The machine's load average is recorded, since other work shares the cores.
+under 25 s for one PSO run. The machine's load average is recorded, since other work shares
+the cores. Every optimum is re-scored on the limit cycle (periodic, cold), so the solvers'
+optima compare on one footing.
 """
 from __future__ import annotations
 
@@ -15,6 +20,7 @@ import json
 import os
 import platform
 import time
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -25,11 +31,15 @@ from swimmer_ros.optimization.runs import RunSpec
 from swimmer_ros.optimization.studies import EFFICIENCY_SPEEDS
 
 BUDGET_FRACTIONS = (0.05, 0.1, 0.25, 0.5, 0.75, 1.0)
-TARGET_SECONDS = 180.0
+TARGET_SECONDS = 25.0
+SOLVERS = {"thesis": ("thesis", False), "periodic": ("periodic", False),
+           "warm": ("periodic", True)}
 
 
-def _one(spec: RunSpec) -> dict:
+def _one(spec: RunSpec, warm: bool = False) -> dict:
     objective = spec.objective_fn()
+    if warm:
+        objective = replace(objective, warm_start=True)
     optimizer = spec.optimizer()
     objective(optimizer.ask()[:2])   # compile/load the kernel outside the timing
     start = time.perf_counter()
@@ -42,7 +52,10 @@ def _one(spec: RunSpec) -> dict:
         k = int(np.searchsorted(evals, fraction * evals[-1]))
         per_budget[str(int(evals[min(k, evals.size - 1)]))] = float(best[min(k, best.size - 1)])
     steady = objective.details(result.best_x[None, :])[0]
-    return {"algorithm": spec.algorithm, "seconds": seconds, "evaluations": result.evaluations,
+    on_orbit = replace(spec, steady="periodic").objective_fn()
+    return {"algorithm": spec.algorithm, "steady": spec.steady, "warm_start": warm,
+            "fitness_on_limit_cycle": float(on_orbit(result.best_x[None, :])[0]),
+            "seconds": seconds, "evaluations": result.evaluations,
             "evaluations_per_second": result.evaluations / seconds,
             "best_fitness": result.best_fitness, "best_fitness_per_evaluations": per_budget,
             "best_speed": float(steady[0]), "best_x": result.best_x.tolist()}
@@ -54,24 +67,32 @@ def main() -> int:
     p.add_argument("--population", type=int, default=200)
     p.add_argument("--iterations", type=int, default=600)
     p.add_argument("--algorithms", default="pso,ga,cmaes")
+    p.add_argument("--solvers", default="thesis,periodic,warm",
+                   help="PSO runs with these steady-state solvers: " + ", ".join(SOLVERS))
     p.add_argument("--seed", type=int, default=1)
     p.add_argument("--out", default=str(Path(__file__).parent / "results" / "optim.json"))
     args = p.parse_args()
     load_before = os.getloadavg()
     runs = []
-    for algorithm in args.algorithms.split(","):
+    jobs = [(a, "periodic", False) for a in args.algorithms.split(",") if a]
+    jobs += [("pso", *SOLVERS[s]) for s in args.solvers.split(",") if s
+             and ("pso", *SOLVERS[s]) not in jobs]
+    for algorithm, steady, warm in jobs:
         spec = RunSpec("efficiency", "spline-a", algorithm, args.speed, "absolute",
-                       args.population, args.iterations, args.seed)
-        row = _one(spec)
+                       args.population, args.iterations, args.seed, steady)
+        row = _one(spec, warm)
         runs.append(row)
-        print(f"{algorithm:6s} {row['seconds']:7.1f} s  {row['evaluations_per_second']:7.0f} evals/s  "
-              f"best {row['best_fitness']:.6g}  (target < {TARGET_SECONDS:.0f} s: "
+        label = f"{algorithm} {steady}{' warm' if warm else ''}"
+        print(f"{label:20s} {row['seconds']:7.1f} s  {row['evaluations_per_second']:7.0f} evals/s  "
+              f"best {row['best_fitness']:.6g} (on the limit cycle {row['fitness_on_limit_cycle']:.6g}, "
+              f"speed {row['best_speed']:.6f})  (target < {TARGET_SECONDS:.0f} s: "
               f"{'met' if row['seconds'] < TARGET_SECONDS else 'missed'})", flush=True)
     print("best fitness per evaluation budget:")
     budgets = list(runs[0]["best_fitness_per_evaluations"])
     print("  evaluations " + " ".join(f"{b:>10s}" for b in budgets))
     for row in runs:
-        print(f"  {row['algorithm']:11s} " + " ".join(
+        label = f"{row['algorithm']} {row['steady'][:4]}{' warm' if row['warm_start'] else ''}"
+        print(f"  {label:11s} " + " ".join(
             f"{v:10.5g}" for v in row["best_fitness_per_evaluations"].values()))
     doc = {"benchmark": "optim", "problem": {"objective": "efficiency", "parameterisation": "spline-a",
                                              "work": "absolute", "desired_speed": args.speed,
