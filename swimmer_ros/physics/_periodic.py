@@ -44,7 +44,8 @@ from swimmer_ros.physics._kernel import (
 N_CYCLE = 12
 _FD_STEP = 1e-6      # relative forward-difference step of the Jacobian
 _VELOCITY_FLOOR = 1e-6   # [m/s] scale floor of the residual, for gaits that barely move
-PRE_ITERATIONS = 2
+PRE_ITERATIONS = 2       # plain iterations before a cold Jacobian, see _broyden
+MAX_HALVINGS = 3
 COARSE_TOL = 1e-2        # the coarse level only has to land within the fine level's reach
 
 
@@ -188,17 +189,21 @@ def _broyden(z, J, frames, rates, dt, p, W, tol, max_evals, record, rec, jpow):
         if not _fd_jacobian(z, g, frames, rates, dt, p, W, J, rec, jpow):
             return STATUS_DIVERGED, math.inf, evals + 3
         evals += 3
-        if record:   # the perturbed periods overwrote the record of the period from z
-            _period_map(z, frames, rates, dt, p, W, g, record, rec, jpow)
-            evals += 1
     while residual > tol:
         if evals >= max_evals:
             return STATUS_NOT_CONVERGED, residual, evals
         if not _solve3(J, g, step):
             return STATUS_NOT_CONVERGED, residual, evals
-        z_new[:] = z + step
-        evals += 1
-        if not _period_map(z_new, frames, rates, dt, p, W, g_new, record, rec, jpow):
+        # A step into a state the integrator cannot follow is halved (a few times) before
+        # the gait is called divergent.
+        for _ in range(MAX_HALVINGS + 1):
+            z_new[:] = z + step
+            evals += 1
+            ok = _period_map(z_new, frames, rates, dt, p, W, g_new, record, rec, jpow)
+            if ok:
+                break
+            step *= 0.5
+        if not ok:
             return STATUS_DIVERGED, math.inf, evals
         # Broyden's rank-one update makes J consistent with the step just taken.
         ss = step[0] * step[0] + step[1] * step[1] + step[2] * step[2]
