@@ -28,30 +28,47 @@ gait_generator:
   ros__parameters:
     publish_rate: 10.0            # refresh when no set point arrives [Hz of sim time]
     horizon: 0.6                  # [s] (also the slack for late deliveries)
-    point_interval: 0.2           # [s] (quintic: < 1e-3 of the amplitude at 1.5 Hz)
+    point_interval: 0.05          # [s] (quintic between points: the 0.1 s command followers need < 0.1 s)
     link_length: 0.1              # must match the plant's swimmer.link_length [m]
     joint_prefix: joint_
     set_point_time_constant: 0.1  # [s]
     frequency_time_constant: 0.1
     offset_time_constant: 0.2
-    engagement_time_constant: 0.3
+    engagement_time_constant: 0.12
+    brake_time_constant: 0.1      # blend into the table's braking gait [s]
     max_offset: 0.3               # [rad]
 
 speed_controller:
   ros__parameters:
+    controller: feedforward       # or thesis (Fig. 5.8 as published, with the pid.* gains)
     pid.kp: 3.0                   # [s/m]   thesis Ch. 5.4.1
     pid.ki: 1.5                   # [1/m]
     pid.kd: 0.1                   # [s^2/m]
     pid.derivative_time_constant: 0.05
     pid.output_min: 0.0
     pid.output_max: 1.0
-    frequency_rate: 0.5           # [Hz/s]
+    frequency_rate: 0.5           # [Hz/s] thesis controller only
+    feedforward.pid.kp: 5.5       # [s/m] effort around the table's efficient set point
+    feedforward.pid.ki: 0.5       # [1/m]
+    feedforward.pid.kd: 0.0
+    feedforward.pid.derivative_time_constant: 0.05
+    feedforward.pid.output_min: -2.0
+    feedforward.pid.output_max: 1.0   # 1: the acceleration gait
+    feedforward.pid.integral_limit: 0.1
+    feedforward.brake_onset: 0.3
+    feedforward.brake_span: 1.5
+    feedforward.brake_damping: 2.0    # [s^2/m]
+    feedforward.shrink_gain: 0.15
+    feedforward.prediction: 0.6
+    feedforward.slope_time_constant: 0.1  # [s]
     max_speed: 1.5                # largest accepted goal [m/s]
 
 navigator:
   ros__parameters:
-    lead_distance: 1.0            # R* [m]
-    k_gamma: 0.15                 # thesis
+    turning: anticipate           # R* = max(lead_distance, lead_time * speed); thesis: fixed R*
+    lead_distance: 1.0            # R* [m] (anticipate: its floor)
+    lead_time: 2.5                # [s], anticipate only
+    k_gamma: 0.25                 # thesis: 0.15 (with turning: thesis)
     gamma_max: 0.2                # [rad]
     gamma_sign: 1
     max_speed_ratio: 3.0
@@ -59,3 +76,4 @@ navigator:
     max_speed: 1.5                # [m/s]
     acceptance_radius: 0.5        # [m] (a Path cannot carry it; set it per mission)
     progress_rate: 2.0            # [Hz of sim time]
+    max_coordinate: 10000.0       # missions with a waypoint's |x| or |y| beyond it are refused [m]

@@ -2,18 +2,20 @@
 from __future__ import annotations
 
 import argparse
-import json
 from pathlib import Path
 
+from swimmer_ros.control.closed_loop import LoopConfig
 from swimmer_ros.control.mission_file import load_mission
+from swimmer_ros.control.speed import CONTROLLERS, SpeedControllerParams
 from swimmer_ros.errors import SwimmerError
 from swimmer_ros.gaits.table import GaitTable
 from swimmer_ros.resources import config_path
 from swimmer_ros.scenarios.runner import SCENARIOS, run_scenarios
+from swimmer_ros.scenarios.summary import format_summary
 
 NAME = "scenario"
-HELP = ("Run the closed-loop scenarios (speed steps, efficient-only steps, waypoint mission) and "
-        "write metrics (JSON) and plots (PNG).")
+HELP = ("Run the closed-loop scenarios (speed steps up and down, transitions, steady-state ripple "
+        "sweep, efficient-only steps, waypoint mission) and write metrics (JSON) and plots (PNG).")
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
@@ -22,8 +24,18 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--table", help="gait table YAML (default: the package's config/gait_table.yaml)")
     p.add_argument("--mission", help="mission YAML (default: config/mission_fig513.yaml)")
     p.add_argument("--out", default="out/scenarios", help="output directory (default out/scenarios)")
-    p.add_argument("--duration", type=float, default=20.0, help="length of each speed step [s]")
+    p.add_argument("--duration", type=float, default=20.0,
+                   help="length of each speed phase (a step up, each side of a step down, each "
+                        "transition) [s] (default 20)")
+    p.add_argument("--steady", type=float, default=80.0,
+                   help="ripple sweep: time swum at each speed before its last 5 s are measured [s] "
+                        "(default 80: the slowest gait takes over 40 s to settle)")
     p.add_argument("--timeout", type=float, default=180.0, help="longest mission [s]")
+    p.add_argument("--controller", help=f"speed controller, one of {', '.join(CONTROLLERS)} "
+                                        f"(default {SpeedControllerParams().controller})")
+    p.add_argument("--compare", action="store_true",
+                   help="run every speed controller; results side by side in scenarios.json, "
+                        "each one's plots in OUT/NAME/, and comparison.png")
 
 
 def run(args: argparse.Namespace) -> int:
@@ -33,8 +45,13 @@ def run(args: argparse.Namespace) -> int:
     if unknown:
         raise SwimmerError(f"unknown scenario(s) {', '.join(unknown)}; valid: {', '.join(SCENARIOS)}, all")
     which = SCENARIOS if not args.which or "all" in args.which else tuple(args.which)
+    if args.compare and args.controller:
+        raise SwimmerError("--compare runs every controller; leave out --controller")
+    # The controller's name is checked where it is defined, with the valid names listed.
+    speed = SpeedControllerParams(**({"controller": args.controller} if args.controller else {}))
     out = Path(args.out)
-    summary = run_scenarios(table, plan, out, which, args.duration, args.timeout)
-    print(json.dumps(summary, indent=2))
-    print(f"metrics and plots written to {out}/")
+    summary = run_scenarios(table, plan, out, which, args.duration, args.timeout, args.steady,
+                            LoopConfig(speed=speed), CONTROLLERS if args.compare else ())
+    print(format_summary(summary))
+    print(f"metrics (scenarios.json) and plots written to {out}/")
     return 0

@@ -3,7 +3,9 @@
 Wraps :class:`~swimmer_ros.control.navigator.Navigator` (virtual swimmer, thesis
 Ch. 5.4.2), fed with the centre-of-mass position from ``odom`` and the
 cycle-averaged heading and speed of :class:`~swimmer_ros.control.feedback.SwimmerFeedback`
-(window: one period of ``gait/frequency``). A mission is a ``mission``
+(window: one period of ``gait/frequency``); parameter ``turning`` picks how the
+lead R* is set (``anticipate``, scheduled with speed, or ``thesis``, fixed; see
+:class:`~swimmer_ros.control.navigator.NavigatorGains`). A mission is a ``mission``
 nav_msgs/Path in frame ``odom`` (or no frame); each pose's ``position.z`` is a
 desired speed [m/s] (see :mod:`swimmer_ros.nodes.conversions`: 0 on a pose
 before the last = ``default_speed``; on the last pose, the speed after
@@ -36,14 +38,19 @@ from std_srvs.srv import Trigger
 
 from swimmer_ros.control.feedback import SwimmerFeedback
 from swimmer_ros.control.filters import ControlInputError
-from swimmer_ros.control.navigator import Mission, Navigator, NavigatorGains
+from swimmer_ros.control.navigator import TURNING, Mission, Navigator, NavigatorGains
 from swimmer_ros.errors import ParameterError, SwimmerError, check_range
 from swimmer_ros.nodes import conversions as conv
 from swimmer_ros.nodes import qos
 from swimmer_ros.nodes.parameters import ParameterBinding, Spec, build_dataclass, dataclass_specs
+from swimmer_ros.nodes.publisher_watch import watch_publishers
 
 _GAIN_DOCS = {
-    "lead_distance": ("R*, distance the virtual swimmer keeps ahead [m]", 0.0, 100.0),
+    "turning": (f"how R* is set, one of {', '.join(TURNING)}: anticipate scales it with "
+                f"speed (lead_time), thesis keeps lead_distance", None, None),
+    "lead_distance": ("R*, distance the virtual swimmer keeps ahead (anticipate: at least) [m]",
+                      0.0, 100.0),
+    "lead_time": ("anticipate: R* = max(lead_distance, lead_time * speed) [s]", 0.0, 60.0),
     "k_gamma": ("heading gain K_gamma [rad/rad]", 0.0, 100.0),
     "gamma_max": ("limit on the turning offset [rad]", 0.0, math.pi / 2),
     "gamma_sign": ("+1 thesis sign of gamma, -1 flipped", -1, 1),
@@ -56,12 +63,13 @@ class NavigatorNodeSettings:
     """default_speed [m/s] for poses with z = 0; max_speed [m/s] largest accepted;
     acceptance_radius [m] completes the mission (a Path cannot carry it; default half a body
     length; passing the last waypoint completes it as well, see Mission); progress_rate [Hz of
-    sim time]."""
+    sim time]; max_coordinate [m]: missions with a waypoint's |x| or |y| beyond it are refused."""
 
     default_speed: float = 0.5
     max_speed: float = 1.5
     acceptance_radius: float = 0.5
     progress_rate: float = 2.0
+    max_coordinate: float = 1.0e4
 
     def __post_init__(self) -> None:
         o = "NavigatorNodeSettings"
@@ -70,6 +78,7 @@ class NavigatorNodeSettings:
                     low_open=True)
         check_range(o, "acceptance_radius", self.acceptance_radius, 0.0, 100.0, "m", low_open=True)
         check_range(o, "progress_rate", self.progress_rate, 0.0, 100.0, "Hz", low_open=True)
+        check_range(o, "max_coordinate", self.max_coordinate, 0.0, 1.0e7, "m", low_open=True)
 
 
 @dataclass(frozen=True)
@@ -85,6 +94,8 @@ _SETTINGS_DOCS = {
     "max_speed": ("largest waypoint speed accepted [m/s]", 0.0, 10.0),
     "acceptance_radius": ("distance to the last waypoint that completes a mission [m]", 0.0, 100.0),
     "progress_rate": ("navigator/progress rate [Hz of simulated time]", 0.0, 100.0),
+    "max_coordinate": ("missions with a waypoint's |x| or |y| beyond this are refused [m]", 0.0,
+                       1.0e7),
 }
 
 
@@ -108,6 +119,7 @@ class NavigatorNode(Node):
 
     def __init__(self, **kwargs: Any) -> None:
         super().__init__("navigator", **kwargs)
+        watch_publishers(self)
         self._params = ParameterBinding(self, _specs(), navigator_config, self._reconfigure)
         self._feedback = SwimmerFeedback(self._params.config.feedback_max_period)
         self._navigator: Navigator | None = None
@@ -169,6 +181,12 @@ class NavigatorNode(Node):
             if bad.size:
                 check_range("mission", f"speed of waypoint {int(bad[0])}", float(speeds[bad[0]]),
                             0.0, cfg.settings.max_speed, "m/s", error=ParameterError)
+            # (NaN and inf are Mission's to refuse, as not finite)
+            far = np.where(np.isfinite(waypoints), np.abs(waypoints), 0.0).max(axis=1)
+            if far.max() > cfg.settings.max_coordinate:
+                i = int(np.argmax(far))
+                check_range("mission", f"|x|, |y| of waypoint {i}", float(far[i]), 0.0,
+                            cfg.settings.max_coordinate, "m", error=ParameterError)
             mission = Mission(waypoints, speeds, cfg.settings.acceptance_radius)
         except SwimmerError as exc:
             self._refuse(str(exc))
