@@ -9,7 +9,8 @@ from swimmer_ros.cli.main import main
 from swimmer_ros.errors import ParameterError
 from swimmer_ros.optimization.objectives import EfficiencyObjective
 from swimmer_ros.optimization.runs import RunSpec
-from swimmer_ros.physics.evaluate import SimSettings
+from swimmer_ros.optimization.warm import NearestCycles
+from swimmer_ros.physics.evaluate import N_CYCLE, STEADY_COLUMNS, SimSettings
 
 SLOW = ["--gait", "exponential", "--period", "2", "--amplitude", "0.002", "--exponent", "5",
         "--wavelength", "1.3", "--json"]
@@ -57,3 +58,16 @@ def test_warm_started_objective_scores_like_a_cold_one_for_less():
     assert cycles.mean() < 0.8 * cold.details(moved)[:, 11].mean()
     with pytest.raises(ParameterError, match="warm_start needs settings.steady='periodic'"):
         EfficiencyObjective("spline-a", 0.5, settings=SimSettings(steady="thesis"), warm_start=True)
+
+
+def test_nearest_cycles_hands_out_the_nearest_converged_cycle_within_the_radius():
+    warm = NearestCycles([0.0, 0.0], [1.0, 2.0], radius=0.25)
+    assert np.isnan(warm.guess(np.zeros((2, 2)))).all()          # nothing kept yet
+    rows = np.zeros((3, len(STEADY_COLUMNS)))
+    rows[:2, STEADY_COLUMNS.index("converged")] = 1.0            # the third did not converge
+    cycles = np.arange(3.0 * N_CYCLE).reshape(3, N_CYCLE)
+    warm.keep(np.array([[0.1, 0.2], [0.9, 1.8], [0.5, 1.0]]), rows, cycles)
+    got = warm.guess(np.array([[0.12, 0.22], [0.85, 1.9], [0.5, 1.0], [0.5, 0.2]]))
+    np.testing.assert_array_equal(got[0], cycles[0])
+    np.testing.assert_array_equal(got[1], cycles[1])
+    assert np.isnan(got[2]).all() and np.isnan(got[3]).all()   # unconverged / too far
