@@ -7,7 +7,7 @@ import pytest
 
 from swimmer_ros.cli.main import main
 
-KEYS = {"speed", "power_abs", "power_net", "te_abs", "te_net", "strouhal", "t_steady"}
+KEYS = {"speed", "power_abs", "power_net", "te_abs", "te_net", "strouhal"}   # t_steady: NaN on the orbit
 
 
 def _run(capsys, *argv):
@@ -98,7 +98,7 @@ def test_refused_gaits_in_a_batch_carry_no_numbers(tmp_path, capsys):
                     '{"gait": "exponential"}\n')
     code, out, _ = _run(capsys, "evaluate", "--batch", str(path))
     refused, steady = (json.loads(line) for line in out.splitlines())
-    assert code == 0 and refused["status"] == "joint_limit" and steady["status"] == "steady"
+    assert code == 0 and refused["status"] == "joint_limit" and steady["status"] == "limit_cycle"
     assert all(refused[k] is None for k in KEYS) and "max_joint_angle" in refused["reason"]
     assert all(isinstance(steady[k], float) for k in KEYS)
 

@@ -45,7 +45,7 @@ def test_gaits_beyond_the_limit_are_not_simulated_and_the_rest_are_unchanged():
     beyond = Exponential(amplitude=0.334, exponent=9.03)   # in range, ~1000 rad at the tail
     rows = steady_state([inside, beyond, inside], PARAMS)
     assert statuses(rows, PARAMS).tolist() == [STEADY, JOINT_LIMIT, STEADY]
-    assert np.array_equal(rows[0], steady_state([inside], PARAMS)[0])
+    assert np.array_equal(rows[0], steady_state([inside], PARAMS)[0], equal_nan=True)
     assert rows[1, STEADY_COLUMNS.index("cycles")] == 0 and np.isnan(rows[1, 0])
     refused = steady_state_dicts([beyond], PARAMS)[0]
     assert refused["status"] == "joint_limit" and refused["speed"] is None

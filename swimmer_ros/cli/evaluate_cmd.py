@@ -10,7 +10,13 @@ from dataclasses import fields
 from swimmer_ros.cli import exit_codes
 from swimmer_ros.errors import SwimmerError, check_range
 from swimmer_ros.gaits.families import GAIT_FAMILIES, Gait, gait_from_dict
-from swimmer_ros.physics.evaluate import SimSettings, maneuver_metrics, simulate, steady_state_dicts
+from swimmer_ros.physics.evaluate import (
+    STEADY_MODES,
+    SimSettings,
+    maneuver_metrics,
+    simulate,
+    steady_state_dicts,
+)
 from swimmer_ros.physics.limits import MAX_JOINT_ANGLE, JointLimits
 from swimmer_ros.physics.params import ACCEL_PERP_MODES, INERTIA_MODES, LATERAL_DRAG_MODES, SwimmerParams
 from swimmer_ros.yaml_io import load_yaml
@@ -59,6 +65,12 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    help="gaits asking for a larger |joint angle| are refused before simulating "
                         f"(the plant node's limit; default {MAX_JOINT_ANGLE:g} rad; inf: none, "
                         "as in the thesis)")
+    s.add_argument("--steady", choices=STEADY_MODES, default=SimSettings.steady,
+                   help="the periodic orbit itself (default; closed to --orbit-tol) or the "
+                        "thesis's rule (--tol, from rest)")
+    s.add_argument("--orbit-tol", type=float, default=SimSettings.orbit_tol,
+                   help="relative change of the head-frame velocity over one period at which "
+                        "the orbit counts as closed (default 1e-8)")
     s.add_argument("--window", type=float,
                    help="also report start-from-rest acceleration metrics over this many seconds "
                         f"(default {_ACCELERATION_WINDOW} s for the acceleration gait)")
@@ -127,7 +139,8 @@ def run(args: argparse.Namespace) -> int:
     params = SwimmerParams(n_links=args.links, accel_perp=args.a_perp,
                            lateral_drag=args.lateral_drag, inertia=args.inertia)
     settings = SimSettings(steps_per_cycle=args.steps_per_cycle, tol=args.tol,
-                           max_cycles=args.max_cycles)
+                           max_cycles=args.max_cycles, steady=args.steady,
+                           orbit_tol=args.orbit_tol)
     limits = JointLimits(args.max_joint_angle)
     given = [name for name in _GAIT_OPTIONS if getattr(args, name) is not None]
     if args.batch and args.gait_file:
@@ -147,7 +160,7 @@ def run(args: argparse.Namespace) -> int:
     for gait, row in zip(gaits, rows):
         window = args.window if args.window is not None else (
             _ACCELERATION_WINDOW if gait.name == "acceleration" else None)
-        if window is not None and row["status"] in ("steady", "no_steady_state"):
+        if window is not None and row["status"] not in ("joint_limit", "diverged"):
             traj = simulate([gait], window, params, settings.steps_per_cycle)[0]
             row.update(maneuver_metrics(traj, window))
     if args.batch:
@@ -166,6 +179,6 @@ def run(args: argparse.Namespace) -> int:
     if row["status"] == "diverged":
         print(f"swimmer evaluate: diverged: {row['reason']}; no metrics", file=sys.stderr)
         return exit_codes.NO_RESULT
-    if row["status"] == "no_steady_state":
+    if not row["converged"]:
         print(f"  warning: no steady state: {row['reason']}", file=sys.stderr)
     return exit_codes.OK

@@ -9,6 +9,7 @@ from pathlib import Path
 from swimmer_ros.cli import exit_codes
 from swimmer_ros.cli._optimization import (
     add_execution_arguments,
+    add_steady_argument,
     check_execution,
     command_line,
     executor_from,
@@ -44,6 +45,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--work", choices=[*WORK_MODES, "both"], default="both",
                    help="efficiency study: which work mode(s) (default both)")
     p.add_argument("--seed", type=int, default=1, help="seed of a study's first run (k-th: +k)")
+    add_steady_argument(p)
     add_execution_arguments(p)
     p.add_argument("--distribute", choices=("runs", "populations"),
                    help="with --scheduler: send whole runs to the cluster, 10 iterations a "
@@ -136,7 +138,7 @@ def _here(args: argparse.Namespace, order: list, budgets: dict[str, Budget], out
         try:
             for study, study_works in order:
                 run_study(study, out, budgets[study], seed=args.seed, works=study_works,
-                          command=command, executor=executor,
+                          steady=args.steady, command=command, executor=executor,
                           progress=_bars(study, budgets[study], show, closers),
                           report=_reporter(study, problems))
         finally:
@@ -152,7 +154,8 @@ def _on_cluster(args: argparse.Namespace, order: list, budgets: dict[str, Budget
     for study, study_works in order:
         reporters[study] = _reporter(study, problems)
         for name, spec, directory, finished in study_runs(study, out, budgets[study],
-                                                          seed=args.seed, works=study_works):
+                                                          seed=args.seed, works=study_works,
+                                                          steady=args.steady):
             if finished:
                 reporters[study](name, None)
             else:

@@ -37,9 +37,11 @@ from swimmer_ros.optimization.parameterisations import (
     Parameterisation,
     get_parameterisation,
 )
+from swimmer_ros.optimization.warm import NearestCycles
 from swimmer_ros.physics.evaluate import (
     STEADY_COLUMNS,
     SimSettings,
+    limit_cycles,
     maneuver_metrics,
     simulate,
     statuses,
@@ -88,7 +90,9 @@ class EfficiencyObjective:
     """Transport economy at a desired speed (eqs. 3.1-3.2), maximised.
 
     parameterisation: a name from ``PARAMETERISATIONS``; desired_speed V_d [m/s];
-    work: "absolute" (eq. 2.27) or "net". ``details(x)`` returns the steady-state rows.
+    work: "absolute" (eq. 2.27) or "net"; warm_start: start each limit cycle from that of the
+    nearest point of the previous call (optimization/warm.py: faster, but no longer
+    bit-identical across resume or executors). ``details(x)`` returns the steady-state rows.
     """
 
     parameterisation: str
@@ -97,6 +101,8 @@ class EfficiencyObjective:
     params: SwimmerParams = field(default_factory=SwimmerParams)
     settings: SimSettings = field(default_factory=SimSettings)
     limits: JointLimits = field(default_factory=JointLimits)
+    warm_start: bool = False
+    _warm: NearestCycles | None = field(default=None, init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
         check_range("EfficiencyObjective", "desired_speed", self.desired_speed, 0.0, 5.0, "m/s",
@@ -108,6 +114,11 @@ class EfficiencyObjective:
         if space.name in MANOEUVRES:
             raise ParameterError(f"EfficiencyObjective: the {space.name} parameterisation "
                                  f"belongs to the {space.name} objective")
+        if self.warm_start:
+            if self.settings.steady != "periodic":
+                raise ParameterError("EfficiencyObjective: warm_start needs settings.steady="
+                                     f"'periodic', got {self.settings.steady!r}")
+            object.__setattr__(self, "_warm", NearestCycles(space.low, space.high))
 
     @property
     def space(self) -> Parameterisation:
@@ -115,8 +126,13 @@ class EfficiencyObjective:
 
     def details(self, x: np.ndarray) -> np.ndarray:
         """Steady-state rows (n, len(STEADY_COLUMNS)) of the gaits x (n, d)."""
-        return steady_state(self.space.coefficients(x, self.params), self.params, self.settings,
-                            self.limits)
+        coefs = self.space.coefficients(x, self.params)
+        if self._warm is None:
+            return steady_state(coefs, self.params, self.settings, self.limits)
+        rows, cycles = limit_cycles(coefs, self.params, self.settings, self._warm.guess(x),
+                                    self.limits)
+        self._warm.keep(x, rows, cycles)
+        return rows
 
     def fitness_from(self, rows: np.ndarray) -> np.ndarray:
         """Fitness (n,) from steady-state rows."""

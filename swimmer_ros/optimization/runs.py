@@ -55,7 +55,7 @@ from swimmer_ros.optimization.objectives import (
     make_objective,
 )
 from swimmer_ros.optimization.parameterisations import PARAMETERISATIONS, ga_bits
-from swimmer_ros.physics.evaluate import steady_state_dicts
+from swimmer_ros.physics.evaluate import STEADY_MODES, SimSettings, steady_state_dicts
 
 CHECKPOINT_EVERY = 10   # iterations between checkpoints
 # The penalty (eq. 3.2) leaves an optimum a hair below V_d (1e-5 m/s short costs 1 in
@@ -74,7 +74,9 @@ class RunSpec:
     """objective: "efficiency" | "acceleration" | "braking"; parameterisation: a PARAMETERISATIONS
     name; algorithm: "pso" | "ga" | "cmaes"; desired_speed [m/s] (efficiency; braking: the
     speed it brakes from; acceleration: None);
-    work: "absolute" | "net" (efficiency); population and iterations: the budget; seed."""
+    work: "absolute" | "net" (efficiency); population and iterations: the budget; seed;
+    steady: how the steady state is found, a STEADY_MODES name ("thesis" for a spec.json
+    written before the periodic solver, which has no such key)."""
 
     objective: str
     parameterisation: str
@@ -84,10 +86,12 @@ class RunSpec:
     population: int
     iterations: int
     seed: int
+    steady: str = "periodic"
 
     def __post_init__(self) -> None:
         for name, allowed in (("objective", OBJECTIVES), ("parameterisation", PARAMETERISATIONS),
-                              ("algorithm", available_optimizers()), ("work", WORK_MODES)):
+                              ("algorithm", available_optimizers()), ("work", WORK_MODES),
+                              ("steady", STEADY_MODES)):
             if getattr(self, name) not in allowed:
                 raise ParameterError(f"RunSpec: {name}={getattr(self, name)!r} is not one of "
                                      f"{', '.join(allowed)}")
@@ -113,13 +117,16 @@ class RunSpec:
     @classmethod
     def from_dict(cls, data: dict, where: str = "run spec") -> RunSpec:
         names = {f.name for f in fields(cls)}
+        if isinstance(data, dict) and "steady" not in data:
+            data = {**data, "steady": "thesis"}
         if not isinstance(data, dict) or set(data) != names:
             raise RunError(f"{where}: expected the keys {', '.join(sorted(names))}")
         return cls(**data)
 
     def objective_fn(self) -> EfficiencyObjective | AccelerationObjective:
         return make_objective(self.objective, self.parameterisation,
-                              desired_speed=self.desired_speed, work=self.work)
+                              desired_speed=self.desired_speed, work=self.work,
+                              settings=SimSettings(steady=self.steady))
 
     def optimizer(self) -> Optimizer:
         space = self.objective_fn().space
@@ -175,7 +182,7 @@ def gait_metrics(spec: RunSpec, best_x: np.ndarray) -> dict:
     if spec.objective == "braking":
         return {"maneuver": objective.details(best_x[None, :])[0]}
     gait = objective.space.gait(best_x)
-    steady = steady_state_dicts([gait])[0]
+    steady = steady_state_dicts([gait], settings=SimSettings(steady=spec.steady))[0]
     steady["frequency"] = 1.0 / gait.period
     if isinstance(objective, AccelerationObjective):
         return {"maneuver": objective.details(best_x[None, :])[0], "steady": steady}
