@@ -24,7 +24,6 @@ from __future__ import annotations
 
 import math
 import time
-from collections import deque
 from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
@@ -41,17 +40,15 @@ from std_srvs.srv import Trigger
 from trajectory_msgs.msg import JointTrajectory
 from visualization_msgs.msg import MarkerArray
 
-from swimmer_ros.control.trajectory import TrajectoryError, TrajectoryFollower
-from swimmer_ros.errors import ParameterError, SimulationError, check_range
+from swimmer_ros.control.trajectory import TrajectoryError
+from swimmer_ros.errors import ParameterError, check_range
 from swimmer_ros.nodes import conversions as conv
 from swimmer_ros.nodes import qos
 from swimmer_ros.nodes.parameters import ParameterBinding, Spec, build_dataclass, dataclass_specs
 from swimmer_ros.nodes.publisher_watch import watch_publishers
 from swimmer_ros.physics.params import SwimmerParams
-from swimmer_ros.physics.simulator import Swimmer
-
-_MAX_CATCH_UP = 4      # chunks stepped in one timer callback before the backlog is dropped
-_LATENCY_WINDOW = 4096
+from swimmer_ros.sim.pacing import Pacer
+from swimmer_ros.sim.plant import Limits, PlantCore
 
 
 @dataclass(frozen=True)
@@ -160,16 +157,19 @@ def plant_config(values: Mapping[str, Any]) -> PlantConfig:
 
 
 class PlantNode(Node):
-    """The swimmer plant (see the module doc)."""
+    """The swimmer plant (see the module doc); its logic is :class:`PlantCore` and
+    :class:`Pacer`, this class converts messages."""
 
     def __init__(self, **kwargs: Any) -> None:
         super().__init__("plant", **kwargs)
         watch_publishers(self)
         self._params = ParameterBinding(self, _specs(), plant_config, self._reconfigure)
         cfg = self._params.config
+        s = cfg.settings
         self._names = conv.joint_names(cfg.joint_prefix, cfg.swimmer.n_joints)
-        self._steps = max(1, int(round(cfg.settings.period / cfg.settings.step_size)))
-        self._reset_swimmer(t0=0.0)
+        head = np.array([s.initial_x, s.initial_y, s.initial_heading, 0.0, 0.0, 0.0])
+        self._core = PlantCore(cfg.swimmer, head, s.period,
+                               max(1, int(round(s.period / s.step_size))))
 
         quiet = qos.quiet_pub()
         self._pub_clock = self.create_publisher(ClockMsg, "/clock", 10, **quiet)
@@ -183,99 +183,58 @@ class PlantNode(Node):
         self.create_service(Trigger, "~/reset", self._on_reset)
 
         self._wall = Clock(clock_type=ClockType.STEADY_TIME)
-        self._odom_wall: dict[int, float] = {}
-        self._odom_order: deque[int] = deque(maxlen=64)
-        self._latencies: deque[float] = deque(maxlen=_LATENCY_WINDOW)
-        self.counters = {"trajectories": 0, "refused": 0, "late": 0, "overruns": 0,
-                         "simulation_errors": 0, "lockstep_timeouts": 0}
-        self._published_wall = time.monotonic()
-        self._answered = False
+        self._pacer = Pacer(s.period / s.real_time_factor, s.lockstep, s.lockstep_timeout)
         self._next_marker = 0.0
         self._timer = None
         self._start_pacing()
-        self._diag_anchor = (time.monotonic(), self._sim.t)
+        self._diag_anchor = (time.monotonic(), self._core.t)
         self.create_timer(1.0, self._publish_diagnostics, clock=self._wall)
-        self._publish(self._sim.sample(self._follower.sample))
+        self._publish(self._core.sample())
         self.get_logger().info(
-            f"plant: {cfg.swimmer.n_links} links, step {cfg.settings.period / self._steps:g} s, "
-            f"publishing at {cfg.settings.publish_rate:g} Hz sim, real-time factor "
-            f"{cfg.settings.real_time_factor:g}")
-
-    # -- stepping ---------------------------------------------------------------------------
+            f"plant: {cfg.swimmer.n_links} links, step {s.period / self._core.steps:g} s, "
+            f"publishing at {s.publish_rate:g} Hz sim, real-time factor "
+            f"{s.real_time_factor:g}")
 
     @property
     def sim_time(self) -> float:
-        return self._sim.t
+        return self._core.t
+
+    @property
+    def counters(self) -> dict[str, int]:
+        return {**self._core.counters, "overruns": self._pacer.overruns,
+                "lockstep_timeouts": self._pacer.lockstep_timeouts}
 
     def latencies(self) -> list[float]:
-        """Odometry publish -> trajectory arrival, wall seconds, for trajectories stamped with
-        an odometry time (most recent ``_LATENCY_WINDOW``)."""
-        return list(self._latencies)
-
-    def _reset_swimmer(self, t0: float) -> None:
-        cfg = self._params.config
-        s = cfg.settings
-        head = np.array([s.initial_x, s.initial_y, s.initial_heading, 0.0, 0.0, 0.0])
-        self._sim = Swimmer(cfg.swimmer, head=head, t0=t0)
-        self._follower = TrajectoryFollower(cfg.swimmer.n_joints)
+        """Odometry publish -> trajectory arrival, wall seconds (see PlantCore.latencies)."""
+        return self._core.latencies()
 
     def _start_pacing(self) -> None:
         s = self._params.config.settings
-        self._chunk_wall = s.period / s.real_time_factor
-        self._next_due = time.monotonic() + self._chunk_wall
+        self._pacer.configure(s.period / s.real_time_factor, s.lockstep, s.lockstep_timeout)
         if self._timer is not None:
             self.destroy_timer(self._timer)
-        self._timer = self.create_timer(self._chunk_wall, self._tick, clock=self._wall)
+        self._timer = self.create_timer(self._pacer.chunk_wall, self._tick, clock=self._wall)
 
     def _reconfigure(self, cfg: PlantConfig) -> None:
         self._start_pacing()
 
     def _tick(self) -> None:
-        now = time.monotonic()
-        s = self._params.config.settings
-        if s.lockstep:
-            if now < self._next_due - 0.25 * self._chunk_wall:
-                return
-            if not self._answered and now - self._published_wall < s.lockstep_timeout:
-                return   # _on_trajectory steps on as soon as the answer arrives
-            if not self._answered:
-                self.counters["lockstep_timeouts"] += 1
-            self._next_due = max(self._next_due + self._chunk_wall, now)
+        for _ in range(self._pacer.tick()):
             self._advance()
-            return
-        done = 0
-        while now >= self._next_due - 0.25 * self._chunk_wall and done < _MAX_CATCH_UP:
-            self._advance()
-            self._next_due += self._chunk_wall
-            done += 1
-        if now - self._next_due > _MAX_CATCH_UP * self._chunk_wall:
-            self.counters["overruns"] += 1
-            self._next_due = now + self._chunk_wall
 
     def _advance(self) -> None:
-        period = self._params.config.settings.period
-        dt = period / self._steps
-        target = self._sim.t + period
-        try:
-            sample = self._sim.advance(dt, self._steps, self._follower.sample)
-        except SimulationError as exc:
-            self.counters["simulation_errors"] += 1
-            self.get_logger().error(f"simulation failed ({exc}); swimmer reset to its initial pose")
-            self._reset_swimmer(t0=target)
-            sample = self._sim.sample(self._follower.sample)
+        sample, error = self._core.advance()
+        if error is not None:
+            self.get_logger().error(f"simulation failed ({error}); swimmer reset to its "
+                                    "initial pose")
         self._publish(sample)
 
     def _publish(self, sample) -> None:
         cfg = self._params.config
         stamp = conv.to_stamp(sample.t)
         self._pub_clock.publish(conv.to_clock(sample.t))   # first: nodes stamp with it
-        key = conv.stamp_ns(stamp)
-        if len(self._odom_order) == self._odom_order.maxlen:
-            self._odom_wall.pop(self._odom_order[0], None)
-        self._odom_order.append(key)
-        self._odom_wall[key] = time.perf_counter()
-        self._published_wall = time.monotonic()
-        self._answered = False
+        self._core.published(conv.stamp_ns(stamp))
+        self._pacer.published()
         self._pub_odom.publish(conv.to_odometry(sample, stamp, cfg.frame_id, cfg.child_frame_id))
         # messages nobody listens to are not built (the controllers need only clock and odom)
         if self._pub_joints.get_subscription_count():
@@ -294,60 +253,53 @@ class PlantNode(Node):
     def _on_trajectory(self, msg: JointTrajectory) -> None:
         arrival = time.perf_counter()
         s = self._params.config.settings
-        now = self._sim.t
         try:
             trajectory = conv.from_joint_trajectory(msg, self._names)
-            peak = float(np.abs(trajectory.positions).max())
-            if peak > s.max_joint_angle:
-                raise TrajectoryError(f"a joint angle of {peak:.3g} rad exceeds max_joint_angle="
-                                      f"{s.max_joint_angle:g} rad")
-            if trajectory.start > now + s.max_lead:
-                raise TrajectoryError(
-                    f"stamp {trajectory.start:.3f} s is {trajectory.start - now:.3f} s ahead of the "
-                    f"plant clock ({now:.3f} s, max_lead={s.max_lead:g} s): are all nodes running "
-                    f"with use_sim_time:=true?")
-            self._follower.set_trajectory(trajectory, now)
         except TrajectoryError as exc:
-            self.counters["refused"] += 1
-            self.get_logger().warning(f"trajectory refused: {exc}", throttle_duration_sec=1.0)
+            self._core.counters["refused"] += 1
+            self._refused(exc)
             return
-        self.counters["trajectories"] += 1
-        if trajectory.start > 0.0 and now - trajectory.start >= s.period - 1e-9:
-            self.counters["late"] += 1
-        sent = self._odom_wall.get(conv.stamp_ns(msg.header.stamp))
-        if sent is not None:
-            self._latencies.append(arrival - sent)
-        self._answered = True
-        if s.lockstep and time.monotonic() >= self._next_due - 0.25 * self._chunk_wall:
-            self._next_due = max(self._next_due + self._chunk_wall, time.monotonic())
+        try:
+            self._core.accept(trajectory, Limits(s.max_joint_angle, s.max_lead),
+                              conv.stamp_ns(msg.header.stamp), arrival)
+        except TrajectoryError as exc:
+            self._refused(exc)
+            return
+        if self._pacer.answered():
             self._advance()
 
+    def _refused(self, exc: TrajectoryError) -> None:
+        self.get_logger().warning(f"trajectory refused: {exc}", throttle_duration_sec=1.0)
+
     def _on_reset(self, request: Trigger.Request, response: Trigger.Response) -> Trigger.Response:
-        self._reset_swimmer(t0=self._sim.t)
+        self._core.reset()
         response.success = True
-        response.message = f"swimmer reset to its initial pose at t={self._sim.t:.3f} s"
+        response.message = f"swimmer reset to its initial pose at t={self._core.t:.3f} s"
         self.get_logger().info(response.message)
         return response
 
     def _publish_diagnostics(self) -> None:
         wall0, sim0 = self._diag_anchor
         wall = time.monotonic()
-        achieved = (self._sim.t - sim0) / max(wall - wall0, 1e-9)
-        self._diag_anchor = (wall, self._sim.t)
-        lat = np.array(self._latencies) * 1e3 if self._latencies else np.array([math.nan])
-        values = {"sim_time": f"{self._sim.t:.3f}", "real_time_factor":
+        t = self._core.t
+        achieved = (t - sim0) / max(wall - wall0, 1e-9)
+        self._diag_anchor = (wall, t)
+        latencies = self._core.latencies()
+        lat = np.array(latencies) * 1e3 if latencies else np.array([math.nan])
+        counters = self.counters
+        values = {"sim_time": f"{t:.3f}", "real_time_factor":
                   f"{self._params.config.settings.real_time_factor:g}",
                   "achieved_real_time_factor": f"{achieved:.3f}",
                   "latency_median_ms": f"{np.median(lat):.3f}",
                   "latency_p99_ms": f"{np.percentile(lat, 99):.3f}",
-                  **{k: str(v) for k, v in self.counters.items()}}
-        late = self.counters["late"] + self.counters["overruns"]
+                  **{k: str(v) for k, v in counters.items()}}
+        late = counters["late"] + counters["overruns"]
         status = DiagnosticStatus(
             level=DiagnosticStatus.WARN if late else DiagnosticStatus.OK, name="plant",
             message="deadlines missed" if late else "ok", hardware_id="swimmer",
             values=[KeyValue(key=k, value=v) for k, v in values.items()])
         msg = DiagnosticArray(status=[status])
-        msg.header.stamp = conv.to_stamp(self._sim.t)
+        msg.header.stamp = conv.to_stamp(t)
         self._pub_diag.publish(msg)
 
 

@@ -1,0 +1,114 @@
+"""The simulated plant without ROS: the swimmer, the trajectory it follows, the refusal
+of trajectories, the counters, the odometry -> trajectory latencies and the reset.
+
+Simulated time starts at ``t0`` and only moves forward: a reset puts the swimmer back
+at its initial pose, at rest, at the current time, and so does a failed simulation step
+(its chunk's time is kept, so the clock never stalls or runs back).
+"""
+from __future__ import annotations
+
+import time
+from collections import deque
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+
+from swimmer_ros.control.trajectory import Trajectory, TrajectoryError, TrajectoryFollower
+from swimmer_ros.errors import SimulationError
+from swimmer_ros.physics.params import SwimmerParams
+from swimmer_ros.physics.simulator import Swimmer, SwimmerSample
+
+LATENCY_WINDOW = 4096   # latencies kept
+_ODOM_KEPT = 64         # odometry send times kept for matching answers
+COUNTERS = ("trajectories", "refused", "late", "simulation_errors")
+
+
+@dataclass(frozen=True)
+class Limits:
+    """max_joint_angle [rad]: trajectories beyond it are refused; max_lead [s]: trajectories
+    stamped further ahead of the plant clock are refused."""
+
+    max_joint_angle: float
+    max_lead: float
+
+
+class PlantCore:
+    """``advance() -> sample`` one publish period; ``accept(trajectory, ...)`` or a
+    TrajectoryError naming the reason. ``clock``: wall seconds for the latencies."""
+
+    def __init__(self, swimmer: SwimmerParams, head: np.ndarray, period: float, steps: int,
+                 t0: float = 0.0, clock: Callable[[], float] = time.perf_counter) -> None:
+        self._params = swimmer
+        self._head = np.array(head, dtype=float)
+        self.period = float(period)
+        self.steps = int(steps)
+        self._clock = clock
+        self.counters = dict.fromkeys(COUNTERS, 0)
+        self._odom_wall: dict[object, float] = {}
+        self._odom_order: deque[object] = deque(maxlen=_ODOM_KEPT)
+        self._latencies: deque[float] = deque(maxlen=LATENCY_WINDOW)
+        self.reset(t0)
+
+    @property
+    def t(self) -> float:
+        """Simulated time [s]."""
+        return self.sim.t
+
+    def reset(self, t0: float | None = None) -> None:
+        """The swimmer at its initial pose, at rest, at ``t0`` [s] (default: now), following
+        no trajectory."""
+        self.sim = Swimmer(self._params, head=self._head, t0=self.t if t0 is None else t0)
+        self.follower = TrajectoryFollower(self._params.n_joints)
+
+    def sample(self) -> SwimmerSample:
+        return self.sim.sample(self.follower.sample)
+
+    def advance(self) -> tuple[SwimmerSample, SimulationError | None]:
+        """One publish period; on a simulation error the swimmer is reset at the period's end
+        and the error returned beside the reset sample."""
+        target = self.t + self.period
+        try:
+            return self.sim.advance(self.period / self.steps, self.steps, self.follower.sample), None
+        except SimulationError as exc:
+            self.counters["simulation_errors"] += 1
+            self.reset(target)
+            return self.sample(), exc
+
+    def published(self, key: object) -> None:
+        """An odometry with stamp ``key`` went out now (answers stamped with it are timed)."""
+        if len(self._odom_order) == self._odom_order.maxlen:
+            self._odom_wall.pop(self._odom_order[0], None)
+        self._odom_order.append(key)
+        self._odom_wall[key] = self._clock()
+
+    def latencies(self) -> list[float]:
+        """Odometry publish -> trajectory arrival [wall s], most recent ``LATENCY_WINDOW``."""
+        return list(self._latencies)
+
+    def accept(self, trajectory: Trajectory, limits: Limits, key: object = None,
+               arrival: float | None = None) -> None:
+        """Follow ``trajectory`` from now, or raise TrajectoryError (counted as refused).
+        ``key``: the stamp it answers; ``arrival``: its arrival [wall s] (default: now)."""
+        arrival = self._clock() if arrival is None else arrival
+        now = self.t
+        try:
+            peak = float(np.abs(trajectory.positions).max())
+            if peak > limits.max_joint_angle:
+                raise TrajectoryError(f"a joint angle of {peak:.3g} rad exceeds max_joint_angle="
+                                      f"{limits.max_joint_angle:g} rad")
+            if trajectory.start > now + limits.max_lead:
+                raise TrajectoryError(
+                    f"stamp {trajectory.start:.3f} s is {trajectory.start - now:.3f} s ahead of the "
+                    f"plant clock ({now:.3f} s, max_lead={limits.max_lead:g} s): are all nodes "
+                    f"running with use_sim_time:=true?")
+            self.follower.set_trajectory(trajectory, now)
+        except TrajectoryError:
+            self.counters["refused"] += 1
+            raise
+        self.counters["trajectories"] += 1
+        if trajectory.start > 0.0 and now - trajectory.start >= self.period - 1e-9:
+            self.counters["late"] += 1   # a full control period after its stamp
+        sent = self._odom_wall.get(key)
+        if sent is not None:
+            self._latencies.append(arrival - sent)
