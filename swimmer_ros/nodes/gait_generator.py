@@ -33,6 +33,7 @@ from std_msgs.msg import Float64, Float64MultiArray
 from trajectory_msgs.msg import JointTrajectory
 
 from swimmer_ros.control.gait_generator import GaitGenerator, GaitGeneratorParams
+from swimmer_ros.control.restarts import GaitLoop
 from swimmer_ros.control.trajectory import Trajectory
 from swimmer_ros.errors import ParameterError, SwimmerError, check_range
 from swimmer_ros.gaits.table import GaitTable
@@ -46,6 +47,7 @@ from swimmer_ros.nodes.parameters import (
     gait_table_specs,
 )
 from swimmer_ros.nodes.publisher_watch import watch_publishers
+from swimmer_ros.nodes.time_jumps import on_time_going_back
 
 _GENERATOR_DOCS = {
     "set_point_time_constant": ("set point smoothing time constant [s]", 0.0, 10.0),
@@ -122,9 +124,9 @@ class GaitGeneratorNode(Node):
         self._params = ParameterBinding(self, _specs(), gait_generator_config, self._reconfigure)
         cfg = self._params.config
         self._names = conv.joint_names(cfg.joint_prefix, cfg.table.n_joints)
-        self._generator = self._new_generator()
+        self._loop = GaitLoop(self._new_generator)
         self._command = {"set_point": 0.0, "frequency": 0.0, "offset": 0.0, "brake": 0.0}
-        self._last_publish = -math.inf
+        self._time_jump = on_time_going_back(self, self._loop.restart)
         self._pub = self.create_publisher(JointTrajectory, "joint_trajectory", qos.COMMAND,
                                           **qos.quiet_pub())
         self.create_subscription(Float64MultiArray, "gait/speed_command", self._on_speed_command,
@@ -163,7 +165,7 @@ class GaitGeneratorNode(Node):
 
     def _refresh(self) -> None:
         period = 1.0 / self._params.config.trajectory.publish_rate
-        if self._now() >= self._last_publish + 0.999 * period:
+        if self._loop.refresh_due(self._now(), period):
             self.publish_trajectory()
 
     def _now(self) -> float:
@@ -175,13 +177,8 @@ class GaitGeneratorNode(Node):
         t = self._now()
         c = self._command
         try:
-            try:
-                result = self._generator.command(t, **c)
-            except ParameterError:   # the clock went backwards (simulation restarted)
-                self.get_logger().warning(f"time went back to {t:.3f} s; gait restarted")
-                self._generator = self._new_generator()
-                result = self._generator.command(t, **c)
-            trajectory = Trajectory.from_motion(self._generator.joints_at, t, settings.horizon,
+            result = self._loop.command(t, **c)
+            trajectory = Trajectory.from_motion(self._loop.generator.joints_at, t, settings.horizon,
                                                 settings.point_interval, include_start=False)
         except SwimmerError as exc:
             self.get_logger().error(f"no trajectory: {exc}", throttle_duration_sec=1.0)
@@ -191,7 +188,7 @@ class GaitGeneratorNode(Node):
             self.get_logger().warning("command corrected: " + "; ".join(result.reasons),
                                       throttle_duration_sec=1.0)
         self._pub.publish(conv.to_joint_trajectory(trajectory, self._names))
-        self._last_publish = t
+        self._loop.published(t)
 
 
 def main(args: list[str] | None = None) -> int:

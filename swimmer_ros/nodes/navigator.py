@@ -36,14 +36,15 @@ from rclpy.node import Node
 from std_msgs.msg import Float64
 from std_srvs.srv import Trigger
 
-from swimmer_ros.control.feedback import SwimmerFeedback
 from swimmer_ros.control.filters import ControlInputError
 from swimmer_ros.control.navigator import TURNING, Mission, Navigator, NavigatorGains
+from swimmer_ros.control.restarts import NavigationLoop
 from swimmer_ros.errors import ParameterError, SwimmerError, check_range
 from swimmer_ros.nodes import conversions as conv
 from swimmer_ros.nodes import qos
 from swimmer_ros.nodes.parameters import ParameterBinding, Spec, build_dataclass, dataclass_specs
 from swimmer_ros.nodes.publisher_watch import watch_publishers
+from swimmer_ros.nodes.time_jumps import on_time_going_back
 
 _GAIN_DOCS = {
     "turning": (f"how R* is set, one of {', '.join(TURNING)}: anticipate scales it with "
@@ -121,11 +122,10 @@ class NavigatorNode(Node):
         super().__init__("navigator", **kwargs)
         watch_publishers(self)
         self._params = ParameterBinding(self, _specs(), navigator_config, self._reconfigure)
-        self._feedback = SwimmerFeedback(self._params.config.feedback_max_period)
-        self._navigator: Navigator | None = None
+        self._loop = NavigationLoop(self._params.config.feedback_max_period)
+        self._time_jump = on_time_going_back(self, self._loop.restart)
         self._frequency = 0.0
         self._position: tuple[float, float] | None = None
-        self._next_progress = -math.inf
         self.last_output = None
         self._pub_speed = self.create_publisher(Float64, "speed_goal", qos.COMMAND,
                                                 **qos.quiet_pub())
@@ -138,6 +138,10 @@ class NavigatorNode(Node):
         self.create_subscription(Float64, "gait/frequency", self._on_frequency, qos.COMMAND,
                                  **qos.quiet_sub())
         self.create_service(Trigger, "~/cancel", self._on_cancel)
+
+    @property
+    def _navigator(self) -> Navigator | None:
+        return self._loop.navigator
 
     @property
     def active(self) -> bool:
@@ -191,8 +195,7 @@ class NavigatorNode(Node):
         except SwimmerError as exc:
             self._refuse(str(exc))
             return
-        self._navigator = Navigator(mission, cfg.gains)
-        self._next_progress = -math.inf
+        self._loop.start(Navigator(mission, cfg.gains))
         self.last_output = None
         text = (f"mission accepted: {len(waypoints)} waypoints, "
                 f"{self._navigator.path_length:.2f} m")
@@ -201,7 +204,7 @@ class NavigatorNode(Node):
 
     def _on_cancel(self, request: Trigger.Request, response: Trigger.Response) -> Trigger.Response:
         was = self.active
-        self._navigator = None
+        self._loop.start(None)
         self._pub_speed.publish(conv.to_float64(0.0))
         self._pub_offset.publish(conv.to_float64(0.0))
         response.success = True
@@ -212,29 +215,26 @@ class NavigatorNode(Node):
     def _on_odom(self, msg: Odometry) -> None:
         t, x, y, yaw, vx, vy = conv.odometry_motion(msg)
         try:
-            feedback = self._feedback.update(t, vx, vy, yaw, self._frequency)
+            feedback = self._loop.feedback(t, vx, vy, yaw, self._frequency)
             self._position = (x, y)
             if self._navigator is None:
                 return
-            out = self._navigator.update(x, y, feedback.heading, feedback.speed, t)
-        except ControlInputError as exc:   # time ran backwards (plant restarted) or bad odometry
+            out = self._loop.update(x, y, feedback, t)
+        except ControlInputError as exc:   # bad odometry (time going back restarts the loop)
             self.get_logger().warning(f"odometry refused ({exc}); feedback restarted",
                                       throttle_duration_sec=1.0)
-            self._feedback = SwimmerFeedback(self._params.config.feedback_max_period)
-            if self._navigator is not None:
-                self._navigator.reset()
+            self._loop.restart()
             return
         self.last_output = out
         self._pub_speed.publish(conv.to_float64(out.desired_speed))
         self._pub_offset.publish(conv.to_float64(out.gamma))
         k = len(self._navigator.mission.waypoints)
         if out.complete:
-            self._navigator = None
+            self._loop.start(None)
             text = f"mission complete at t={t:.2f} s"
             self.get_logger().info(text)
             self._pub_progress.publish(conv.to_progress(out, k, text))
-        elif t >= self._next_progress:
-            self._next_progress = t + 1.0 / self._params.config.settings.progress_rate
+        elif self._loop.progress_due(t, self._params.config.settings.progress_rate):
             self._pub_progress.publish(conv.to_progress(
                 out, k, f"to waypoint {out.waypoint_index} of {k - 1}, "
                         f"{out.distance_to_go:.2f} m to go"))

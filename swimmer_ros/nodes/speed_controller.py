@@ -27,15 +27,10 @@ from nav_msgs.msg import Odometry
 from rclpy.node import Node
 from std_msgs.msg import Float64, Float64MultiArray
 
-from swimmer_ros.control.feedback import SwimmerFeedback
 from swimmer_ros.control.filters import ControlInputError
 from swimmer_ros.control.pid import PidGains
-from swimmer_ros.control.speed import (
-    CONTROLLERS,
-    FeedforwardParams,
-    SpeedControllerParams,
-    make_speed_controller,
-)
+from swimmer_ros.control.restarts import SpeedLoop
+from swimmer_ros.control.speed import CONTROLLERS, FeedforwardParams, SpeedControllerParams
 from swimmer_ros.errors import ParameterError, SwimmerError, check_range
 from swimmer_ros.gaits.table import GaitTable
 from swimmer_ros.nodes import conversions as conv
@@ -48,6 +43,7 @@ from swimmer_ros.nodes.parameters import (
     gait_table_specs,
 )
 from swimmer_ros.nodes.publisher_watch import watch_publishers
+from swimmer_ros.nodes.time_jumps import on_time_going_back
 
 _PID_DOCS = {
     "kp": ("proportional gain K_P [s/m]", 0.0, 1e3),
@@ -125,10 +121,9 @@ class SpeedControllerNode(Node):
         watch_publishers(self)
         self._params = ParameterBinding(self, _specs(), speed_controller_config, self._reconfigure)
         cfg = self._params.config
-        self._controller = make_speed_controller(cfg.table, cfg.controller)
-        self._feedback = SwimmerFeedback(cfg.feedback_max_period)
+        self._loop = SpeedLoop(cfg.table, cfg.controller, cfg.feedback_max_period)
+        self._time_jump = on_time_going_back(self, self._loop.restart)
         self._goal = 0.0
-        self._frequency = 0.0
         self.last_command = None
         self._pub_command = self.create_publisher(Float64MultiArray, "gait/speed_command",
                                                   qos.COMMAND, **qos.quiet_pub())
@@ -144,8 +139,7 @@ class SpeedControllerNode(Node):
         return self._goal
 
     def _reconfigure(self, cfg: SpeedControllerConfig) -> None:
-        self._controller = make_speed_controller(cfg.table, cfg.controller)
-        self._controller.reset(min(self._frequency, cfg.table.frequency_limit))
+        self._loop.retune(cfg.controller)
         self.get_logger().info(f"speed controller {cfg.controller.controller!r} retuned; "
                                "restarted")
 
@@ -163,19 +157,15 @@ class SpeedControllerNode(Node):
     def _on_odom(self, msg: Odometry) -> None:
         t, _x, _y, yaw, vx, vy = conv.odometry_motion(msg)
         try:
-            feedback = self._feedback.update(t, vx, vy, yaw, self._frequency)
-            command = self._controller.update(self._goal, feedback.speed, t)
-        except ControlInputError as exc:   # time ran backwards (plant restarted) or bad odometry
+            command = self._loop.update(self._goal, t, vx, vy, yaw)
+        except ControlInputError as exc:   # bad odometry (time going back restarts the loop)
             self.get_logger().warning(f"odometry refused ({exc}); controller restarted",
                                       throttle_duration_sec=1.0)
-            self._feedback = SwimmerFeedback(self._params.config.feedback_max_period)
-            self._controller.reset()
-            self._frequency = 0.0
+            self._loop.restart()
             return
         except SwimmerError as exc:
             self.get_logger().error(f"controller error: {exc}", throttle_duration_sec=1.0)
             return
-        self._frequency = command.frequency
         self.last_command = command
         self._pub_command.publish(conv.to_labelled(
             {"set_point": command.set_point, "frequency": command.frequency,
