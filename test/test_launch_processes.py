@@ -243,3 +243,29 @@ def test_two_demos_at_once_both_complete_on_their_own_domains(tmp_path):
         assert metrics["kind"] == "mission" and metrics["completed"] is True, out
         assert 2.0 < metrics["path_length"] < 4.0, metrics
         assert "publishers (" not in (run_dir / "logs" / "plant.log").read_text()
+
+
+def test_a_plant_restart_under_a_running_mission_restarts_every_node(tmp_path):
+    """SIGKILL the plant mid-mission; respawned, its clock starts again at 0. Every node
+    restarts on the backwards jump: progress goes on at once (it was silent until sim time
+    passed the old time), and the swimmer swims again."""
+    launcher = _Launcher(tmp_path, "-r", "2", "--respawn", "--respawn-delay", "0.5",
+                         "--isolated")
+    domain = int(re.search(r"ROS domain (\d+), discovery LOCALHOST", launcher.text())[1])
+    with contextlib.ExitStack() as stack:
+        stack.callback(launcher.stop)
+        client = stack.enter_context(_client(domain))
+        client.send_mission([(0.0, 0.0, 0.5), (40.0, 0.0, 0.5)], timeout=30.0)
+        assert client.spin_until(lambda: client.snapshot.t > 10.0, 60.0), client.snapshot
+        before = client.snapshot.t
+        os.kill(launcher.pids["plant"], signal.SIGKILL)
+        assert client.spin_until(lambda: client.snapshot.t < 1.0, 30.0), launcher.text()
+        seen = len(client.progress_log)
+        assert client.spin_until(lambda: len(client.progress_log) > seen, 20.0)
+        assert client.snapshot.t < 2.0, (client.snapshot.t, before)  # not ~10 s of silence
+        assert "to waypoint" in client.progress_log[-1].message
+        assert client.spin_until(lambda: client.snapshot.raw_speed > 0.1, 30.0), client.snapshot
+        for name in ("gait_generator", "speed_controller", "navigator"):
+            log = (tmp_path / "logs" / f"{name}.log").read_text()
+            assert "time went back" in log and "restarted" in log, (name, log)
+            assert "Traceback" not in log, (name, log)
