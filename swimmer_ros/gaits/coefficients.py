@@ -6,8 +6,6 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from swimmer_ros.physics import _kernel
-
 
 @dataclass(frozen=True)
 class GaitCoefficients:
@@ -34,6 +32,8 @@ class GaitCoefficients:
 
     def joints(self, t: float) -> np.ndarray:
         """(3, n-1): joint angles [rad], rates [rad/s] and accelerations [rad/s^2] at time t [s]."""
+        from swimmer_ros.physics import _kernel  # compiled: loaded where gaits are simulated
+
         q = np.empty((3, self.n_joints))
         _kernel.gait_joints(self.amplitude, self.phase, self.offset, self.omega, self.ramp_time,
                             float(t), q)

@@ -18,7 +18,6 @@ from dataclasses import dataclass, fields
 from typing import ClassVar
 
 import numpy as np
-from scipy.interpolate import CubicSpline
 
 from swimmer_ros.errors import GaitParameterError, check_range
 from swimmer_ros.gaits.coefficients import GaitCoefficients
@@ -81,6 +80,8 @@ def spline_profile(nodes: tuple[float, ...], params: SwimmerParams, bc: str) -> 
     knots = np.linspace(s[0], s[-1], len(nodes))
     if len(nodes) == 2:
         return np.interp(s, knots, nodes)
+    from scipy.interpolate import CubicSpline  # scipy: loaded only where splines are built
+
     return CubicSpline(knots, nodes, bc_type=bc)(s)
 
 

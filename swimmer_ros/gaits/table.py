@@ -19,14 +19,15 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass, field
+from functools import cached_property
 from pathlib import Path
 
 import numpy as np
 import yaml
-from scipy.interpolate import PchipInterpolator
 
 from swimmer_ros.errors import ParameterError
 from swimmer_ros.gaits.families import JOINT_AMPLITUDE_RANGE, WAVELENGTH_RANGE, WAVENUMBER_RANGE
+from swimmer_ros.gaits.pchip import evaluate, pchip_coefficients
 from swimmer_ros.yaml_io import load_yaml
 
 
@@ -122,8 +123,14 @@ class GaitTable:
                     *WAVENUMBER_RANGE)
             _within("brake_frequency", np.array([float(self.brake_frequency)]), 1e-3,
                     float(self.frequency_limit))
-        object.__setattr__(self, "_amp", PchipInterpolator(self.set_points, self.profiles, axis=0))
-        object.__setattr__(self, "_wl", PchipInterpolator(self.set_points, self.wavelengths))
+
+    @cached_property
+    def _amp(self) -> np.ndarray:   # (4, m, n-1), see pchip
+        return pchip_coefficients(self.set_points, self.profiles)
+
+    @cached_property
+    def _wl(self) -> np.ndarray:    # (4, m)
+        return pchip_coefficients(self.set_points, self.wavelengths)
 
     @property
     def n_joints(self) -> int:
@@ -131,19 +138,18 @@ class GaitTable:
 
     def amplitude(self, set_point: float) -> np.ndarray:
         """Joint amplitudes (n-1,) [rad] at a set point, clipped to [0, 1]."""
-        return self._amp(float(np.clip(set_point, 0.0, 1.0)))
+        return evaluate(self.set_points, self._amp, float(np.clip(set_point, 0.0, 1.0)))
 
     def wavelength(self, set_point: float) -> float:
         """[m]"""
-        return float(self._wl(float(np.clip(set_point, 0.0, 1.0))))
+        return float(evaluate(self.set_points, self._wl, float(np.clip(set_point, 0.0, 1.0))))
 
     def profile_pieces(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """The PCHIP curves as piecewise cubics: breakpoints (m+1,) (the set points) and
         coefficients, highest power first, of the amplitudes (4, m, n-1) and the wavelength
         (4, m); what the gait generator's compiled motion evaluates (PCHIP is C1; its second
         derivative is piecewise continuous)."""
-        return (np.array(self._amp.x), np.ascontiguousarray(self._amp.c),
-                np.ascontiguousarray(self._wl.c))
+        return np.array(self.set_points), self._amp.copy(), self._wl.copy()
 
     @property
     def has_brake(self) -> bool:

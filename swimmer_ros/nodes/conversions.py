@@ -30,6 +30,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
+from typing import TYPE_CHECKING
 
 import numpy as np
 from builtin_interfaces.msg import Time
@@ -45,7 +46,9 @@ from visualization_msgs.msg import Marker, MarkerArray
 from swimmer_ros.control.navigator import NavigatorOutput
 from swimmer_ros.control.trajectory import Trajectory, TrajectoryError
 from swimmer_ros.physics.params import SwimmerParams
-from swimmer_ros.physics.simulator import SwimmerSample
+
+if TYPE_CHECKING:   # the simulator's compiled kernel loads only in the plant
+    from swimmer_ros.physics.simulator import SwimmerSample
 
 POWER_FIELDS = ("net", "abs", "fluid")
 
