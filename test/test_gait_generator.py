@@ -95,3 +95,17 @@ def test_motion_at_many_times_matches_one_at_a_time(table):
                                rtol=0, atol=1e-14)
     with pytest.raises(ValueError, match="before the last command"):
         gen.joints_at(np.array([0.1, 1.0]))
+
+
+def test_plain_python_motion_matches_the_compiled_one(table):
+    """The node's plain-Python kernel and the in-process loop's numba one are one source."""
+    gens = []
+    for compiled in (True, False):
+        gen = GaitGenerator(table, compiled=compiled)
+        gen.command(0.0, 0.2, 0.8, 0.0)
+        gen.command(0.7, 0.9, 1.0, 0.1, 0.0)
+        gens.append(gen)
+    times = np.linspace(0.7, 3.0, 23)
+    np.testing.assert_allclose(gens[0].joints_at(times), gens[1].joints_at(times), rtol=1e-12,
+                               atol=1e-12)
+    assert gens[0].state_at(2.0) == gens[1].state_at(2.0)

@@ -2,23 +2,26 @@
 
 The generator asks for angles, rates and accelerations at every trajectory point
 and, in the in-process loop, at every RK4 stage; in numpy the few dozen small-array
-operations per call cost ~0.2 ms, compiled they cost microseconds.
+operations per call cost ~0.2 ms, compiled they cost microseconds. The functions are
+written once, in the subset of Python numba compiles: run as they are (the gait generator
+node, a dozen points per trajectory, which then need not load numba's ~64 MiB), or
+compiled by :func:`compiled` (the in-process loop).
 
 ``filters`` holds one critically damped follower x'' = w^2 (r - x) - 2 w x' per row
 (set point, frequency, offset, engagement, brake), columns (w, t0, x0, v0, target).
 """
 from __future__ import annotations
 
+import functools
 import math
+import types
 
 import numpy as np
-from numba import njit
 
 SET_POINT, FREQUENCY, OFFSET, ENGAGEMENT, BRAKE = range(5)
 W, T0, X0, V0, TARGET = range(5)
 
 
-@njit(cache=True)
 def _terms(f, t):
     """w, tau = t - t0 and the solution's coefficients: x = target + (a + b tau) e^(-w tau)."""
     w, tau = f[W], t - f[T0]
@@ -26,7 +29,6 @@ def _terms(f, t):
     return w, tau, a, f[V0] + w * a, math.exp(-w * tau)
 
 
-@njit(cache=True)
 def follow(f, t):
     """Value, rate and acceleration of follower row ``f`` at t >= its t0 (closed form)."""
     w, tau, a, b, decay = _terms(f, t)
@@ -34,7 +36,6 @@ def follow(f, t):
             w * (w * (a + b * tau) - 2.0 * b) * decay)
 
 
-@njit(cache=True)
 def follow_integral(f, t):
     """Integral of follower row ``f``'s value from its t0 to t."""
     w, tau, a, b, decay = _terms(f, t)
@@ -42,7 +43,6 @@ def follow_integral(f, t):
             + b * (1.0 - decay * (1.0 + w * tau)) / (w * w))
 
 
-@njit(cache=True)
 def _cubic(c, i, d):
     """Value and first two derivatives of cubic piece i (coefficients c[:, i], highest power
     first, scipy's PPoly layout) at offset d from its breakpoint."""
@@ -50,7 +50,6 @@ def _cubic(c, i, d):
     return ((c3 * d + c2) * d + c1) * d + c0, (3.0 * c3 * d + 2.0 * c2) * d + c1, 6.0 * c3 * d + 2.0 * c2
 
 
-@njit(cache=True)
 def joint_motion(times, filters, phase0, s_joints, knots, amp_c, wl_c, brake_amp, brake_k, out):
     """out (k, 3, n) = angles, rates, accelerations of the n joints at the k times.
 
@@ -100,3 +99,20 @@ def joint_motion(times, filters, phase0, s_joints, knots, amp_c, wl_c, brake_amp
             out[r, 0, j] = e * g + g0
             out[r, 1, j] = de * g + e * dg + dg0
             out[r, 2, j] = dde * g + 2.0 * de * dg + e * ddg + ddg0
+
+
+_FUNCTIONS = ("_terms", "follow", "follow_integral", "_cubic", "joint_motion")
+
+
+@functools.cache
+def compiled() -> types.SimpleNamespace:
+    """This module's functions compiled with numba (loaded on the first call; the machine code
+    is cached on disk). They call one another through a namespace of their own, so the plain
+    functions above stay plain."""
+    from numba import njit
+
+    namespace = dict(globals())
+    for name in _FUNCTIONS:
+        plain = globals()[name]
+        namespace[name] = njit(cache=True)(types.FunctionType(plain.__code__, namespace, name))
+    return types.SimpleNamespace(**{name: namespace[name] for name in _FUNCTIONS})

@@ -83,9 +83,13 @@ class GaitGenerator:
     """Turns (set point, frequency, offset) commands into exact joint motion."""
 
     def __init__(self, table: GaitTable, params: GaitGeneratorParams = GaitGeneratorParams(),
-                 link_length: float = 0.1) -> None:
+                 link_length: float = 0.1, compiled: bool = True) -> None:
+        """compiled: evaluate the motion with numba (microseconds a call, for the in-process
+        loop's every RK4 stage) or in plain Python (a millisecond a trajectory; numba unloaded)."""
         check_range("GaitGenerator", "link_length", link_length, 0.0, 10.0, "m", low_open=True)
         self.table = table
+        self._compiled = compiled
+        self._k = K.compiled() if compiled else K
         self.params = params
         self._s = link_length * np.arange(1, table.n_joints + 1)   # joint body coordinates [m]
         self._pieces = table.profile_pieces()
@@ -114,7 +118,7 @@ class GaitGenerator:
         if table.n_joints != self.n_joints:
             raise ParameterError(f"GaitGenerator.with_table: the table has {table.n_joints} joints, "
                                  f"this generator {self.n_joints}")
-        other = GaitGenerator(table, self.params, 1.0)
+        other = GaitGenerator(table, self.params, 1.0, self._compiled)
         other._s = self._s
         other._filters = self._filters.copy()
         other._t0, other._phase0, other.command_value = self._t0, self._phase0, self.command_value
@@ -157,19 +161,20 @@ class GaitGenerator:
                    (K.BRAKE, applied["brake"]))
         for row, target in targets:   # restart each follower from where it is now
             f = self._filters[row]
-            f[K.X0], f[K.V0], _ = K.follow(f, t)
+            f[K.X0], f[K.V0], _ = self._k.follow(f, t)
             f[K.T0], f[K.TARGET] = t, target
         self.command_value = GaitCommand(**applied)
         return CommandResult(self.command_value, tuple(reasons))
 
     def _phase(self, t: float) -> float:
-        return self._phase0 + 2.0 * math.pi * K.follow_integral(self._filters[K.FREQUENCY], t)
+        return self._phase0 + 2.0 * math.pi * self._k.follow_integral(self._filters[K.FREQUENCY], t)
 
     def state_at(self, t: float) -> GeneratorState:
         f = self._filters
-        return GeneratorState(t, K.follow(f[K.SET_POINT], t)[0], K.follow(f[K.FREQUENCY], t)[0],
-                              K.follow(f[K.OFFSET], t)[0], K.follow(f[K.ENGAGEMENT], t)[0],
-                              self._phase(t), K.follow(f[K.BRAKE], t)[0])
+        follow = self._k.follow
+        return GeneratorState(t, follow(f[K.SET_POINT], t)[0], follow(f[K.FREQUENCY], t)[0],
+                              follow(f[K.OFFSET], t)[0], follow(f[K.ENGAGEMENT], t)[0],
+                              self._phase(t), follow(f[K.BRAKE], t)[0])
 
     def joints_at(self, t: float | np.ndarray) -> np.ndarray:
         """(3, n-1) joint angles [rad], rates [rad/s] and accelerations [rad/s^2] at t [s], or
@@ -179,5 +184,5 @@ class GaitGenerator:
             raise ParameterError(f"GaitGenerator: t={t} s is before the last command at {self._t0} s")
         flat = np.atleast_1d(times)
         out = np.empty((flat.size, 3, self.n_joints))
-        K.joint_motion(flat, self._filters, self._phase0, self._s, *self._pieces, *self._brake, out)
+        self._k.joint_motion(flat, self._filters, self._phase0, self._s, *self._pieces, *self._brake, out)
         return out[0] if times.ndim == 0 else out

@@ -138,7 +138,8 @@ class GaitGeneratorNode(Node):
 
     def _new_generator(self) -> GaitGenerator:
         cfg = self._params.config
-        return GaitGenerator(cfg.table, cfg.generator, cfg.link_length)
+        # plain Python: a dozen points a trajectory cost ~1 ms, and numba is not loaded
+        return GaitGenerator(cfg.table, cfg.generator, cfg.link_length, compiled=False)
 
     def _reconfigure(self, cfg: GaitGeneratorConfig) -> None:
         if self._timer is not None:
