@@ -22,6 +22,12 @@ All of it runs three times in one go, side by side: separate processes on the de
 EventsExecutor, separate processes on rclpy's Python SingleThreadedExecutor
 (``SWIMMER_EXECUTOR=single``), and the four nodes in one process.
 
+First, each node's footprint: its cold start (process start to its first message, each
+node started alone into a graph that already runs the ones it needs) and its memory
+(VmRSS and peak VmHWM, all four nodes running a mission), beside a bare rclpy node's,
+against the targets of issue #16 (speed controller and navigator <= 60 MiB, gait
+generator <= 100 MiB, plant <= 200 MiB, cold start < 2 s).
+
 Before the graph starts, two figures that explain the others: the machine's parallelism
 (two CPU-bound processes against one) and the core's compute per control cycle measured
 in-process (physics chunk, speed update, trajectory), so the rest of each node's CPU is
@@ -37,6 +43,7 @@ import json
 import math
 import os
 import platform
+import subprocess
 import sys
 import tempfile
 import time
@@ -46,8 +53,11 @@ import numpy as np
 import rclpy
 from rcl_interfaces.srv import SetParameters
 from rclpy.parameter import Parameter
+from std_msgs.msg import Float64MultiArray
+from trajectory_msgs.msg import JointTrajectory
 
 from swimmer_ros.gaits.table import GaitTable, GaitTableError
+from swimmer_ros.nodes import qos
 from swimmer_ros.nodes.client import GraphClient
 from swimmer_ros.nodes.launching import GraphOptions, GraphProcesses
 from swimmer_ros.resources import config_path
@@ -59,6 +69,93 @@ _TICK = os.sysconf("SC_CLK_TCK")
 def _cpu_seconds(pid: int) -> float:
     fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
     return (int(fields[11]) + int(fields[12])) / _TICK
+
+
+# issue #16: the most each node may hold [MiB] while swimming; cold start to first message [s]
+MEMORY_TARGETS_MIB = {"plant": 200, "gait_generator": 100, "speed_controller": 60,
+                      "navigator": 60}
+COLD_START_TARGET_S = 2.0
+# each node's first message, the graph it needs already running (the plant needs none)
+_FIRST_MESSAGE = {"plant": ("odom", None), "gait_generator": ("joint_trajectory", JointTrajectory),
+                  "speed_controller": ("gait/speed_command", Float64MultiArray),
+                  "navigator": ("navigator/progress", None)}
+_BARE_NODE = ("import rclpy, sys, time; from rclpy.node import Node; rclpy.init(); "
+              "n = Node('bare_node'); print('up', flush=True); time.sleep(60)")
+
+
+def _memory_mib(pid: int) -> dict[str, float]:
+    """VmRSS (the issue's measure), its peak VmHWM, RssAnon (the process's own pages) and RssFile
+    (mapped files, mostly the ROS and DDS libraries every node shares), and Pss (shared pages
+    split among the processes mapping them) [MiB]."""
+    def kib(path: str) -> dict[str, int]:
+        rows = (line.split(":", 1) for line in Path(path).read_text().splitlines() if ":" in line)
+        return {k: int(v.split()[0]) for k, v in rows if v.strip().endswith("kB")}
+    status, rollup = kib(f"/proc/{pid}/status"), kib(f"/proc/{pid}/smaps_rollup")
+    values = {**{k: status[k] for k in ("VmRSS", "VmHWM", "RssAnon", "RssFile")},
+              "Pss": rollup["Pss"]}
+    return {k: round(v / 1024.0, 1) for k, v in values.items()}
+
+
+def _bare_node_mib() -> dict[str, float]:
+    """A bare rclpy node: the floor under every node's memory."""
+    process = subprocess.Popen([sys.executable, "-c", _BARE_NODE], stdout=subprocess.PIPE,
+                               text=True)
+    try:
+        process.stdout.readline()
+        time.sleep(1.0)
+        return _memory_mib(process.pid)
+    finally:
+        process.kill()
+        process.wait()
+
+
+def footprint(table: Path, goal: float) -> dict:
+    """Cold start and memory of each node process (see the module doc)."""
+    context = rclpy.Context()
+    rclpy.init(context=context)
+    client = GraphClient("ros_bench_footprint", context=context)
+    seen: dict[str, float] = {}
+    for name, (topic, kind) in _FIRST_MESSAGE.items():
+        if kind is not None:
+            client.create_subscription(kind, topic, lambda _m, n=name: seen.setdefault(
+                n, time.monotonic()), qos.COMMAND, **qos.quiet_sub())
+    graphs, cold, out = [], {}, {}
+    log_dir = tempfile.mkdtemp(prefix="ros_bench_footprint_")
+    first = {"plant": lambda: client.odometry_count > 0,
+             "navigator": lambda: bool(client.progress_log)}
+    try:
+        for name in _FIRST_MESSAGE:
+            graph = GraphProcesses(GraphOptions(real_time_factor=1.0, gait_table=table,
+                                                log_dir=log_dir, nodes=(name,)))
+            start = time.monotonic()
+            graph.start()
+            graphs.append(graph)
+            arrived = first.get(name, lambda n=name: n in seen)
+            if name == "navigator":   # it answers a mission, sent once it subscribes
+                client.send_mission([(0.0, 0.0, goal), (100.0, 0.0, goal)], timeout=30.0)
+            if client.spin_until(arrived, 30.0):
+                seen.setdefault(name, time.monotonic())
+                cold[name] = round(seen[name] - start, 3)
+            else:
+                cold[name] = math.inf
+            client.spin_until(lambda: False, 3.0)   # done starting up before the next one starts
+        client.spin_until(lambda: False, 10.0)   # swimming the mission
+        pids = {name: g.processes[name].pid for g in graphs for name in g.processes}
+        memory = {name: _memory_mib(pid) for name, pid in pids.items()}
+        out = {"cold_start_s": cold, "memory_mib": memory, "bare_rclpy_node_mib": _bare_node_mib(),
+               "targets": {"memory_mib": MEMORY_TARGETS_MIB, "cold_start_s": COLD_START_TARGET_S},
+               "met": {name: memory[name]["VmRSS"] <= MEMORY_TARGETS_MIB[name]
+                       and cold[name] < COLD_START_TARGET_S for name in memory},
+               "swimming": client.snapshot.speed > 0.0}
+    finally:
+        client.destroy_node()
+        rclpy.try_shutdown(context=context)
+        for graph in reversed(graphs):
+            graph.stop()
+    print(f"  cold start [s]: {out.get('cold_start_s')}", flush=True)
+    print(f"  VmRSS [MiB]: {({n: m['VmRSS'] for n, m in out.get('memory_mib', {}).items()})}, "
+          f"bare rclpy node {out.get('bare_rclpy_node_mib')}", flush=True)
+    return out
 
 
 def _table() -> tuple[Path, str, float]:
@@ -287,7 +384,17 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--skip-single-process", action="store_true",
                         help="only the separate-process graph")
     parser.add_argument("--out", type=Path, default=RESULTS)
+    parser.add_argument("--footprint-only", action="store_true",
+                        help="only the nodes' cold start and memory, printed (nothing written)")
     args = parser.parse_args(argv)
+    load = os.getloadavg()
+    print(f"node footprint (load average {load[0]:.2f}):", flush=True)
+    os.environ["SWIMMER_EXECUTOR"] = "events"
+    table_path, _, goal = _table()
+    node_footprint = {**footprint(table_path, goal), "load_average_at_start": load}
+    if args.footprint_only:
+        print(json.dumps(node_footprint, indent=2))
+        return 0
     machine = {"parallelism": _parallelism(), "core_compute_per_cycle_us": _compute_per_cycle(_table()[0])}
     print(f"machine: {machine}", flush=True)
     modes = [("separate", "separate processes (one per node), EventsExecutor", False, "events"),
@@ -304,6 +411,7 @@ def main(argv: list[str] | None = None) -> int:
         if not result:
             result = measured
             result["machine"].update(machine)
+            result["node_footprint"] = node_footprint
         else:
             result[key] = measured
     print(f"gait table: {result['gait_table']}; speed goal {result['speed_goal']:.2f} m/s")
