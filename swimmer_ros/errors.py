@@ -32,6 +32,10 @@ def number(value: object) -> str:
     return repr(float(value))
 
 
+class ClusterError(SwimmerError, RuntimeError):
+    """Workers or a scheduler were lost, refused, or made no progress within the timeout."""
+
+
 def check_range(owner: str, name: str, value: float, low: float, high: float,
                 unit: str = "", *, low_open: bool = False, high_open: bool = False,
                 error: type[ParameterError] = ParameterError) -> None:
