@@ -136,6 +136,11 @@ class GaitGeneratorNode(Node):
         self._timer = None
         self._reconfigure(cfg)
 
+    @property
+    def _generator(self) -> GaitGenerator:
+        """The current generator (a new one after time went back)."""
+        return self._loop.generator
+
     def _new_generator(self) -> GaitGenerator:
         cfg = self._params.config
         # plain Python: a dozen points a trajectory cost ~1 ms, and numba is not loaded
@@ -179,7 +184,7 @@ class GaitGeneratorNode(Node):
         c = self._command
         try:
             result = self._loop.command(t, **c)
-            trajectory = Trajectory.from_motion(self._loop.generator.joints_at, t, settings.horizon,
+            trajectory = Trajectory.from_motion(self._generator.joints_at, t, settings.horizon,
                                                 settings.point_interval, include_start=False)
         except SwimmerError as exc:
             self.get_logger().error(f"no trajectory: {exc}", throttle_duration_sec=1.0)
