@@ -18,9 +18,10 @@ gait generator -> trajectory -> plant), then
    control period is skipped by construction) with no real-time cap: the factor achieved
    is the graph's throughput with every deadline met.
 
-All of it runs three times in one go, side by side: separate processes on the default
-EventsExecutor, separate processes on rclpy's Python SingleThreadedExecutor
-(``SWIMMER_EXECUTOR=single``), and the four nodes in one process.
+All of it runs four times in one go, side by side: separate processes on the default
+EventsExecutor, the same with the gait generator's motion compiled (its ``compiled_motion``
+parameter: numba, as before the nodes were slimmed), separate processes on rclpy's Python
+SingleThreadedExecutor (``SWIMMER_EXECUTOR=single``), and the four nodes in one process.
 
 First, each node's footprint: its cold start (process start to its first message, each
 node started alone into a graph that already runs the ones it needs) and its memory
@@ -211,18 +212,19 @@ def _compute_per_cycle(table_path: Path) -> dict:
 
     table = GaitTable.read_yaml(table_path)
     names = conv.joint_names("joint_", table.n_joints)
-    generator = GaitGenerator(table)
-    generator.command(0.0, 0.5, 0.8, 0.0)
+    generators = {compiled: GaitGenerator(table, compiled=compiled) for compiled in (False, True)}
+    for generator in generators.values():
+        generator.command(0.0, 0.5, 0.8, 0.0)
     follower = TrajectoryFollower(table.n_joints)
     swimmer = Swimmer()
     controller = make_speed_controller(table)
     feedback = SwimmerFeedback()
     clock = {"t": 0.0}
 
-    def gait() -> None:
+    def gait(compiled: bool = False) -> None:   # plain Python, as the node runs by default
         msg = conv.to_joint_trajectory(
-            Trajectory.from_motion(generator.joints_at, clock["t"], 0.6, 0.2, include_start=False),
-            names)
+            Trajectory.from_motion(generators[compiled].joints_at, clock["t"], 0.6, 0.2,
+                                   include_start=False), names)
         follower.set_trajectory(conv.from_joint_trajectory(msg, names), clock["t"])
 
     def plant() -> None:
@@ -234,9 +236,9 @@ def _compute_per_cycle(table_path: Path) -> dict:
         controller.update(0.6, fb.speed, clock["t"])
 
     best = {"gait_generator_trajectory": math.inf, "plant_physics_chunk": math.inf,
-            "speed_controller_update": math.inf}
+            "speed_controller_update": math.inf, "gait_generator_trajectory_compiled": math.inf}
     for _ in range(200):   # one cycle after another, so the plant follows a fresh trajectory
-        for name, fn in zip(best, (gait, plant, speed)):
+        for name, fn in zip(best, (gait, plant, speed, lambda: gait(compiled=True))):
             t0 = time.perf_counter()
             fn()
             best[name] = min(best[name], time.perf_counter() - t0)
@@ -290,7 +292,7 @@ def _lockstep(client: GraphClient, window: float) -> dict:
     return out
 
 
-def measure(quick: bool, single_process: bool = False) -> dict:
+def measure(quick: bool, single_process: bool = False, parameters: dict | None = None) -> dict:
     table, source, goal = _table()
     window_rt = 8.0 if quick else 20.0
     window_fast = 4.0 if quick else 6.0
@@ -300,7 +302,7 @@ def measure(quick: bool, single_process: bool = False) -> dict:
                     "gait_table": source, "speed_goal": goal}
     log_dir = tempfile.mkdtemp(prefix="ros_bench_logs_")
     options = GraphOptions(real_time_factor=1.0, gait_table=table, log_dir=log_dir,
-                           single_process=single_process)
+                           single_process=single_process, parameters=parameters or {})
     with GraphProcesses(options) as graph:
         context = rclpy.Context()
         rclpy.init(context=context)
@@ -397,17 +399,21 @@ def main(argv: list[str] | None = None) -> int:
         return 0
     machine = {"parallelism": _parallelism(), "core_compute_per_cycle_us": _compute_per_cycle(_table()[0])}
     print(f"machine: {machine}", flush=True)
-    modes = [("separate", "separate processes (one per node), EventsExecutor", False, "events"),
+    compiled = {"gait_generator": {"compiled_motion": True}}
+    modes = [("separate", "separate processes (one per node), EventsExecutor", False, "events",
+              None),
+             ("separate_compiled_motion", "separate processes, EventsExecutor, gait generator "
+              "motion compiled (numba)", False, "events", compiled),
              ("separate_python_executor", "separate processes, rclpy SingleThreadedExecutor", False,
-              "single")]
+              "single", None)]
     if not args.skip_single_process:
         modes.append(("single_process", "single process (four nodes on one EventsExecutor)", True,
-                      "events"))
+                      "events", None))
     result: dict = {}
-    for key, title, single_process, executor in modes:
+    for key, title, single_process, executor, parameters in modes:
         print(f"{title}:", flush=True)
         os.environ["SWIMMER_EXECUTOR"] = executor   # the node processes inherit it
-        measured = {**measure(args.quick, single_process), "mode": title}
+        measured = {**measure(args.quick, single_process, parameters), "mode": title}
         if not result:
             result = measured
             result["machine"].update(machine)

@@ -31,6 +31,7 @@ gait_generator:
     point_interval: 0.05          # [s] (quintic between points: the 0.1 s command followers need < 0.1 s)
     link_length: 0.1              # must match the plant's swimmer.link_length [m]
     joint_prefix: joint_
+    compiled_motion: false        # true: numba (~0.1 ms a trajectory, +64 MiB), false: ~1 ms
     set_point_time_constant: 0.1  # [s]
     frequency_time_constant: 0.1
     offset_time_constant: 0.2

@@ -88,6 +88,7 @@ class GaitGeneratorConfig:
     trajectory: TrajectorySettings
     link_length: float
     joint_prefix: str
+    compiled_motion: bool
 
 
 _TRAJECTORY_DOCS = {
@@ -103,6 +104,9 @@ def _specs() -> list[Spec]:
             + [Spec("link_length", 0.1, "link length L of the swimmer [m]", 1e-3, 10.0,
                     read_only=True),
                Spec("joint_prefix", "joint_", "joint names are <prefix>1 .. <prefix>n-1",
+                    read_only=True),
+               Spec("compiled_motion", False, "evaluate the joint motion compiled (numba: "
+                    "~0.1 ms a trajectory, +64 MiB) instead of in plain Python (~1 ms)",
                     read_only=True)]
             + gait_table_specs())
 
@@ -112,7 +116,8 @@ def gait_generator_config(values: Mapping[str, Any]) -> GaitGeneratorConfig:
     return GaitGeneratorConfig(GaitTable.from_parameters(values),
                                build_dataclass(GaitGeneratorParams, values),
                                build_dataclass(TrajectorySettings, values),
-                               values["link_length"], values["joint_prefix"])
+                               values["link_length"], values["joint_prefix"],
+                               values["compiled_motion"])
 
 
 class GaitGeneratorNode(Node):
@@ -143,8 +148,7 @@ class GaitGeneratorNode(Node):
 
     def _new_generator(self) -> GaitGenerator:
         cfg = self._params.config
-        # plain Python: a dozen points a trajectory cost ~1 ms, and numba is not loaded
-        return GaitGenerator(cfg.table, cfg.generator, cfg.link_length, compiled=False)
+        return GaitGenerator(cfg.table, cfg.generator, cfg.link_length, cfg.compiled_motion)
 
     def _reconfigure(self, cfg: GaitGeneratorConfig) -> None:
         if self._timer is not None:
