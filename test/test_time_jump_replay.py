@@ -66,7 +66,8 @@ def test_a_looping_replay_restarts_the_controllers_at_every_start_over(tmp_path)
             seen = len(client.progress_log)
             end = time.monotonic() + 3.2 * LOOP_S   # three start-overs
             while time.monotonic() < end:
-                client.spin_until(lambda: len(client.progress_log) > seen, end - time.monotonic())
+                client.spin_until(lambda n=seen: len(client.progress_log) > n,
+                                  end - time.monotonic())
                 if len(client.progress_log) > seen:
                     arrivals.append(time.monotonic())
                     seen = len(client.progress_log)
