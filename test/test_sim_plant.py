@@ -86,16 +86,29 @@ def test_reset_returns_to_the_initial_pose_at_rest_keeping_time():
     assert np.allclose(sample.head[:3], HEAD[:3])
 
 
-def test_a_simulation_error_resets_the_swimmer_at_the_end_of_its_period(monkeypatch):
+def test_a_failed_simulation_holds_the_last_good_pose_at_rest_and_goes_on():
+    """Joint rates of 1e6 rad/s make the integration fail (issue #12): the swimmer must not
+    teleport to its initial pose; it holds the last good pose at rest, the clock runs on."""
     core = _core()
-    core.advance()
-
-    def fail(*args):
-        raise SimulationError("state not finite")
-
-    monkeypatch.setattr(core.sim, "advance", fail)
+    core.accept(_trajectory(0.0), LIMITS)
+    for _ in range(6):
+        good, _ = core.advance()
+    n, t = N, core.t
+    wild = Trajectory(t, np.array([0.05, 0.1]), np.array([np.full(n, 0.3), np.full(n, -0.3)]),
+                      np.array([np.full(n, 1e6), np.full(n, -1e6)]),
+                      np.array([np.full(n, 1e12), np.full(n, -1e12)]))
+    core.accept(wild, LIMITS)
     sample, error = core.advance()
     assert isinstance(error, SimulationError)
     assert core.counters["simulation_errors"] == 1
-    assert sample.t == pytest.approx(0.1)
-    assert core.advance()[0].t == pytest.approx(0.15)   # and goes on with a working swimmer
+    assert sample.t == pytest.approx(t + 0.05)
+    assert np.array_equal(sample.head[:3], good.head[:3])    # not HEAD: no teleport
+    assert np.all(sample.head[3:] == 0.0)
+    assert np.allclose(sample.joints[0], good.joints[0]) and np.all(sample.joints[1:] == 0.0)
+    after, error = core.advance()
+    assert error is None and after.t == pytest.approx(t + 0.1)
+    assert np.allclose(after.head[:3], good.head[:3], atol=1e-9)   # held, at rest
+    core.accept(_trajectory(core.t, 0.1), LIMITS)                  # and a new trajectory moves it
+    for _ in range(4):
+        moved, error = core.advance()
+    assert error is None and not np.allclose(moved.joints[0], good.joints[0])

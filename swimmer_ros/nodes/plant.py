@@ -188,6 +188,7 @@ class PlantNode(Node):
         self._wall = Clock(clock_type=ClockType.STEADY_TIME)
         self._pacer = Pacer(s.period / s.real_time_factor, s.lockstep, s.lockstep_timeout)
         self._next_marker = 0.0
+        self._errors_reported = 0
         self._timer = None
         self._start_pacing()
         self._diag_anchor = (time.monotonic(), self._core.t)
@@ -228,8 +229,8 @@ class PlantNode(Node):
     def _advance(self) -> None:
         sample, error = self._core.advance()
         if error is not None:
-            self.get_logger().error(f"simulation failed ({error}); swimmer reset to its "
-                                    "initial pose")
+            self.get_logger().error(f"simulation failed ({error}); holding the last good "
+                                    "pose at rest", throttle_duration_sec=1.0)
         self._publish(sample)
 
     def _publish(self, sample) -> None:
@@ -297,9 +298,13 @@ class PlantNode(Node):
                   "latency_p99_ms": f"{np.percentile(lat, 99):.3f}",
                   **{k: str(v) for k, v in counters.items()}}
         late = counters["late"] + counters["overruns"]
+        failed = counters["simulation_errors"] > self._errors_reported   # since the last status
+        self._errors_reported = counters["simulation_errors"]
+        level, message = ((DiagnosticStatus.ERROR, "simulation failed: holding the last good pose")
+                          if failed else (DiagnosticStatus.WARN, "deadlines missed") if late
+                          else (DiagnosticStatus.OK, "ok"))
         status = DiagnosticStatus(
-            level=DiagnosticStatus.WARN if late else DiagnosticStatus.OK, name="plant",
-            message="deadlines missed" if late else "ok", hardware_id="swimmer",
+            level=level, name="plant", message=message, hardware_id="swimmer",
             values=[KeyValue(key=k, value=v) for k, v in values.items()])
         msg = DiagnosticArray(status=[status])
         msg.header.stamp = conv.to_stamp(t)

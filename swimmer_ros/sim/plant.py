@@ -2,8 +2,10 @@
 of trajectories, the counters, the odometry -> trajectory latencies and the reset.
 
 Simulated time starts at ``t0`` and only moves forward: a reset puts the swimmer back
-at its initial pose, at rest, at the current time, and so does a failed simulation step
-(its chunk's time is kept, so the clock never stalls or runs back).
+at its initial pose, at rest, at the current time. A failed simulation step (the state
+became non-finite) never teleports the swimmer: it holds the last good pose, at rest, with
+the joints held where they were, from the end of the failed chunk (so the clock never
+stalls or runs back), until a new trajectory moves it.
 """
 from __future__ import annotations
 
@@ -58,22 +60,30 @@ class PlantCore:
     def reset(self, t0: float | None = None) -> None:
         """The swimmer at its initial pose, at rest, at ``t0`` [s] (default: now), following
         no trajectory."""
-        self.sim = Swimmer(self._params, head=self._head, t0=self.t if t0 is None else t0)
-        self.follower = TrajectoryFollower(self._params.n_joints)
+        self._hold(self._head, np.zeros(self._params.n_joints), self.t if t0 is None else t0)
+
+    def _hold(self, head: np.ndarray, joints: np.ndarray, t0: float) -> None:
+        """At rest from t0 [s]: head link pose ``head[:3]``, joint angles ``joints`` (n-1,)."""
+        self.sim = Swimmer(self._params, head=np.r_[head[:3], 0.0, 0.0, 0.0], t0=t0)
+        self.follower = TrajectoryFollower(self._params.n_joints, initial=joints)
+        self._last_good = self.sample()
 
     def sample(self) -> SwimmerSample:
         return self.sim.sample(self.follower.sample)
 
     def advance(self) -> tuple[SwimmerSample, SimulationError | None]:
-        """One publish period; on a simulation error the swimmer is reset at the period's end
-        and the error returned beside the reset sample."""
+        """One publish period; on a simulation error the swimmer holds the last good sample's
+        pose at rest from the period's end, and the error is returned beside that sample."""
         target = self.t + self.period
         try:
-            return self.sim.advance(self.period / self.steps, self.steps, self.follower.sample), None
+            sample = self.sim.advance(self.period / self.steps, self.steps, self.follower.sample)
         except SimulationError as exc:
             self.counters["simulation_errors"] += 1
-            self.reset(target)
-            return self.sample(), exc
+            good = self._last_good
+            self._hold(good.head, good.joints[0], target)
+            return self._last_good, exc
+        self._last_good = sample
+        return sample, None
 
     def published(self, key: object) -> None:
         """An odometry with stamp ``key`` went out now (answers stamped with it are timed)."""
