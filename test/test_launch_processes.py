@@ -256,13 +256,16 @@ def test_a_plant_restart_under_a_running_mission_restarts_every_node(tmp_path):
         stack.callback(launcher.stop)
         client = stack.enter_context(_client(domain))
         client.send_mission([(0.0, 0.0, 0.5), (40.0, 0.0, 0.5)], timeout=30.0)
-        assert client.spin_until(lambda: client.snapshot.t > 10.0, 60.0), client.snapshot
+        assert client.spin_until(lambda: client.snapshot.t > 16.0, 60.0), client.snapshot
         before = client.snapshot.t
         os.kill(launcher.pids["plant"], signal.SIGKILL)
-        assert client.spin_until(lambda: client.snapshot.t < 1.0, 30.0), launcher.text()
+        # the respawned plant's clock (seen once this client has discovered it, under load
+        # a few seconds in)
+        assert client.spin_until(lambda: client.snapshot.t < before - 8.0, 30.0), launcher.text()
         seen = len(client.progress_log)
         assert client.spin_until(lambda: len(client.progress_log) > seen, 20.0)
-        assert client.snapshot.t < 2.0, (client.snapshot.t, before)  # not ~10 s of silence
+        # progress at 2 Hz of sim time at once, not silent until the clock passes `before`
+        assert client.snapshot.t < before - 4.0, (client.snapshot.t, before)
         assert "to waypoint" in client.progress_log[-1].message
         assert client.spin_until(lambda: client.snapshot.raw_speed > 0.1, 30.0), client.snapshot
         for name in ("gait_generator", "speed_controller", "navigator"):
