@@ -18,9 +18,16 @@ gait generator -> trajectory -> plant), then
    control period is skipped by construction) with no real-time cap: the factor achieved
    is the graph's throughput with every deadline met.
 
-All of it runs three times in one go, side by side: separate processes on the default
-EventsExecutor, separate processes on rclpy's Python SingleThreadedExecutor
-(``SWIMMER_EXECUTOR=single``), and the four nodes in one process.
+All of it runs four times in one go, side by side: separate processes on the default
+EventsExecutor, the same with the gait generator's motion compiled (its ``compiled_motion``
+parameter: numba, as before the nodes were slimmed), separate processes on rclpy's Python
+SingleThreadedExecutor (``SWIMMER_EXECUTOR=single``), and the four nodes in one process.
+
+First, each node's footprint: its cold start (process start to its first message, each
+node started alone into a graph that already runs the ones it needs) and its memory
+(VmRSS and peak VmHWM, all four nodes running a mission), beside a bare rclpy node's,
+against the targets of issue #16 (speed controller and navigator <= 60 MiB, gait
+generator <= 100 MiB, plant <= 200 MiB, cold start < 2 s).
 
 Before the graph starts, two figures that explain the others: the machine's parallelism
 (two CPU-bound processes against one) and the core's compute per control cycle measured
@@ -37,6 +44,7 @@ import json
 import math
 import os
 import platform
+import subprocess
 import sys
 import tempfile
 import time
@@ -46,8 +54,11 @@ import numpy as np
 import rclpy
 from rcl_interfaces.srv import SetParameters
 from rclpy.parameter import Parameter
+from std_msgs.msg import Float64MultiArray
+from trajectory_msgs.msg import JointTrajectory
 
 from swimmer_ros.gaits.table import GaitTable, GaitTableError
+from swimmer_ros.nodes import qos
 from swimmer_ros.nodes.client import GraphClient
 from swimmer_ros.nodes.launching import GraphOptions, GraphProcesses
 from swimmer_ros.resources import config_path
@@ -59,6 +70,93 @@ _TICK = os.sysconf("SC_CLK_TCK")
 def _cpu_seconds(pid: int) -> float:
     fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
     return (int(fields[11]) + int(fields[12])) / _TICK
+
+
+# issue #16: the most each node may hold [MiB] while swimming; cold start to first message [s]
+MEMORY_TARGETS_MIB = {"plant": 200, "gait_generator": 100, "speed_controller": 60,
+                      "navigator": 60}
+COLD_START_TARGET_S = 2.0
+# each node's first message, the graph it needs already running (the plant needs none)
+_FIRST_MESSAGE = {"plant": ("odom", None), "gait_generator": ("joint_trajectory", JointTrajectory),
+                  "speed_controller": ("gait/speed_command", Float64MultiArray),
+                  "navigator": ("navigator/progress", None)}
+_BARE_NODE = ("import rclpy, sys, time; from rclpy.node import Node; rclpy.init(); "
+              "n = Node('bare_node'); print('up', flush=True); time.sleep(60)")
+
+
+def _memory_mib(pid: int) -> dict[str, float]:
+    """VmRSS (the issue's measure), its peak VmHWM, RssAnon (the process's own pages) and RssFile
+    (mapped files, mostly the ROS and DDS libraries every node shares), and Pss (shared pages
+    split among the processes mapping them) [MiB]."""
+    def kib(path: str) -> dict[str, int]:
+        rows = (line.split(":", 1) for line in Path(path).read_text().splitlines() if ":" in line)
+        return {k: int(v.split()[0]) for k, v in rows if v.strip().endswith("kB")}
+    status, rollup = kib(f"/proc/{pid}/status"), kib(f"/proc/{pid}/smaps_rollup")
+    values = {**{k: status[k] for k in ("VmRSS", "VmHWM", "RssAnon", "RssFile")},
+              "Pss": rollup["Pss"]}
+    return {k: round(v / 1024.0, 1) for k, v in values.items()}
+
+
+def _bare_node_mib() -> dict[str, float]:
+    """A bare rclpy node: the floor under every node's memory."""
+    process = subprocess.Popen([sys.executable, "-c", _BARE_NODE], stdout=subprocess.PIPE,
+                               text=True)
+    try:
+        process.stdout.readline()
+        time.sleep(1.0)
+        return _memory_mib(process.pid)
+    finally:
+        process.kill()
+        process.wait()
+
+
+def footprint(table: Path, goal: float) -> dict:
+    """Cold start and memory of each node process (see the module doc)."""
+    context = rclpy.Context()
+    rclpy.init(context=context)
+    client = GraphClient("ros_bench_footprint", context=context)
+    seen: dict[str, float] = {}
+    for name, (topic, kind) in _FIRST_MESSAGE.items():
+        if kind is not None:
+            client.create_subscription(kind, topic, lambda _m, n=name: seen.setdefault(
+                n, time.monotonic()), qos.COMMAND, **qos.quiet_sub())
+    graphs, cold, out = [], {}, {}
+    log_dir = tempfile.mkdtemp(prefix="ros_bench_footprint_")
+    first = {"plant": lambda: client.odometry_count > 0,
+             "navigator": lambda: bool(client.progress_log)}
+    try:
+        for name in _FIRST_MESSAGE:
+            graph = GraphProcesses(GraphOptions(real_time_factor=1.0, gait_table=table,
+                                                log_dir=log_dir, nodes=(name,)))
+            start = time.monotonic()
+            graph.start()
+            graphs.append(graph)
+            arrived = first.get(name, lambda n=name: n in seen)
+            if name == "navigator":   # it answers a mission, sent once it subscribes
+                client.send_mission([(0.0, 0.0, goal), (100.0, 0.0, goal)], timeout=30.0)
+            if client.spin_until(arrived, 30.0):
+                seen.setdefault(name, time.monotonic())
+                cold[name] = round(seen[name] - start, 3)
+            else:
+                cold[name] = math.inf
+            client.spin_until(lambda: False, 3.0)   # done starting up before the next one starts
+        client.spin_until(lambda: False, 10.0)   # swimming the mission
+        pids = {name: g.processes[name].pid for g in graphs for name in g.processes}
+        memory = {name: _memory_mib(pid) for name, pid in pids.items()}
+        out = {"cold_start_s": cold, "memory_mib": memory, "bare_rclpy_node_mib": _bare_node_mib(),
+               "targets": {"memory_mib": MEMORY_TARGETS_MIB, "cold_start_s": COLD_START_TARGET_S},
+               "met": {name: memory[name]["VmRSS"] <= MEMORY_TARGETS_MIB[name]
+                       and cold[name] < COLD_START_TARGET_S for name in memory},
+               "swimming": client.snapshot.speed > 0.0}
+    finally:
+        client.destroy_node()
+        rclpy.try_shutdown(context=context)
+        for graph in reversed(graphs):
+            graph.stop()
+    print(f"  cold start [s]: {out.get('cold_start_s')}", flush=True)
+    print(f"  VmRSS [MiB]: {({n: m['VmRSS'] for n, m in out.get('memory_mib', {}).items()})}, "
+          f"bare rclpy node {out.get('bare_rclpy_node_mib')}", flush=True)
+    return out
 
 
 def _table() -> tuple[Path, str, float]:
@@ -114,18 +212,19 @@ def _compute_per_cycle(table_path: Path) -> dict:
 
     table = GaitTable.read_yaml(table_path)
     names = conv.joint_names("joint_", table.n_joints)
-    generator = GaitGenerator(table)
-    generator.command(0.0, 0.5, 0.8, 0.0)
+    generators = {compiled: GaitGenerator(table, compiled=compiled) for compiled in (False, True)}
+    for generator in generators.values():
+        generator.command(0.0, 0.5, 0.8, 0.0)
     follower = TrajectoryFollower(table.n_joints)
     swimmer = Swimmer()
     controller = make_speed_controller(table)
     feedback = SwimmerFeedback()
     clock = {"t": 0.0}
 
-    def gait() -> None:
+    def gait(compiled: bool = False) -> None:   # plain Python, as the node runs by default
         msg = conv.to_joint_trajectory(
-            Trajectory.from_motion(generator.joints_at, clock["t"], 0.6, 0.2, include_start=False),
-            names)
+            Trajectory.from_motion(generators[compiled].joints_at, clock["t"], 0.6, 0.2,
+                                   include_start=False), names)
         follower.set_trajectory(conv.from_joint_trajectory(msg, names), clock["t"])
 
     def plant() -> None:
@@ -137,9 +236,9 @@ def _compute_per_cycle(table_path: Path) -> dict:
         controller.update(0.6, fb.speed, clock["t"])
 
     best = {"gait_generator_trajectory": math.inf, "plant_physics_chunk": math.inf,
-            "speed_controller_update": math.inf}
+            "speed_controller_update": math.inf, "gait_generator_trajectory_compiled": math.inf}
     for _ in range(200):   # one cycle after another, so the plant follows a fresh trajectory
-        for name, fn in zip(best, (gait, plant, speed)):
+        for name, fn in zip(best, (gait, plant, speed, lambda: gait(compiled=True))):
             t0 = time.perf_counter()
             fn()
             best[name] = min(best[name], time.perf_counter() - t0)
@@ -193,7 +292,7 @@ def _lockstep(client: GraphClient, window: float) -> dict:
     return out
 
 
-def measure(quick: bool, single_process: bool = False) -> dict:
+def measure(quick: bool, single_process: bool = False, parameters: dict | None = None) -> dict:
     table, source, goal = _table()
     window_rt = 8.0 if quick else 20.0
     window_fast = 4.0 if quick else 6.0
@@ -203,7 +302,7 @@ def measure(quick: bool, single_process: bool = False) -> dict:
                     "gait_table": source, "speed_goal": goal}
     log_dir = tempfile.mkdtemp(prefix="ros_bench_logs_")
     options = GraphOptions(real_time_factor=1.0, gait_table=table, log_dir=log_dir,
-                           single_process=single_process)
+                           single_process=single_process, parameters=parameters or {})
     with GraphProcesses(options) as graph:
         context = rclpy.Context()
         rclpy.init(context=context)
@@ -287,23 +386,38 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--skip-single-process", action="store_true",
                         help="only the separate-process graph")
     parser.add_argument("--out", type=Path, default=RESULTS)
+    parser.add_argument("--footprint-only", action="store_true",
+                        help="only the nodes' cold start and memory, printed (nothing written)")
     args = parser.parse_args(argv)
+    load = os.getloadavg()
+    print(f"node footprint (load average {load[0]:.2f}):", flush=True)
+    os.environ["SWIMMER_EXECUTOR"] = "events"
+    table_path, _, goal = _table()
+    node_footprint = {**footprint(table_path, goal), "load_average_at_start": load}
+    if args.footprint_only:
+        print(json.dumps(node_footprint, indent=2))
+        return 0
     machine = {"parallelism": _parallelism(), "core_compute_per_cycle_us": _compute_per_cycle(_table()[0])}
     print(f"machine: {machine}", flush=True)
-    modes = [("separate", "separate processes (one per node), EventsExecutor", False, "events"),
+    compiled = {"gait_generator": {"compiled_motion": True}}
+    modes = [("separate", "separate processes (one per node), EventsExecutor", False, "events",
+              None),
+             ("separate_compiled_motion", "separate processes, EventsExecutor, gait generator "
+              "motion compiled (numba)", False, "events", compiled),
              ("separate_python_executor", "separate processes, rclpy SingleThreadedExecutor", False,
-              "single")]
+              "single", None)]
     if not args.skip_single_process:
         modes.append(("single_process", "single process (four nodes on one EventsExecutor)", True,
-                      "events"))
+                      "events", None))
     result: dict = {}
-    for key, title, single_process, executor in modes:
+    for key, title, single_process, executor, parameters in modes:
         print(f"{title}:", flush=True)
         os.environ["SWIMMER_EXECUTOR"] = executor   # the node processes inherit it
-        measured = {**measure(args.quick, single_process), "mode": title}
+        measured = {**measure(args.quick, single_process, parameters), "mode": title}
         if not result:
             result = measured
             result["machine"].update(machine)
+            result["node_footprint"] = node_footprint
         else:
             result[key] = measured
     print(f"gait table: {result['gait_table']}; speed goal {result['speed_goal']:.2f} m/s")
