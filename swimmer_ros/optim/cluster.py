@@ -135,6 +135,9 @@ def thread_count(client: Any, timeout: float) -> int:
         return max(1, sum(client.nthreads().values()))
 
 
+_CALL_TIMEOUT = 2.0   # [s] for client calls made while a run fails (see _bounded)
+
+
 def wait_for_results(client: Any, futures: Sequence[Any], timeout: float) -> list[Any]:
     """Results of ``futures`` in order; ClusterError if the scheduler is lost, tasks keep
     killing their workers, or ``timeout`` [s] passes without any of them finishing."""
@@ -146,9 +149,8 @@ def wait_for_results(client: Any, futures: Sequence[Any], timeout: float) -> lis
                 pending -= done
             return client.gather(list(futures))
     finally:
-        for future in pending:
-            with contextlib.suppress(Exception):
-                future.cancel()
+        if pending:
+            _bounded(lambda: client.cancel(list(pending)))
 
 
 def first_completed(client: Any, futures: Sequence[Any], timeout: float) -> set[Any]:
@@ -175,11 +177,25 @@ def _first_completed(client: Any, pending: set[Any], timeout: float) -> set[Any]
     return {future for future in pending if future.done()}
 
 
+def _bounded(call: Any, seconds: float = _CALL_TIMEOUT) -> list[Any]:
+    """``[call()]``, or ``[]`` if it raised or took longer than ``seconds``: a scheduler that has
+    lost its workers can leave the client's own calls waiting forever (seen under load: a
+    test hung for 300 s), so calls made while failing run on a daemon thread with a bound."""
+    answer: list[Any] = []
+
+    def run() -> None:
+        with contextlib.suppress(Exception):
+            answer.append(call())
+
+    thread = threading.Thread(target=run, daemon=True)
+    thread.start()
+    thread.join(seconds)
+    return answer
+
+
 def _worker_count(client: Any) -> str:
-    try:
-        return str(len(client.scheduler_info(n_workers=-1)["workers"]))
-    except Exception:
-        return "an unknown number of"
+    answer = _bounded(lambda: len(client.scheduler_info(n_workers=-1)["workers"]))
+    return str(answer[0]) if answer else "an unknown number of"
 
 
 @contextlib.contextmanager
