@@ -10,6 +10,7 @@ from __future__ import annotations
 import json
 import math
 from collections.abc import Callable
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -22,8 +23,12 @@ from swimmer_ros.optimization.studies import DEFAULT_BUDGETS, STUDIES
 from swimmer_ros.optimization.summary import (
     THESIS,
     amplitudes,
+    best_acceleration,
     by_group,
     efficiency_rows,
+    in_band,
+    joint_work_shares,
+    like_ramp,
     limit_speed,
     spread,
 )
@@ -43,22 +48,26 @@ def _thesis_text(value) -> str:
     return f"{value[0]:g}-{value[1]:g}" if isinstance(value, tuple) else f"{value:g}"
 
 
+@dataclass(frozen=True)
+class _Values:
+    """Our values of a quantity the thesis gives as a band, one per ``what`` ("speeds", "runs")."""
+
+    values: tuple[float, ...]
+    what: str
+
+
 def _difference(ours, thesis) -> str:
-    """How ours (a number or a (low, high) range) differs from the thesis's number or range."""
-    if ours is None:
+    """How ours (a number, or ``_Values`` against a (low, high) band) differs from the thesis."""
+    if ours is None or isinstance(ours, _Values) and not ours.values:
         return "not computed (no runs)"
-    lo, hi = (ours, ours) if not isinstance(ours, tuple) else ours
-    if not (math.isfinite(lo) and math.isfinite(hi)):
-        return "not reached in our runs" if not math.isfinite(lo) else "n/a"
-    t_lo, t_hi = (thesis, thesis) if not isinstance(thesis, tuple) else thesis
-    if hi < t_lo:
-        gap = t_lo - hi
-    elif lo > t_hi:
-        gap = lo - t_hi
-    else:
-        return "agrees (overlaps)" if isinstance(thesis, tuple) or lo != hi else "equal"
-    sign = "+" if lo > t_hi else "-"
-    return f"{sign}{_fmt(gap)} ({sign}{100 * gap / max(abs(t_lo), abs(t_hi)):.0f} %)"
+    if isinstance(ours, _Values):
+        return in_band(ours.values, thesis, ours.what)
+    if not math.isfinite(ours):
+        return "not reached in our runs"
+    if ours == thesis:
+        return "equal"
+    gap = ours - thesis
+    return f"{_fmt(gap) if gap < 0 else '+' + _fmt(gap)} ({100 * gap / abs(thesis):+.0f} %)"
 
 
 class _Report:
@@ -133,6 +142,10 @@ class _Report:
                          _fmt(lo, 4)])
             if alg == "pso":
                 self.ours[f"pso_te_{v:g}"] = med
+        for v in sorted({k[0] for k in groups}):
+            best = {alg: max((d["metrics"]["steady"]["te_abs"] for d in groups.get((v, alg), [])
+                              if d["best_fitness"] > 0), default=math.nan) for alg in ("ga", "pso")}
+            self.ours[f"ga_pso_{v:g}"] = best["ga"] / best["pso"]
         self.table(["speed [m/s]", "algorithm", "runs", "feasible", "best TE [m/J]",
                     "median", "worst"], rows)
         for v in sorted({k[0] for k in groups}):
@@ -178,7 +191,8 @@ class _Report:
     def efficiency(self) -> None:
         self.add("## Efficiency study (thesis Ch. 4.2, Figs. 4.5-4.10)", "")
         docs = self.docs["efficiency"]
-        rows = {w: efficiency_rows(docs, w) for w in ("absolute", "net")}
+        accel = best_acceleration(self.docs["acceleration"])
+        rows = {w: efficiency_rows(docs, w, accel) for w in ("absolute", "net")}
         if not any(rows.values()):
             self.add("No finished runs yet.", "")
             return
@@ -187,9 +201,17 @@ class _Report:
             for r in rs:
                 table.append([w, f"{r.desired_speed:g}", _fmt(r.speed, 4), _fmt(r.frequency, 3),
                               _fmt(r.wavelength, 3), _fmt(r.transport_economy, 4),
-                              _fmt(r.strouhal, 3), f"{100 * r.tail_gain:.3f} %"])
+                              _fmt(r.strouhal, 3), _fmt(r.t_steady, 3),
+                              f"{100 * r.tail_gain:.3f} %", "failed" if r.failed else "ok"])
         self.table(["work", "V_d [m/s]", "V [m/s]", "f [Hz]", "lambda [m]", "TE [m/J]", "St",
-                    "gain in last 25 %"], table)
+                    "t_steady [s]", "gain in last 25 %", "run"], table)
+        failed = [r for rs in rows.values() for r in rs if r.failed]
+        if failed:
+            self.add("Failed runs, kept out of every mean, count and range of the comparison "
+                     "above (the rule: `summary.failure`, the gait table's):", "",
+                     *(f"- `{r.name}` ({r.work} work, {r.desired_speed:g} m/s): {r.failed}; "
+                       f"its TE {_fmt(r.transport_economy)} m/J, St {_fmt(r.strouhal)}, "
+                       f"lambda {_fmt(r.wavelength)} m." for r in failed), "")
         limits = {w: limit_speed(rs) for w, rs in rows.items()}
         vlines = [(v, f"{w} at limit") for w, v in limits.items() if math.isfinite(v)]
 
@@ -217,15 +239,17 @@ class _Report:
         self._efficiency_figures(rows, limits)
 
     def _efficiency_figures(self, rows, limits) -> None:
-        absolute, net = rows["absolute"], rows["net"]
-        self.ours["limit_abs"] = limits["absolute"] if absolute else None
-        self.ours["limit_net"] = limits["net"] if net else None
+        self.ours["limit_abs"] = limits["absolute"] if rows["absolute"] else None
+        self.ours["limit_net"] = limits["net"] if rows["net"] else None
+        absolute, net = ([r for r in rows[w] if not r.failed] for w in ("absolute", "net"))
         if absolute:
-            self.ours["wl_abs"] = spread(r.wavelength for r in absolute)[::2]
+            self.ours["wl_abs"] = _Values(tuple(r.wavelength for r in absolute), "speeds")
             self.ours["st_abs"] = float(np.mean([r.strouhal for r in absolute if not r.at_limit]
                                                 or [math.nan]))
+            self.ours["t_steady"] = max(r.t_steady for r in absolute)
         if net:
-            self.ours["wl_net"] = spread(r.wavelength for r in net if not r.at_limit)[::2]
+            self.ours["wl_net"] = _Values(tuple(r.wavelength for r in net if not r.at_limit),
+                                          "speeds")
             self.ours["st_net"] = float(np.mean([r.strouhal for r in net if not r.at_limit]
                                                 or [math.nan]))
         high = [r.strouhal for r in absolute + net if r.at_limit]
@@ -252,15 +276,11 @@ class _Report:
                          _fmt(g["ramp_time"], 3), _fmt(d["metrics"]["steady"]["speed"], 3)])
         self.table(["run", "fitness", "a_avg [m/s^2]", "a_peak", "v_peak [m/s]", "P_avg [W]",
                     "P_peak [W]", "max joint P [W]", "lambda [m]", "ramp [s]", "steady V [m/s]"], rows)
-        best = max(docs.values(), key=lambda d: d["best_fitness"])
-        m = best["metrics"]["maneuver"]
-        self.ours.update({
-            "acc_avg": m["accel_avg"], "acc_peak": m["accel_peak"], "acc_vpeak": m["window_speed_peak"],
-            "acc_pavg": m["window_power_avg"], "acc_ppeak": m["window_power_peak"],
-            "acc_steady": best["metrics"]["steady"]["speed"],
-            "acc_spread": spread(d["metrics"]["maneuver"]["accel_avg"] for d in docs.values())[::2],
-            "acc_wl": spread(d["gait"]["wavelength"] for d in docs.values())[::2],
-            "acc_ramp": spread(d["gait"]["ramp_time"] for d in docs.values())[::2]})
+        self._table_5_1(docs)
+        self.ours.update({key: _Values(tuple(get(d) for d in docs.values()), "runs") for key, get in (
+            ("acc_spread", lambda d: d["metrics"]["maneuver"]["accel_avg"]),
+            ("acc_wl", lambda d: d["gait"]["wavelength"]),
+            ("acc_ramp", lambda d: d["gait"]["ramp_time"]))})
         names = sorted(docs)
         x = np.arange(1, len(names) + 1)
 
@@ -278,18 +298,72 @@ class _Report:
                                           "Acceleration amplitude curves"),
                     "Amplitude curves of the acceleration runs (like Fig. 5.3; all runs).")
 
+    def _table_5_1(self, docs: dict[str, dict]) -> None:
+        """Table 5.1 like for like: the thesis's run 3 (1.0 s ramp) beside our runs of a ramp
+        in its range, and our best-fitness run beside them; Fig. 5.5's joint shares."""
+        like = like_ramp(docs)
+        best_name = max(docs, key=lambda n: docs[n]["best_fitness"])
+        shares = {n: joint_work_shares(docs[n], self.params) for n in sorted({*like, best_name})}
+        top4 = {n: 100 * np.sort(s)[-4:].sum() for n, s in shares.items()}
+        mass = self.params.total_mass
+        quantities = (
+            ("acc_avg", lambda d: d["metrics"]["maneuver"]["accel_avg"]),
+            ("acc_peak", lambda d: d["metrics"]["maneuver"]["accel_peak"]),
+            ("acc_vpeak", lambda d: d["metrics"]["maneuver"]["window_speed_peak"]),
+            ("acc_pavg", lambda d: d["metrics"]["maneuver"]["window_power_avg"]),
+            ("acc_ppeak", lambda d: d["metrics"]["maneuver"]["window_power_peak"]),
+            ("acc_specific", lambda d: d["metrics"]["maneuver"]["window_power_avg"] / mass),
+            ("acc_steady", lambda d: d["metrics"]["steady"]["speed"]),
+            ("acc_top4", None))
+
+        def value(key, get, name):
+            return top4[name] if get is None else get(docs[name])
+
+        ramps = ", ".join(f"{n} {docs[n]['gait']['ramp_time']:.2f} s" for n in sorted(like))
+        self.add(f"Table 5.1 like for like. The thesis tabulates its run 3, ramp 1.0 s. *Ours, "
+                 f"like ramp*: median (min-max) of our runs whose ramp lies in the thesis's "
+                 f"{_thesis_text(THESIS['acc_ramp'][1])} s ({ramps or 'none'}); these are the "
+                 f"*ours* of the comparison above. Beside them the best-fitness run, {best_name} "
+                 f"(ramp {docs[best_name]['gait']['ramp_time']:.2f} s). Specific power is the "
+                 f"average joint power over the swimmer's mass ({mass:.3g} kg; thesis 3.9 kg).", "")
+        rows = []
+        for key, get in quantities:
+            label, thesis, unit, _ = THESIS[key]
+            ours = [value(key, get, n) for n in sorted(like)]
+            if ours:
+                lo, med, hi = spread(ours)
+                self.ours[key] = med
+                text = f"{_fmt(med)} ({_fmt(lo)}-{_fmt(hi)})"
+            else:
+                text = "n/a (no run of like ramp)"
+            rows.append([label.removeprefix("acceleration: "), f"{thesis:g} {unit}", text,
+                         _fmt(value(key, get, best_name))])
+        self.table(["quantity", "thesis run 3", "ours, like ramp", f"ours, {best_name}"], rows)
+        self.add("Where the absolute joint work of the 1.5 s manoeuvre goes (like Fig. 5.5; the "
+                 "thesis: about 80 % in 4 of the 9 joints). Joints are numbered from the head.", "")
+        self.table(["run", "ramp [s]", "share in the 4 busiest joints", "the 4 busiest joints",
+                    "share per joint, 1-9 [%]"],
+                   [[n, f"{docs[n]['gait']['ramp_time']:.2f}", f"{top4[n]:.1f} %",
+                     ", ".join(str(j + 1) for j in sorted(np.argsort(s)[-4:])),
+                     " / ".join(f"{100 * x:.0f}" for x in s)] for n, s in shares.items()])
+
     def comparison(self) -> list[str]:
         rows = []
         for key, (label, value, unit, where) in THESIS.items():
             ours = self.ours.get(key)
-            text = ("n/a" if ours is None else
-                    f"{_fmt(ours[0])}-{_fmt(ours[1])}" if isinstance(ours, tuple) else _fmt(ours))
+            text = ("n/a" if ours is None or isinstance(ours, _Values) and not ours.values else
+                    f"{_fmt(min(ours.values))}-{_fmt(max(ours.values))}"
+                    if isinstance(ours, _Values) else _fmt(ours))
             ours_text = text if text == "n/a" else f"{text} {unit}".strip()
             rows.append([label, f"{_thesis_text(value)} {unit}".strip(), ours_text,
                          _difference(ours, value), where])
         head = ["quantity", "thesis", "ours", "difference (ours - thesis)", "thesis source"]
         return ["| " + " | ".join(head) + " |", "|" + "---|" * len(head),
-                *("| " + " | ".join(r) + " |" for r in rows), ""]
+                *("| " + " | ".join(r) + " |" for r in rows), "",
+                "A band's verdict counts our values inside it (per speed: the fittest run at "
+                "each; per run). Failed efficiency runs (listed in the efficiency section) are "
+                "in no mean, count or range. The acceleration rows from Table 5.1 compare our "
+                "runs of like ramp with the thesis's run 3 (acceleration section).", ""]
 
 
 def _benchmark(path: Path | None) -> list[str]:

@@ -72,6 +72,16 @@ def best_per_speed(docs: dict[str, dict], work: str) -> list[tuple[str, dict]]:
     return [best[v] for v in sorted(best)]
 
 
+def dominated_by_acceleration(doc: dict, accel: dict) -> bool:
+    """An efficiency run that ended in a local optimum: the acceleration gait's own steady
+    state (``accel``, a run document) is a feasible gait of the same family at least as fast
+    as the run's desired speed, with a higher transport economy in the run's work mode."""
+    te = "te_abs" if doc["spec"]["work"] == "absolute" else "te_net"
+    steady = accel["metrics"]["steady"]
+    return (doc["spec"]["desired_speed"] <= steady["speed"]
+            and doc["metrics"]["steady"][te] < steady[te])
+
+
 def _profile(doc: dict, params: SwimmerParams) -> tuple[np.ndarray, int]:
     amp = gait_from_dict(doc["gait"]).coefficients(params).amplitude
     clipped = np.clip(amp, *JOINT_AMPLITUDE_RANGE)
@@ -109,11 +119,10 @@ def build_table(efficiency: dict[str, dict], acceleration: dict[str, dict], *,
             f"gait table: the acceleration gait ({accel_name}) swims {v_accel:.3g} m/s, not faster "
             f"than the low-speed anchor ({low_name}, {v_low:g} m/s); the set points would not "
             "rise with speed (are the runs converged?)")
-    te_accel = accel["metrics"]["steady"]["te_abs"]
     high = [(n, d) for n, d in runs
             if any(abs(d["spec"]["desired_speed"] - v) < 1e-9 for v in high_speeds)
             and v_low < d["spec"]["desired_speed"] < v_accel]
-    dominated = [n for n, d in high if d["metrics"]["steady"]["te_abs"] < te_accel]
+    dominated = [n for n, d in high if dominated_by_acceleration(d, accel)]
     high = [(n, d) for n, d in high if n not in dominated]
     anchors = [(low_name, low, 0.0, v_low)]
     anchors += [(n, d, d["spec"]["desired_speed"] / v_accel, d["spec"]["desired_speed"])
