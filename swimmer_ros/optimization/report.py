@@ -204,7 +204,7 @@ class _Report:
                               _fmt(r.strouhal, 3), _fmt(r.t_steady, 3),
                               f"{100 * r.tail_gain:.3f} %", "failed" if r.failed else "ok"])
         self.table(["work", "V_d [m/s]", "V [m/s]", "f [Hz]", "lambda [m]", "TE [m/J]", "St",
-                    "t_steady [s]", "gain in last 25 %", "run"], table)
+                    "t_steady [s]", "gain in last 25 %", "status"], table)
         failed = [r for rs in rows.values() for r in rs if r.failed]
         if failed:
             self.add("Failed runs, kept out of every mean, count and range of the comparison "
