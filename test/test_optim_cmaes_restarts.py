@@ -70,3 +70,12 @@ def test_checkpoint_resume_is_bit_identical_across_restarts(stop_at, told):
 def test_unknown_restart_strategy_is_refused_with_the_choices():
     with pytest.raises(OptimizerParameterError, match="restarts='bipop' is not one of none, ipop"):
         make_optimizer("cmaes", RASTRIGIN_BOX, population=6, restarts="bipop")
+
+
+@pytest.mark.parametrize("test, restarts", [("tolupsigma", 0), ("tolfun", 1)])
+def test_cmas_creeping_test_is_no_reason_to_restart(test, restarts):
+    """On the 0.3 m/s problem "tolupsigma" fired at 2.547 m/J where one strategy went on to 2.70."""
+    opt = make_optimizer("cmaes", RASTRIGIN_BOX, population=6, seed=0, restarts="ipop")
+    opt._es.stop = lambda: {test: 1.0}
+    run(opt, rastrigin, 1)
+    assert opt.restarts == restarts

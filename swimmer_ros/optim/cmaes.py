@@ -8,9 +8,10 @@ told the negated fitness.
 ``restarts="none"`` (the default, what the committed studies ran) is one strategy for the
 whole run; its stopping tests are not consulted. ``restarts="ipop"`` is IPOP-CMA-ES (Auger &
 Hansen 2005, pycma's ``cma.fmin(..., restarts=k, incpopsize=2)``): when ``cma``'s own stopping
-tests fire, or the strategy's best has not improved for ``stall_iterations`` generations (a
-stall in a small feasible pocket amid the penalty trips none of ``cma``'s tests), a new
-strategy starts at a fresh uniformly random point with ``incpopsize`` times the population.
+tests fire (bar its "creeping" test, ``_NOT_A_STALL``), or the strategy's best has not
+improved for ``stall_iterations`` generations (a stall in a small feasible pocket amid the
+penalty trips none of ``cma``'s tests), a new strategy starts at a fresh uniformly random
+point with ``incpopsize`` times the population.
 The driver's population stays fixed: a generation of k x ``population`` points is asked in k
 consecutive iterations and told to ``cma`` once all are in.
 """
@@ -28,6 +29,10 @@ import numpy as np
 from .base import Bounds, Optimizer, OptimizerParameterError, check_option
 
 RESTARTS = ("none", "ipop")
+# cma's "creeping" test (step size grown far beyond sigma0) is not a reason to restart here:
+# on the 0.3 m/s 4-parameter problem it fired at iteration 160 of 300 at 2.547 m/J while the
+# single strategy went on to 2.70 (seed 4001).
+_NOT_A_STALL = frozenset({"tolupsigma"})
 
 
 @dataclasses.dataclass(frozen=True)
@@ -114,7 +119,8 @@ class CMAES(Optimizer):
         improved = best > self._es_best
         self._es_best = max(self._es_best, best)
         self._since_improved = 0 if improved else self._since_improved + 1
-        if self._es.stop() or self._since_improved >= self.options.stall_iterations:
+        stopped = set(self._es.stop()) - _NOT_A_STALL
+        if stopped or self._since_improved >= self.options.stall_iterations:
             self.restarts += 1
             self._start()
 
