@@ -75,7 +75,20 @@ def test_unknown_restart_strategy_is_refused_with_the_choices():
 @pytest.mark.parametrize("test, restarts", [("tolupsigma", 0), ("tolfun", 1)])
 def test_cmas_creeping_test_is_no_reason_to_restart(test, restarts):
     """On the 0.3 m/s problem "tolupsigma" fired at 2.547 m/J where one strategy went on to 2.70."""
-    opt = make_optimizer("cmaes", RASTRIGIN_BOX, population=6, seed=0, restarts="ipop")
+    opt = make_optimizer("cmaes", RASTRIGIN_BOX, population=6, seed=0, restarts="ipop",
+                         stall_iterations=1)
     opt._es.stop = lambda: {test: 1.0}
     run(opt, rastrigin, 1)
     assert opt.restarts == restarts
+
+
+def test_a_strategy_gets_stall_iterations_generations_before_cmas_tests_count():
+    """An all-failures first generation trips tolfun at once; seed 4004 at 0.3 m/s lost 6 %
+    by restarting there."""
+    opt = make_optimizer("cmaes", RASTRIGIN_BOX, population=6, seed=0, restarts="ipop",
+                         stall_iterations=3)
+    opt._es.stop = lambda: {"tolfun": 1e-11}
+    run(opt, lambda x: np.full(len(x), -1e12), 2)
+    assert opt.restarts == 0
+    run(opt, lambda x: np.full(len(x), -1e12), 3)
+    assert opt.restarts == 1

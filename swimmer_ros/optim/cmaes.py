@@ -8,10 +8,10 @@ told the negated fitness.
 ``restarts="none"`` (the default, what the committed studies ran) is one strategy for the
 whole run; its stopping tests are not consulted. ``restarts="ipop"`` is IPOP-CMA-ES (Auger &
 Hansen 2005, pycma's ``cma.fmin(..., restarts=k, incpopsize=2)``): when ``cma``'s own stopping
-tests fire (bar its "creeping" test, ``_NOT_A_STALL``), or the strategy's best has not
-improved for ``stall_iterations`` generations (a stall in a small feasible pocket amid the
-penalty trips none of ``cma``'s tests), a new strategy starts at a fresh uniformly random
-point with ``incpopsize`` times the population.
+tests fire (bar its "creeping" test, ``_NOT_A_STALL``) or the strategy's best has not
+improved for ``stall_iterations`` generations, and it has had that many generations (a
+stall in a small feasible pocket amid the penalty trips none of ``cma``'s tests), a new
+strategy starts at a fresh uniformly random point with ``incpopsize`` times the population.
 The driver's population stays fixed: a generation of k x ``population`` points is asked in k
 consecutive iterations and told to ``cma`` once all are in.
 """
@@ -96,6 +96,7 @@ class CMAES(Optimizer):
         self._generation: np.ndarray | None = None   # asked from cma, not yet told
         self._told: list[float] = []                 # negated fitness of its first rows
         self._es_best = -math.inf
+        self._generations = 0
         self._since_improved = 0
 
     def _chunks(self) -> int:
@@ -118,9 +119,14 @@ class CMAES(Optimizer):
             return
         improved = best > self._es_best
         self._es_best = max(self._es_best, best)
+        self._generations += 1
         self._since_improved = 0 if improved else self._since_improved + 1
+        # Every strategy gets stall_iterations generations: a first generation that is all
+        # failures (one constant fitness) trips cma's tolfun at once, and restarting there
+        # cost seed 4004 at 0.3 m/s 6 % (2.548 against the single strategy's 2.712 m/J).
         stopped = set(self._es.stop()) - _NOT_A_STALL
-        if stopped or self._since_improved >= self.options.stall_iterations:
+        if self._generations >= self.options.stall_iterations and (
+                stopped or self._since_improved >= self.options.stall_iterations):
             self.restarts += 1
             self._start()
 
@@ -129,7 +135,8 @@ class CMAES(Optimizer):
         return {"es": pickle.dumps((self._es, self._randn), protocol=pickle.HIGHEST_PROTOCOL),
                 "generation": None if self._generation is None else self._generation.copy(),
                 "told": list(self._told), "restarts": self.restarts,
-                "es_best": self._es_best, "since_improved": self._since_improved}
+                "es_best": self._es_best, "generations": self._generations,
+                "since_improved": self._since_improved}
 
     def _set_state(self, state: Mapping[str, Any]) -> None:
         self._es, self._randn = pickle.loads(state["es"])
@@ -138,4 +145,5 @@ class CMAES(Optimizer):
         self._told = list(state["told"])
         self.restarts = state["restarts"]
         self._es_best = state["es_best"]
+        self._generations = state["generations"]
         self._since_improved = state["since_improved"]
