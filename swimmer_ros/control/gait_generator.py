@@ -91,6 +91,7 @@ class GaitGenerator:
         self._compiled = compiled
         self._k = K.compiled() if compiled else K
         self.params = params
+        self.link_length = float(link_length)
         self._s = link_length * np.arange(1, table.n_joints + 1)   # joint body coordinates [m]
         self._pieces = table.profile_pieces()
         if table.has_brake:
@@ -118,8 +119,7 @@ class GaitGenerator:
         if table.n_joints != self.n_joints:
             raise ParameterError(f"GaitGenerator.with_table: the table has {table.n_joints} joints, "
                                  f"this generator {self.n_joints}")
-        other = GaitGenerator(table, self.params, 1.0, self._compiled)
-        other._s = self._s
+        other = GaitGenerator(table, self.params, self.link_length, self._compiled)
         other._filters = self._filters.copy()
         other._t0, other._phase0, other.command_value = self._t0, self._phase0, self.command_value
         return other

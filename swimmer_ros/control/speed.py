@@ -85,6 +85,11 @@ class FrequencyMap:
                     f"FrequencyMap: {name} must be {order}, but {name}[{i}]={float(values[i])!r} "
                     f"and {name}[{i + 1}]={float(values[i + 1])!r}")
 
+    @classmethod
+    def of(cls, table: GaitTable) -> FrequencyMap:
+        """The feedforward map of a gait table."""
+        return cls(table.feedforward_speeds, table.feedforward_frequencies)
+
     @property
     def max_frequency(self) -> float:
         """Largest frequency of the table [Hz]."""
@@ -259,7 +264,7 @@ class FeedforwardSpeedController:
 
     * Feedforward: for a desired speed v_d the command is the table's efficient gait --
       its set point s_ff = :meth:`GaitTable.efficient_set_point` and frequency f_ff --
-      plus the PID's effort u: s = s_ff + u (clipped to [0, 1]). In steady state u is
+      plus the PID's effort u (below). In steady state u is
       the small integral trim, so the swimmer swims the efficient gait itself. Nothing
       is rate limited: the gait generator's critically damped followers already bound
       the rate and acceleration of every command.
@@ -268,8 +273,8 @@ class FeedforwardSpeedController:
       it; u < 0 shrinks the gait towards the slowest one (how the thesis slows down),
       and beyond ``brake_onset`` the table's braking gait, when it has one, is blended in
       over ``brake_span``, its frequency with it. The integral is clamped below the onset,
-      so the swimmer never brakes in steady state. The effort's gain on the set point is
-      1 both ways, whatever s_ff.
+      so the swimmer never brakes in steady state. The effort moves the set point by
+      (1 - s_ff) u upwards and by min(s_ff, ``shrink_gain``) u downwards.
     * Prediction: the cycle-mean speed m lags the true mean by half a period (a
       trailing mean over T of a ramp lags by T/2), so the PID works on
       v_hat = m + p (T/2) dm/dt, p = ``prediction``. dm/dt = (v(t) - v(t - T))/T is
@@ -282,7 +287,7 @@ class FeedforwardSpeedController:
     def __init__(self, table: GaitTable, params: SpeedControllerParams = SpeedControllerParams()) -> None:
         self.table = table
         self.params = params
-        self.frequency_map = FrequencyMap(table.feedforward_speeds, table.feedforward_frequencies)
+        self.frequency_map = FrequencyMap.of(table)
         self._pid = Pid(params.feedforward.pid)
         self._slope = LowPassFilter(params.feedforward.slope_time_constant)
         self.reset()
@@ -359,6 +364,5 @@ def make_speed_controller(table: GaitTable, params: SpeedControllerParams = Spee
                           ) -> ThesisSpeedController | FeedforwardSpeedController:
     """The controller ``params.controller`` names, over ``table``."""
     if params.controller == "thesis":
-        return ThesisSpeedController(
-            FrequencyMap(table.feedforward_speeds, table.feedforward_frequencies), params)
+        return ThesisSpeedController(FrequencyMap.of(table), params)
     return FeedforwardSpeedController(table, params)

@@ -67,6 +67,14 @@ def _coerce(gait: Gait, name: str, kind: str) -> None:
     object.__setattr__(gait, name, new)
 
 
+def _check_spline_amplitude(gait: Gait) -> None:
+    """The amplitude spline's ``nodes`` [rad] and ``spline_bc`` of a spline-based family."""
+    _check_each(gait, "nodes", gait.nodes, JOINT_AMPLITUDE_RANGE, "rad")
+    if gait.spline_bc not in SPLINE_BCS:
+        raise GaitParameterError(f"{type(gait).__name__}: spline_bc={gait.spline_bc!r} is not one "
+                                 f"of {', '.join(SPLINE_BCS)}")
+
+
 def joint_positions(params: SwimmerParams) -> np.ndarray:
     """Body coordinate s_j = j L of joints j = 1..n-1 [m], (n-1,)."""
     return params.link_length * np.arange(1, params.n_links)
@@ -195,11 +203,7 @@ class SplineA(_TravellingWave):
 
     def validate(self) -> None:
         super().validate()
-        _check_each(self, "nodes", self.nodes, JOINT_AMPLITUDE_RANGE, "rad")
-        if self.spline_bc not in SPLINE_BCS:
-            raise GaitParameterError(
-                f"{type(self).__name__}: spline_bc={self.spline_bc!r} is not one of "
-                f"{', '.join(SPLINE_BCS)}")
+        _check_spline_amplitude(self)
 
     def amplitudes(self, params):
         return spline_profile(self.nodes, params, self.spline_bc)
@@ -287,11 +291,8 @@ class SplineAP(Gait):
     spline_bc: str = "not-a-knot"
 
     def validate(self) -> None:
-        _check_each(self, "nodes", self.nodes, JOINT_AMPLITUDE_RANGE, "rad")
+        _check_spline_amplitude(self)
         _check_each(self, "phase_nodes", self.phase_nodes, PHASE_RANGE, "rad")
-        if self.spline_bc not in SPLINE_BCS:
-            raise GaitParameterError(
-                f"SplineAP: spline_bc={self.spline_bc!r} is not one of {', '.join(SPLINE_BCS)}")
 
     def joint_sinusoids(self, params):
         amp = spline_profile(self.nodes, params, self.spline_bc)
@@ -311,11 +312,8 @@ class Braking(Gait):
     spline_bc: str = "not-a-knot"
 
     def validate(self) -> None:
-        _check_each(self, "nodes", self.nodes, JOINT_AMPLITUDE_RANGE, "rad")
+        _check_spline_amplitude(self)
         _check(self, "wavenumber", self.wavenumber, WAVENUMBER_RANGE, "1/m")
-        if self.spline_bc not in SPLINE_BCS:
-            raise GaitParameterError(
-                f"Braking: spline_bc={self.spline_bc!r} is not one of {', '.join(SPLINE_BCS)}")
 
     def joint_sinusoids(self, params):
         amp = spline_profile(self.nodes, params, self.spline_bc)
