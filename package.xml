@@ -3,7 +3,7 @@
 <package format="3">
   <name>swimmer_ros</name>
   <version>0.1.0</version>
-  <description>Simulation, gait optimisation and control of a planar multi-link anguilliform swimming robot (ROS 2 node graph over a ROS-free core).</description>
+  <description>Simulation, gait optimization and control of a planar multi-link anguilliform swimming robot (ROS 2 node graph over a ROS-free core).</description>
   <maintainer email="swimmer-ros@example.org">swimmer_ros developers</maintainer>
   <license>Apache-2.0</license>
 

@@ -54,7 +54,7 @@ setup(
     zip_safe=True,
     maintainer="swimmer_ros developers",
     maintainer_email="swimmer-ros@example.org",
-    description="Simulation, gait optimisation and control of a multi-link anguilliform swimmer.",
+    description="Simulation, gait optimization and control of a multi-link anguilliform swimmer.",
     license="Apache-2.0",
     entry_points={"console_scripts": CONSOLE_SCRIPTS},
 )

@@ -29,15 +29,22 @@ import numba
 import numpy as np
 
 from swimmer_ros import __version__
-from swimmer_ros.optim import DaskExecutor, cluster
-from swimmer_ros.optimization.distributed import run_on_cluster
-from swimmer_ros.optimization.studies import DEFAULT_BUDGETS, STUDIES, Budget, plan, run_study, study_runs
+from swimmer_ros.gait_optimization.distributed import run_on_cluster
+from swimmer_ros.gait_optimization.studies import (
+    DEFAULT_BUDGETS,
+    STUDIES,
+    Budget,
+    plan,
+    run_study,
+    study_runs,
+)
+from swimmer_ros.optimizers import DaskExecutor, cluster
 
 MACHINES = (1, 2, 4, 8, 16, 32)
 
 
 def _warm() -> None:
-    from swimmer_ros.optimization.objectives import EfficiencyObjective
+    from swimmer_ros.gait_optimization.objectives import EfficiencyObjective
 
     objective = EfficiencyObjective("spline-a", 0.1)
     objective(objective.space.bounds.low[None, :] + 0.5 * objective.space.bounds.span)
@@ -75,7 +82,7 @@ def _projection(rate: float, workers: int) -> dict:
     for study in STUDIES:
         budget = DEFAULT_BUDGETS[study]
         for _, spec in plan(study, budget):
-            key = (spec.objective, spec.parameterisation)
+            key = (spec.objective, spec.parameterization)
             if key not in costs:
                 costs[key] = _sample_cost(spec, budget.population, rng)
             runs.append((study, key, spec.population * spec.iterations))

@@ -26,7 +26,7 @@ import time
 from pathlib import Path
 
 from swimmer_ros import __version__
-from swimmer_ros.optim.cluster import DEFAULT_CONNECT_TIMEOUT, DEFAULT_TIMEOUT
+from swimmer_ros.optimizers.cluster import DEFAULT_CONNECT_TIMEOUT, DEFAULT_TIMEOUT
 
 DASK = str(Path(sys.executable).with_name("dask"))
 RUN = ["optimize", "--speed", "0.1", "--population", "8", "--iterations", "3000", "--seed", "3",

@@ -16,8 +16,8 @@ from pathlib import Path
 import numpy as np
 
 from swimmer_ros import __version__
-from swimmer_ros.optim import make_optimizer, run
-from swimmer_ros.optimization.objectives import EfficiencyObjective
+from swimmer_ros.gait_optimization.objectives import EfficiencyObjective
+from swimmer_ros.optimizers import make_optimizer, run
 from swimmer_ros.physics.limits import THESIS_LIMITS, JointLimits, peak_joint_angles
 
 LIMITS = {"max_joint_angle 2 rad": JointLimits(), "none (thesis)": THESIS_LIMITS}

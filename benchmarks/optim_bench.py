@@ -26,9 +26,9 @@ from pathlib import Path
 import numpy as np
 
 from swimmer_ros import __version__
-from swimmer_ros.optim import run
-from swimmer_ros.optimization.runs import RunSpec
-from swimmer_ros.optimization.studies import EFFICIENCY_SPEEDS
+from swimmer_ros.gait_optimization.runs import RunSpec
+from swimmer_ros.gait_optimization.studies import EFFICIENCY_SPEEDS
+from swimmer_ros.optimizers import run
 
 BUDGET_FRACTIONS = (0.05, 0.1, 0.25, 0.5, 0.75, 1.0)
 TARGET_SECONDS = 25.0
@@ -94,7 +94,7 @@ def main() -> int:
         label = f"{row['algorithm']} {row['steady'][:4]}{' warm' if row['warm_start'] else ''}"
         print(f"  {label:11s} " + " ".join(
             f"{v:10.5g}" for v in row["best_fitness_per_evaluations"].values()))
-    doc = {"benchmark": "optim", "problem": {"objective": "efficiency", "parameterisation": "spline-a",
+    doc = {"benchmark": "optim", "problem": {"objective": "efficiency", "parameterization": "spline-a",
                                              "work": "absolute", "desired_speed": args.speed,
                                              "population": args.population,
                                              "iterations": args.iterations, "seed": args.seed},

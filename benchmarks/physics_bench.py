@@ -1,7 +1,7 @@
 """Physics benchmark: steady-state gait evaluations per second, side by side with the thesis's
 literal method (the 6n-3 system at every step, adaptive RK45), for both ways to the steady
 state: the periodic-orbit solver (cold, and warm-started from a nearby gait as within an
-optimisation run) and the thesis's 1 % rule from rest.
+optimization run) and the thesis's 1 % rule from rest.
 
     .venv/bin/python benchmarks/physics_bench.py [--gaits 2000] [--out benchmarks/results/physics.json]
 

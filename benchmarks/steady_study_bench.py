@@ -18,9 +18,9 @@ from pathlib import Path
 
 import yaml
 
+from swimmer_ros.gait_optimization.runs import GAIT, SPEC, RunSpec, optimize
+from swimmer_ros.gait_optimization.studies import run_finished
 from swimmer_ros.gaits.families import gait_from_dict
-from swimmer_ros.optimization.runs import GAIT, SPEC, RunSpec, optimise
-from swimmer_ros.optimization.studies import run_finished
 from swimmer_ros.physics.evaluate import STEADY_MODES, SimSettings
 
 STUDY = Path(__file__).resolve().parent.parent / "studies" / "efficiency"
@@ -50,7 +50,7 @@ def main() -> int:
         new_dir = Path(args.out_runs) / name
         load = os.getloadavg()
         if not run_finished(new_dir, spec):
-            optimise(spec, new_dir, command="benchmarks/steady_study_bench.py", resume=True)
+            optimize(spec, new_dir, command="benchmarks/steady_study_bench.py", resume=True)
         new = yaml.safe_load((new_dir / GAIT).read_text())
         row = {"today": _scores(spec, old["gait"]), "new": _scores(spec, new["gait"]),
                "today_compute_seconds": old["provenance"]["compute_seconds"],

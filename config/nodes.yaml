@@ -20,7 +20,7 @@ plant:
     lockstep_timeout: 0.5         # longest such wait [wall s]
     joint_prefix: joint_
     frame_id: odom
-    child_frame_id: base_link     # centre of mass, head-link yaw
+    child_frame_id: base_link     # center of mass, head-link yaw
     swimmer.n_links: 10
     swimmer.link_length: 0.1
 

@@ -44,7 +44,7 @@ def generate_launch_description():
         DeclareLaunchArgument("real_time_factor", default_value="1.0",
                               description="simulated seconds per wall second"),
         DeclareLaunchArgument("gait_table", default_value=str(config_path("gait_table.yaml")),
-                              description="gait table parameter file (the optimiser's output)"),
+                              description="gait table parameter file (the optimizer's output)"),
         DeclareLaunchArgument("network", default_value="false",
                               description="let hosts on the network discover the nodes"),
         OpaqueFunction(function=_nodes),

@@ -1,6 +1,6 @@
-"""swimmer_ros: simulation, gait optimisation and control of a multi-link anguilliform swimmer.
+"""swimmer_ros: simulation, gait optimization and control of a multi-link anguilliform swimmer.
 
-The core (physics, gaits, optimisers, controllers, recording) imports no rclpy;
+The core (physics, gaits, optimizers, controllers, recording) imports no rclpy;
 the ROS 2 nodes in ``swimmer_ros.nodes`` are thin adapters over it.
 """
 

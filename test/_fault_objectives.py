@@ -39,7 +39,7 @@ def hang(x: np.ndarray) -> np.ndarray:
 
 def warm_up() -> None:
     """Import and compile the physics in a worker before a test times anything."""
-    from swimmer_ros.optimization.objectives import EfficiencyObjective
+    from swimmer_ros.gait_optimization.objectives import EfficiencyObjective
 
     objective = EfficiencyObjective("spline-a", 0.1)
     objective(objective.space.bounds.low[None, :] + 0.5 * objective.space.bounds.span)

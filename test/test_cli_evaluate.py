@@ -66,7 +66,7 @@ def test_bad_options_give_one_clear_line(capsys, argv, needle):
     (b'{"gait": "spline"}\n\xff\xfe\n', "line 2: not UTF-8 text"),
     ('{"gait": "spline", "nodes": [0.05, 9]}\n', "line 1: SplineA: nodes[1]=9.0"),
     ('{"gait": "spline"}\nnot json\n', "line 2: not valid JSON"),
-    ('{"gait": "spline", "colour": 3}\n', "line 1: unknown field(s) colour"),
+    ('{"gait": "spline", "color": 3}\n', "line 1: unknown field(s) color"),
     ("\n", "no gaits"),
 ])
 def test_bad_batch_lines_are_named(tmp_path, capsys, content, needle):

@@ -36,7 +36,7 @@ SAFE = {"--workers": ["0", "-1", "1", "1025", "abc", ""],
         "--window": ["0.5", "1.5", "0", "-1", "1e9", "nan"]}
 TINY = {"optimize": ["--population", "2", "--iterations", "1"],
         "study": ["--budget", "efficiency=2x1", "--budget", "acceleration=2x1x1",
-                  "--budget", "algorithms=2x1x1", "--budget", "parameterisations=2x1",
+                  "--budget", "algorithms=2x1x1", "--budget", "parameterizations=2x1",
                   "--work", "absolute"]}
 
 
@@ -82,7 +82,7 @@ def _batch_line(rng: random.Random) -> bytes:
     families = ["serpenoid", "exponential", "fourier", "fourier-wave", "flapping", "spline-ap",
                 "spline", "acceleration"]
     fields = ["period", "amplitude", "exponent", "wavelength", "offset", "ramp_time", "nodes",
-              "phase_nodes", "amplitudes", "phases", "offsets", "spline_bc", "colour"]
+              "phase_nodes", "amplitudes", "phases", "offsets", "spline_bc", "color"]
     values = [0, 1, 0.3, -1, 2.5, 9.03, 1e308, None, True, "x", [], [0.1, 0.2], [0.1] * 9,
               [0.1] * 5, {"a": 1}, [[1]], "nan", float("nan")]
     kind = rng.random()

@@ -1,4 +1,4 @@
-"""Rate limiter, low-pass and cycle-averaging filter against their analytic behaviour."""
+"""Rate limiter, low-pass and cycle-averaging filter against their analytic behavior."""
 import math
 
 import numpy as np

@@ -12,7 +12,7 @@ PH = np.array([0.0, 0.7, 1.4])
 
 
 def wave(t: float | np.ndarray) -> np.ndarray:
-    """(3, N) exact angles, rates, accelerations of a travelling wave; (k, 3, N) for k times."""
+    """(3, N) exact angles, rates, accelerations of a traveling wave; (k, 3, N) for k times."""
     arg = W * np.asarray(t)[..., None] - PH
     s, c = np.sin(arg), np.cos(arg)
     return np.stack([0.4 * s, 0.4 * W * c, -0.4 * W * W * s], axis=-2)

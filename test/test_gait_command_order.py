@@ -1,4 +1,4 @@
-"""The gait generator node takes the speed command as one labelled message: any arrival order
+"""The gait generator node takes the speed command as one labeled message: any arrival order
 and any duplication of the speed controller's and the navigator's messages gives the same
 command (DDS orders nothing across topics; the old three-topic protocol relied on the
 frequency arriving before the set point)."""

@@ -92,7 +92,7 @@ def test_exponential_amplitude_grows_towards_tail():
     np.testing.assert_allclose(amp, 0.001 * np.exp(7.0 * 0.1 * np.arange(1, 10)))
 
 
-def test_flapping_mirrors_about_the_centre_joint():
+def test_flapping_mirrors_about_the_center_joint():
     q = EXAMPLES[4].coefficients(PARAMS).joints(2.7)[0]
     np.testing.assert_allclose(q, q[::-1])
     assert len(set(np.round(q, 12))) == 5

@@ -30,7 +30,7 @@ ROOT = Path(__file__).resolve().parents[1]
 
 def _cli(*commands: str) -> list[str]:
     """The swimmer tool's main() with only ``commands`` registered (the others import the
-    optimisers, several seconds a process here)."""
+    optimizers, several seconds a process here)."""
     names = ", ".join(repr(c) for c in commands)
     return [sys.executable, "-c",
             "import sys; from swimmer_ros.cli import main as m; m._SUBCOMMANDS = tuple("

@@ -24,7 +24,7 @@ def _negated(c: GaitCoefficients) -> GaitCoefficients:
 
 
 def _momenta(s, params):
-    """Total linear momentum (2,) and angular momentum about the centre of mass."""
+    """Total linear momentum (2,) and angular momentum about the center of mass."""
     m, inertia = params.link_mass, params.link_inertia
     v = s.link_velocities[:, :2]
     r = s.links[:, :2] - s.com
@@ -52,7 +52,7 @@ def test_no_self_propulsion_in_vacuum(seed):
             scale = max(scale, params.link_mass * np.abs(s.link_velocities[:, :2]).sum())
             turned = max(turned, abs(s.heading))
         drift[dt] = (worst / scale, np.abs(s.com - com0).max())
-        # The body does move relative to its centre of mass: the test is not vacuous.
+        # The body does move relative to its center of mass: the test is not vacuous.
         assert turned > 0.05
     assert drift[0.005][0] < 1e-6
     assert drift[0.005][1] < 1e-6

@@ -9,7 +9,7 @@ from swimmer_ros.physics import _kernel, reference
 from swimmer_ros.physics.evaluate import SimSettings, steady_state_dicts
 from swimmer_ros.physics.params import SwimmerParams
 
-MODES = list(itertools.product(("projected", "link_frame"), ("centre", "strip"), ("cylinder", "rod")))
+MODES = list(itertools.product(("projected", "link_frame"), ("center", "strip"), ("cylinder", "rod")))
 
 
 def _kernel_solution(state, q, params):

@@ -1,4 +1,4 @@
-"""A recording whose recorder was killed: ``swimmer report --recover`` analyses it and
+"""A recording whose recorder was killed: ``swimmer report --recover`` analyzes it and
 ``swimmer reindex`` makes it whole, so that indexed readers (rosbags, mcap) open it.
 
 The files cut short are made by a real writer process killed with SIGKILL.

@@ -2,7 +2,7 @@
 
 Every message a publisher process sends is counted in the recording (also at
 several thousand messages per second), decoded with ``rosbags`` and checked
-against what was sent; SIGINT/SIGTERM finalise the bag, SIGKILL leaves it
+against what was sent; SIGINT/SIGTERM finalize the bag, SIGKILL leaves it
 recoverable; a replay -> record round trip keeps data, order and timing.
 """
 import hashlib
@@ -170,7 +170,7 @@ def test_every_published_message_is_recorded(tmp_path, js_rate, odom_rate, secon
     assert dict(meta.message_counts) == {"/joint_states": n_js, "/odom": n_odom}
 
 
-def test_all_topics_picks_up_late_topics_and_sigterm_finalises(tmp_path):
+def test_all_topics_picks_up_late_topics_and_sigterm_finalizes(tmp_path):
     recorder = _start_recorder(tmp_path, "--all", "--flush-interval", "0.1")
     _publish(tmp_path, [[{"name": "/early", "kind": "str", "rate": 200, "count": 20}],
               [{"name": "/late", "kind": "js", "rate": 200, "count": 30}]])

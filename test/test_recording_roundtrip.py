@@ -1,6 +1,6 @@
 """Write -> read round trips of the recording core, checked by three independent readers.
 
-Payloads are serialised by ``rosbags`` (exact CDR) and decoded back by our reader
+Payloads are serialized by ``rosbags`` (exact CDR) and decoded back by our reader
 plus rclpy, by ``mcap``'s own reader, and by ``rosbags``' rosbag2 reader.
 """
 import argparse

@@ -15,7 +15,7 @@ from swimmer_ros.control.mission_file import load_mission
 from swimmer_ros.gaits.table import GaitTable
 from swimmer_ros.recording.bag import BagWriter
 from swimmer_ros.resources import config_path
-from swimmer_ros.scenarios.report import report
+from swimmer_ros.scenarios.bag_report import report
 from swimmer_ros.scenarios.runner import mission, speed_schedule
 
 

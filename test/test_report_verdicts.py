@@ -6,17 +6,17 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from swimmer_ros.gaits.families import gait_from_dict
-from swimmer_ros.optimization.objectives import MANEUVER_TIME
-from swimmer_ros.optimization.report import _difference, _Values
-from swimmer_ros.optimization.summary import (
+from swimmer_ros.gait_optimization.objectives import MANEUVER_TIME
+from swimmer_ros.gait_optimization.reproduction_report import _difference, _Values
+from swimmer_ros.gait_optimization.summary import (
     efficiency_rows,
     failure,
     in_band,
     joint_work_shares,
     like_ramp,
 )
-from swimmer_ros.optimization.tables import study_docs
+from swimmer_ros.gait_optimization.table_builder import study_docs
+from swimmer_ros.gaits.families import gait_from_dict
 from swimmer_ros.physics.evaluate import maneuver_metrics, simulate
 
 STUDIES = Path(__file__).resolve().parents[1] / "studies"
@@ -75,7 +75,7 @@ def test_joint_work_shares_are_of_the_stored_manoeuvre():
     doc = copy.deepcopy(study_docs(STUDIES, "acceleration")["run03"])
     shares = joint_work_shares(doc)
     assert shares.shape == (9,) and np.all(shares >= 0) and shares.sum() == pytest.approx(1.0)
-    # The simulated manoeuvre is the run's own: the same average power as its stored metrics.
+    # The simulated maneuver is the run's own: the same average power as its stored metrics.
     gait = gait_from_dict(doc["gait"])
     traj = simulate([gait], MANEUVER_TIME + gait.period / 64)[0]
     m = maneuver_metrics(traj, MANEUVER_TIME)

@@ -35,7 +35,7 @@ def sample():
     return s
 
 
-def test_odometry_carries_centre_of_mass_and_head_yaw(sample):
+def test_odometry_carries_center_of_mass_and_head_yaw(sample):
     msg = conv.to_odometry(sample, conv.to_stamp(12.345), "odom", "base_link")
     assert (msg.header.frame_id, msg.child_frame_id) == ("odom", "base_link")
     t, x, y, yaw, vx, vy = conv.odometry_motion(msg)

@@ -4,7 +4,7 @@ One graph (plant at a real-time factor of 4) serves the whole module, in order:
 a speed step compared with the in-process closed loop, refused goals, refused
 parameter changes, a short mission, the CLI, and a clean shutdown. The gait
 table is a small fixed one (written to a temp file), so the results do not
-depend on the optimiser's current output.
+depend on the optimizer's current output.
 """
 from __future__ import annotations
 
@@ -40,7 +40,7 @@ GOAL_TIMING = 0.05  # s, the goal time is known to one odometry period (1 / publ
 RISE_TOL = 0.2      # s, time to 90 % of the goal (the goal time is known to one odometry period)
 pytestmark = pytest.mark.timeout(120)
 # the swimmer tool's main() with only the ROS subcommands registered (the others import the
-# optimisers, several seconds a process here)
+# optimizers, several seconds a process here)
 _CLI = [sys.executable, "-c",
         "import sys; from swimmer_ros.cli import main as m; m._SUBCOMMANDS = tuple("
         "f'swimmer_ros.cli.{n}_cmd' for n in ('run', 'launch', 'goal', 'status')); "
@@ -264,7 +264,7 @@ def test_cancel_and_reset_services(graph, client):
     assert response.success and "initial pose" in response.message
     t = client.snapshot.t
     assert client.spin_until(lambda: client.snapshot.t > t + 0.5, 10.0)
-    assert math.hypot(client.snapshot.x, client.snapshot.y) < 0.6   # centre of mass near start
+    assert math.hypot(client.snapshot.x, client.snapshot.y) < 0.6   # center of mass near start
     _alive(graph)
 
 

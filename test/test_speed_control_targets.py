@@ -59,7 +59,7 @@ def test_steady_state_is_the_efficient_gait_without_ripple(speed):
     assert m["speed_ripple_percent"] <= 2.0, m
     assert m["set_point_ripple"] <= 0.05, m
     # no speed bought with a wasteful steady state: at most 5 % above the efficient gait's own
-    # energy per metre (the efficient gait alone may swim faster than asked, so it can cost more)
+    # energy per meter (the efficient gait alone may swim faster than asked, so it can cost more)
     assert m["energy_excess_percent"] <= 5.0, m
     assert abs(m["steady_state_error"]) <= 0.05 * speed, m
 

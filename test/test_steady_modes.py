@@ -7,9 +7,9 @@ import pytest
 
 from swimmer_ros.cli.main import main
 from swimmer_ros.errors import ParameterError
-from swimmer_ros.optimization.objectives import EfficiencyObjective
-from swimmer_ros.optimization.runs import RunSpec
-from swimmer_ros.optimization.warm import NearestCycles
+from swimmer_ros.gait_optimization.objectives import EfficiencyObjective
+from swimmer_ros.gait_optimization.runs import RunSpec
+from swimmer_ros.gait_optimization.warm import NearestCycles
 from swimmer_ros.physics.evaluate import N_CYCLE, STEADY_COLUMNS, SimSettings
 
 SLOW = ["--gait", "exponential", "--period", "2", "--amplitude", "0.002", "--exponent", "5",

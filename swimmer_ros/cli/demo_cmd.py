@@ -3,7 +3,7 @@
 The four nodes run as separate ROS 2 processes (``swimmer launch``), a recorder
 records every topic to an MCAP bag, the thesis's Fig. 5.13 mission is sent to the
 navigator, and once it completes (or times out) everything is stopped cleanly and
-the bag is analysed offline (``swimmer report``): summary printed, plots written.
+the bag is analyzed offline (``swimmer report``): summary printed, plots written.
 
 The run is isolated: a free ROS domain id of its own and localhost-only discovery
 (both printed, to attach ``swimmer status`` or ``ros2 topic echo`` to it), so two
@@ -23,7 +23,7 @@ from pathlib import Path
 from swimmer_ros.control.mission_file import load_mission
 from swimmer_ros.errors import SwimmerError
 from swimmer_ros.resources import config_path
-from swimmer_ros.scenarios.report import report
+from swimmer_ros.scenarios.bag_report import report
 
 NAME = "demo"
 _TAIL = 1.0   # s of simulated time recorded after the mission ends

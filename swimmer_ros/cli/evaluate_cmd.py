@@ -31,7 +31,7 @@ _GAIT_OPTIONS = {
     "offset": float, "ramp_time": float, "nodes": _LIST, "phase_nodes": _LIST,
     "amplitudes": _LIST, "phases": _LIST, "offsets": _LIST, "spline_bc": str,
 }
-_ACCELERATION_WINDOW = 1.5  # [s] the thesis's manoeuvre length (Ch. 5.2.2)
+_ACCELERATION_WINDOW = 1.5  # [s] the thesis's maneuver length (Ch. 5.2.2)
 _MAX_WINDOW = 600.0         # [s] a longer record would hold millions of steps in memory
 
 

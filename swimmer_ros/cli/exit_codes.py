@@ -1,4 +1,4 @@
-"""Exit codes of the ``swimmer`` tool (documented in docs/optimisation.md), one place."""
+"""Exit codes of the ``swimmer`` tool (documented in docs/optimization.md), one place."""
 
 OK = 0
 USAGE = 2          # bad option, file or address: refused before anything ran

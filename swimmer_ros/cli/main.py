@@ -17,8 +17,8 @@ from swimmer_ros import __version__
 from swimmer_ros.cli import exit_codes
 from swimmer_ros.errors import ClusterError, SwimmerError
 
-_DESCRIPTION = ("swimmer_ros: simulate, optimise and control a multi-link anguilliform swimmer "
-                "(thesis models, optimisers, controllers, ROS 2 graph, MCAP recording).")
+_DESCRIPTION = ("swimmer_ros: simulate, optimize and control a multi-link anguilliform swimmer "
+                "(thesis models, optimizers, controllers, ROS 2 graph, MCAP recording).")
 
 _SUBCOMMANDS = (
     "swimmer_ros.cli.evaluate_cmd",

@@ -1,11 +1,11 @@
-"""``swimmer optimize``: one optimisation run, interruptible and resumable."""
+"""``swimmer optimize``: one optimization run, interruptible and resumable."""
 from __future__ import annotations
 
 import argparse
 import sys
 
 from swimmer_ros.cli import exit_codes
-from swimmer_ros.cli._optimization import (
+from swimmer_ros.cli._run_options import (
     add_execution_arguments,
     add_steady_argument,
     check_execution,
@@ -16,19 +16,19 @@ from swimmer_ros.cli._optimization import (
     sigterm_as_interrupt,
 )
 from swimmer_ros.errors import ClusterError, ParameterError, SwimmerError
-from swimmer_ros.optim import available_optimizers
-from swimmer_ros.optimization.objectives import MANOEUVRES, OBJECTIVES, WORK_MODES
-from swimmer_ros.optimization.parameterisations import PARAMETERISATIONS
-from swimmer_ros.optimization.runs import GAIT, HISTORY, PLOT, RunSpec, optimise
+from swimmer_ros.gait_optimization.objectives import MANEUVERS, OBJECTIVES, WORK_MODES
+from swimmer_ros.gait_optimization.parameterizations import PARAMETERIZATIONS
+from swimmer_ros.gait_optimization.runs import GAIT, HISTORY, PLOT, RunSpec, optimize
+from swimmer_ros.optimizers import available_optimizers
 
 NAME = "optimize"
-HELP = ("Optimise a gait (efficiency at a desired speed, or acceleration from rest) and write "
+HELP = ("Optimize a gait (efficiency at a desired speed, or acceleration from rest) and write "
         "the best gait (YAML), its history (JSON) and a convergence plot (PNG).")
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--objective", choices=OBJECTIVES, default="efficiency")
-    p.add_argument("--parameterisation", choices=PARAMETERISATIONS,
+    p.add_argument("--parameterization", choices=PARAMETERIZATIONS,
                    help="search space (default: spline-a for efficiency, acceleration for "
                         "acceleration)")
     p.add_argument("--algorithm", choices=available_optimizers(), default="pso")
@@ -48,14 +48,14 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 
 
 def _spec(args: argparse.Namespace) -> RunSpec:
-    parameterisation = args.parameterisation or (
-        args.objective if args.objective in MANOEUVRES else "spline-a")
+    parameterization = args.parameterization or (
+        args.objective if args.objective in MANEUVERS else "spline-a")
     if args.objective != "acceleration" and args.speed is None:
         raise SwimmerError(f"--speed is required with --objective {args.objective}")
     if args.objective == "acceleration" and args.speed is not None:
         raise SwimmerError("--speed does not apply to --objective acceleration (T is fixed at 1 s)")
     try:
-        return RunSpec(args.objective, parameterisation, args.algorithm, args.speed, args.work,
+        return RunSpec(args.objective, parameterization, args.algorithm, args.speed, args.work,
                        args.population, args.iterations, args.seed, args.steady)
     except ParameterError as exc:
         raise SwimmerError(str(exc).replace("RunSpec: ", "option ")) from None
@@ -72,7 +72,7 @@ def run(args: argparse.Namespace) -> int:
     update, close = progress_bar(spec.iterations, spec.algorithm, not args.no_progress)
     with executor_from(args) as executor, sigterm_as_interrupt():
         try:
-            doc = optimise(spec, out, command=command_line(), resume=args.resume,
+            doc = optimize(spec, out, command=command_line(), resume=args.resume,
                            executor=executor, progress=update)
         except (KeyboardInterrupt, ClusterError):
             close()

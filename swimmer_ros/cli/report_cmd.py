@@ -5,10 +5,10 @@ import argparse
 import json
 from pathlib import Path
 
-from swimmer_ros.scenarios.report import report
+from swimmer_ros.scenarios.bag_report import report
 
 NAME = "report"
-HELP = ("Analyse a recording (MCAP file or bag directory) offline: path with waypoints, speed vs "
+HELP = ("Analyze a recording (MCAP file or bag directory) offline: path with waypoints, speed vs "
         "desired, joint angles, power, gait commands (PNG) and the scenario metrics (JSON).")
 
 

@@ -4,9 +4,9 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from swimmer_ros.cli._optimization import command_line
+from swimmer_ros.cli._run_options import command_line
 from swimmer_ros.errors import SwimmerError
-from swimmer_ros.optimization.report import write_report
+from swimmer_ros.gait_optimization.reproduction_report import write_report
 
 NAME = "reproduce"
 HELP = ("Write docs/reproduction.md and its figures from the study outputs: the thesis's "
@@ -18,7 +18,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--out", default="docs/reproduction.md", metavar="FILE")
     p.add_argument("--figures", default="docs/figures", metavar="DIR")
     p.add_argument("--benchmark", default="benchmarks/results/optim.json", metavar="FILE",
-                   help="optimiser benchmark result to include, if it exists")
+                   help="optimizer benchmark result to include, if it exists")
     p.add_argument("--scenarios", metavar="FILE",
                    help="scenarios.json of `swimmer scenario all --compare` for the control "
                         "section (without it the section says how to make one)")

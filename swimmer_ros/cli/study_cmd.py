@@ -1,4 +1,4 @@
-"""``swimmer study``: the thesis's optimisation studies, resumable, under one output folder."""
+"""``swimmer study``: the thesis's optimization studies, resumable, under one output folder."""
 from __future__ import annotations
 
 import argparse
@@ -7,7 +7,7 @@ import time
 from pathlib import Path
 
 from swimmer_ros.cli import exit_codes
-from swimmer_ros.cli._optimization import (
+from swimmer_ros.cli._run_options import (
     add_execution_arguments,
     add_steady_argument,
     check_execution,
@@ -18,10 +18,9 @@ from swimmer_ros.cli._optimization import (
     sigterm_as_interrupt,
 )
 from swimmer_ros.errors import ClusterError, SwimmerError
-from swimmer_ros.optim import cluster
-from swimmer_ros.optimization.distributed import run_on_cluster
-from swimmer_ros.optimization.objectives import WORK_MODES
-from swimmer_ros.optimization.studies import (
+from swimmer_ros.gait_optimization.distributed import run_on_cluster
+from swimmer_ros.gait_optimization.objectives import WORK_MODES
+from swimmer_ros.gait_optimization.studies import (
     ALL_ORDER,
     DEFAULT_BUDGETS,
     STUDIES,
@@ -29,9 +28,10 @@ from swimmer_ros.optimization.studies import (
     run_study,
     study_runs,
 )
+from swimmer_ros.optimizers import cluster
 
 NAME = "study"
-HELP = ("Run the thesis's studies (algorithms, parameterisations, efficiency, acceleration, or "
+HELP = ("Run the thesis's studies (algorithms, parameterizations, efficiency, acceleration, or "
         "all); finished runs are skipped and interrupted ones resumed.")
 
 

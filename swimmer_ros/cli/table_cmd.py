@@ -4,10 +4,10 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from swimmer_ros.cli._optimization import command_line
+from swimmer_ros.cli._run_options import command_line
 from swimmer_ros.errors import SwimmerError
+from swimmer_ros.gait_optimization.table_builder import build_table, study_docs
 from swimmer_ros.gaits.table import GaitTable
-from swimmer_ros.optimization.tables import build_table, study_docs
 
 NAME = "table"
 HELP = ("Build config/gait_table.yaml (ROS 2 parameter file) from the efficiency and "

@@ -54,7 +54,7 @@ RECORD_FIELDS = ("t", "x", "y", "vx", "vy", "head_angle", "heading", "speed", "r
 
 @dataclass(frozen=True)
 class LoopRecord:
-    """One row per control tick: centre of mass x, y [m] and velocity vx, vy [m/s]; head_angle
+    """One row per control tick: center of mass x, y [m] and velocity vx, vy [m/s]; head_angle
     [rad]; heading [rad] and speed [m/s] (cycle averaged) and raw_speed; desired_speed;
     commands (set_point, frequency [Hz], offset [rad], brake); speed_estimate [m/s] (the
     controller's own, NaN for the thesis's); power_abs / power_net [W] (sum |P_j|, sum P_j,

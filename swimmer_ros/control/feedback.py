@@ -2,7 +2,7 @@
 
 The raw speed and heading oscillate within every gait cycle, so both are averaged
 over exactly one current gait period (see CycleAverageFilter): the mean velocity
-vector over one period is the centre-of-mass displacement per period, i.e. the
+vector over one period is the center-of-mass displacement per period, i.e. the
 thesis's cycle-mean speed; the mean (unwrapped) head angle is the body's heading.
 """
 from __future__ import annotations
@@ -37,7 +37,7 @@ class SwimmerFeedback:
         self._frequency = 0.0
 
     def update(self, t: float, vx: float, vy: float, heading: float, frequency: float) -> Feedback:
-        """Centre-of-mass velocity [m/s], head angle [rad] and current gait frequency [Hz] at t [s]."""
+        """Center-of-mass velocity [m/s], head angle [rad] and current gait frequency [Hz] at t [s]."""
         if self._unwrapped is None:
             self._unwrapped = float(heading)
         else:

@@ -3,7 +3,7 @@
 Every block is driven by explicit absolute time ``t`` [s] passed to ``update``, so
 a run is deterministic and replays identically in a test, the in-process
 simulator or a ROS node. The first ``update`` after construction or ``reset()``
-only initialises; time may stand still (zero step) but never run backwards.
+only initializes; time may stand still (zero step) but never run backwards.
 
 This module also holds the control errors, since it is the base every other
 control module builds on.
@@ -149,7 +149,7 @@ class RateLimiter:
 class LowPassFilter:
     """First-order low-pass ``tau dy/dt + y = x`` with time constant ``time_constant`` [s].
 
-    Discretised exactly for an input held constant over each step
+    Discretized exactly for an input held constant over each step
     (``y += (1 - exp(-dt/tau)) (x - y)``), so the response is independent of the
     step size and a unit step reaches 1 - 1/e at t = tau whatever the sampling.
     ``time_constant = 0`` passes the input through. The output starts at the

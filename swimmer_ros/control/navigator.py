@@ -25,7 +25,7 @@ Links are numbered head (1) to tail (n); theta_i is the absolute angle of link
 i and psi the heading, both counter-clockwise positive in the same frame; the
 joint angle is phi_i = theta_{i+1} - theta_i. A positive offset gamma on every
 joint makes theta grow by gamma per link from head to tail, so, read from tail
-to head, the body axis turns clockwise: the body forms a C whose centre of
+to head, the body axis turns clockwise: the body forms a C whose center of
 curvature lies on the swimmer's right and whose head points clockwise of the
 mean body axis. Undulating along that curved body the swimmer follows the arc,
 i.e. it turns clockwise: d psi/dt < 0 for gamma > 0 (a unicycle model
@@ -33,7 +33,7 @@ d psi/dt = -k gamma, k > 0). A target clockwise of the heading means
 psi - psi_desired > 0 and needs a clockwise turn, i.e. gamma > 0; so the
 thesis' gamma = +K_gamma (psi - psi_desired) turns the swimmer towards the
 target: ``NavigatorGains.gamma_sign = +1``. An open-loop run of the physics
-core (same conventions, swimmer_ros.physics._kernel) agrees: a 1 Hz travelling
+core (same conventions, swimmer_ros.physics._kernel) agrees: a 1 Hz traveling
 wave with gamma = +0.05 rad turns the cycle-mean direction of travel at about
 -0.30 rad/s at 0.7 m/s, gamma = -0.05 rad at +0.30 rad/s. Should closed-loop
 tests on a plant with other conventions (links numbered tail to head, or

@@ -4,7 +4,7 @@ Design choices:
 
 * Anti-windup by **conditional integration** (clamping): the integral is frozen
   while the output is saturated and the error would drive it further into the
-  limit. The amplitude set point sits on a limit for much of every manoeuvre
+  limit. The amplitude set point sits on a limit for much of every maneuver
   (s = 1 through each acceleration burst, s = 0 when coasting down), so the
   integrator must not wind up there; clamping keeps it exactly where it was
   when saturation began, needs no extra tuning constant (back-calculation
@@ -19,7 +19,7 @@ Design choices:
   would turn each into a spike of the set point. For a constant set point
   both are the same.
 * The derivative is low-pass filtered with time constant
-  ``derivative_time_constant`` (exact first-order discretisation, see
+  ``derivative_time_constant`` (exact first-order discretization, see
   :class:`~swimmer_ros.control.filters.LowPassFilter`), which bounds its
   gain at high frequency to K_D / tau.
 """
@@ -99,7 +99,7 @@ class Pid:
     """Step-based PID: ``update(setpoint, measurement, t) -> PidOutput``, deterministic, with ``reset()``.
 
     Integration is rectangular with the current error over the elapsed step;
-    the first update after construction or :meth:`reset` only initialises
+    the first update after construction or :meth:`reset` only initializes
     (integral 0, derivative 0). A zero step updates the proportional term only.
     """
 

@@ -5,7 +5,7 @@
 The speed error drives a PID whose output, limited to [0, 1], is the amplitude
 set point s of the gait look-up table (0 = low-speed efficient profile,
 1 = acceleration profile). In parallel the desired speed is mapped to the gait
-frequency the optimiser found for it (:class:`FrequencyMap`), and that
+frequency the optimizer found for it (:class:`FrequencyMap`), and that
 feedforward goes through a rate limiter. The frequency therefore moves slowly
 and sets the steady state, while the amplitude set point takes the initial
 response: a speed step saturates s at 1 (acceleration gait), then s settles
@@ -268,7 +268,7 @@ class FeedforwardSpeedController:
       the small integral trim, so the swimmer swims the efficient gait itself. Nothing
       is rate limited: the gait generator's critically damped followers already bound
       the rate and acceleration of every command.
-    * Manoeuvres at the ends: u > 0 also raises the frequency towards the limit,
+    * Maneuvers at the ends: u > 0 also raises the frequency towards the limit,
       f = f_ff + u (f_max - f_ff), so u = 1 is the acceleration gait as the thesis runs
       it; u < 0 shrinks the gait towards the slowest one (how the thesis slows down),
       and beyond ``brake_onset`` the table's braking gait, when it has one, is blended in

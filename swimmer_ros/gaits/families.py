@@ -4,7 +4,7 @@ Joint j = 1..n-1 (thesis numbering) sits at body coordinate s_j = j L from the
 head. Bounds are the thesis's: (3.3) for the exponential gait, (4.2) for the
 Fourier gaits, (4.5)/(4.6) for the splines, (5.1) for the acceleration gait;
 families the thesis does not bound (serpenoid) take the same ranges. The turning
-offset gamma (eq. 5.9) is the ``offset`` field of the travelling-wave families.
+offset gamma (eq. 5.9) is the ``offset`` field of the traveling-wave families.
 
 Spline amplitude (and phase) profiles pass through equally spaced nodes over
 s = L ... (n-1) L. End conditions: "not-a-knot" by default (MATLAB's ``spline``,
@@ -211,7 +211,7 @@ class SplineA(_TravellingWave):
 
 @dataclass(frozen=True)
 class Acceleration(SplineA):
-    """Eq. 5.1: the spline-A gait with T fixed at 1 s and the ramp time in (0, 1] s optimised."""
+    """Eq. 5.1: the spline-A gait with T fixed at 1 s and the ramp time in (0, 1] s optimized."""
 
     name: ClassVar[str] = "acceleration"
 
@@ -259,14 +259,14 @@ class FourierWave(Gait):
 
 
 def flapping_free_joints(params: SwimmerParams) -> int:
-    """Joints defined freely by the flapping gait: the head half up to and including the centre."""
+    """Joints defined freely by the flapping gait: the head half up to and including the center."""
     return (params.n_joints + 1) // 2
 
 
 @dataclass(frozen=True)
 class Flapping(Fourier):
-    """Eq. 4.4: the head-half joints (up to the centre joint) are free; the tail half mirrors
-    them about the centre joint (joint n-j copies joint j), so the body flaps symmetrically."""
+    """Eq. 4.4: the head-half joints (up to the center joint) are free; the tail half mirrors
+    them about the center joint (joint n-j copies joint j), so the body flaps symmetrically."""
 
     name: ClassVar[str] = "flapping"
 
@@ -301,7 +301,7 @@ class SplineAP(Gait):
 
 @dataclass(frozen=True)
 class Braking(Gait):
-    """The braking manoeuvre's gait (beyond the thesis): phi_j = A(s_j) sin(omega t + pi -
+    """The braking maneuver's gait (beyond the thesis): phi_j = A(s_j) sin(omega t + pi -
     2 pi k s_j), amplitude splined through ``nodes`` [rad], signed ``wavenumber`` k [1/m]:
     k > 0 is the usual head-to-tail wave (k = 1/lambda), k < 0 a wave running from tail to
     head (reverse thrust), k = 0 every joint in phase."""

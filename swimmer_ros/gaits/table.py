@@ -1,11 +1,11 @@
-"""The optimised gait table the controllers load (thesis Ch. 5.4.1, Fig. 5.8).
+"""The optimized gait table the controllers load (thesis Ch. 5.4.1, Fig. 5.8).
 
-Anchors of the amplitude look-up table are optimised gaits ordered by speed:
+Anchors of the amplitude look-up table are optimized gaits ordered by speed:
 set point 0 is the low-speed efficient profile, 1 the acceleration profile, and
 the high-speed efficient profiles lie in between at set points proportional to
 their speeds. Between anchors every joint's amplitude (and the wavelength) is
 interpolated with a monotone cubic (PCHIP), so profiles change smoothly and never
-overshoot their neighbours. The frequency feedforward maps desired speed to
+overshoot their neighbors. The frequency feedforward maps desired speed to
 gait frequency, up to the frequency limit. Optionally the table also holds a braking
 gait (``brake_profile``, ``brake_wavenumber`` [1/m] -- negative for a wave running from
 tail to head -- and ``brake_frequency``), which the gait generator blends in on command.
@@ -63,7 +63,7 @@ def _within(name: str, a: np.ndarray, low: float, high: float) -> None:
 @dataclass(frozen=True, eq=False)
 class GaitTable:
     """set_points (K,) from 0 to 1, increasing; profiles (K, n-1) joint amplitudes [rad];
-    wavelengths (K,) [m]; anchor_speeds (K,) [m/s] the speed each anchor was optimised
+    wavelengths (K,) [m]; anchor_speeds (K,) [m/s] the speed each anchor was optimized
     for (the acceleration anchor: its steady speed); feedforward_speeds (M,) increasing
     [m/s] and feedforward_frequencies (M,) non-decreasing [Hz] up to frequency_limit [Hz];
     provenance: free-form strings (command, seed, algorithm, budget, fitness, version);

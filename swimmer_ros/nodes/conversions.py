@@ -3,21 +3,21 @@
 Conventions (REP 103 / REP 105):
 
 * ``odom`` is the world-fixed frame, x/y in the swimming plane, z up, yaw
-  counter-clockwise. ``base_link`` has its origin at the swimmer's **centre of
+  counter-clockwise. ``base_link`` has its origin at the swimmer's **center of
   mass** and its x axis along the **head link** (the heading the controllers
-  use). The centre of mass moves smoothly, while every link point surges and
+  use). The center of mass moves smoothly, while every link point surges and
   sways within each gait cycle, so odometry stays readable and the controllers
-  get exactly what the in-process loop feeds them (centre-of-mass position and
+  get exactly what the in-process loop feeds them (center-of-mass position and
   velocity, head angle). ``nav_msgs/Odometry``: pose in ``odom``; twist in
-  ``base_link`` (linear: centre-of-mass velocity rotated by -yaw; angular z: the
+  ``base_link`` (linear: center-of-mass velocity rotated by -yaw; angular z: the
   head link's rate). Covariances are zero (a simulation is exact).
 * Joints are named ``<prefix>1 .. <prefix>n-1`` from head to tail; joint j is
   between links j and j+1, angle phi_j = theta_{j+1} - theta_j [rad];
   ``sensor_msgs/JointState`` effort is the joint torque [N m].
-* ``power`` (``std_msgs/Float64MultiArray``, one dimension labelled with the
+* ``power`` (``std_msgs/Float64MultiArray``, one dimension labeled with the
   field names): [sum P_j, sum |P_j|, P_fluid, P_1 .. P_n-1] [W], P_j =
   -torque_j * rate_j > 0 when actuator j delivers energy.
-* ``gait/speed_command`` (the same labelled layout): the speed controller's whole
+* ``gait/speed_command`` (the same labeled layout): the speed controller's whole
   command, ``set_point``, ``frequency`` [Hz], ``brake``, in one message, so no
   arrival order across topics matters; a receiver takes the latest value of each
   field it is given.
@@ -102,7 +102,7 @@ def to_joint_state(sample: SwimmerSample, names: Sequence[str], stamp: Time) -> 
 
 
 def to_odometry(sample: SwimmerSample, stamp: Time, frame_id: str, child_frame_id: str) -> Odometry:
-    """Centre of mass, head-link yaw, twist in the child frame (see module doc)."""
+    """Center of mass, head-link yaw, twist in the child frame (see module doc)."""
     msg = Odometry()
     msg.header.stamp = stamp
     msg.header.frame_id = frame_id
@@ -159,7 +159,7 @@ def to_power(sample: SwimmerSample) -> Float64MultiArray:
 def to_markers(sample: SwimmerSample, params: SwimmerParams, stamp: Time,
                frame_id: str) -> MarkerArray:
     """One ellipsoid per link (length L, width = minor diameter, height = major diameter),
-    head first and coloured apart, in ``frame_id``."""
+    head first and colored apart, in ``frame_id``."""
     out = MarkerArray()
     for i, (x, y, theta) in enumerate(sample.links):
         m = Marker()

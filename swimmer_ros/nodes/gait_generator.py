@@ -2,7 +2,7 @@
 
 Wraps :class:`~swimmer_ros.control.gait_generator.GaitGenerator` (eq. 5.9 over
 the gait table). Subscribes ``gait/speed_command`` (std_msgs/Float64MultiArray,
-one dimension labelled with the field names: any of ``set_point`` [-],
+one dimension labeled with the field names: any of ``set_point`` [-],
 ``frequency`` [Hz], ``brake`` [-]; the latest value of each field wins) and
 ``gait/offset`` [rad] (std_msgs/Float64), both reliable, and publishes
 ``joint_trajectory`` (trajectory_msgs/JointTrajectory, reliable): the exact

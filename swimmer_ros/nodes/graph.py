@@ -1,6 +1,6 @@
 """Running nodes: one node per process (each node's ``main``) or several in one process.
 
-``run_nodes([PlantNode, GaitGeneratorNode, ...], args)`` initialises rclpy with
+``run_nodes([PlantNode, GaitGeneratorNode, ...], args)`` initializes rclpy with
 the command line (``--ros-args`` remapping, ``-p``, ``--params-file`` apply to
 every node; use ``-r <node>:__ns:=...`` style rules to target one), creates the
 nodes, spins them on one executor and shuts down cleanly on Ctrl-C or SIGTERM

@@ -1,7 +1,7 @@
 """Navigator node: odometry and waypoint missions in, speed goal and turning offset out.
 
 Wraps :class:`~swimmer_ros.control.navigator.Navigator` (virtual swimmer, thesis
-Ch. 5.4.2), fed with the centre-of-mass position from ``odom`` and the
+Ch. 5.4.2), fed with the center-of-mass position from ``odom`` and the
 cycle-averaged heading and speed of :class:`~swimmer_ros.control.feedback.SwimmerFeedback`
 (window: one period of ``gait/frequency``); parameter ``turning`` picks how the
 lead R* is set (``anticipate``, scheduled with speed, or ``thesis``, fixed; see

@@ -115,7 +115,7 @@ def build_dataclass(cls: type[T], values: Mapping[str, Any], prefix: str = "",
 
 
 def gait_table_specs() -> list[Spec]:
-    """The ``gait_table.*`` parameters (read-only; from the optimiser's parameter file)."""
+    """The ``gait_table.*`` parameters (read-only; from the optimizer's parameter file)."""
     p = gait_table.PREFIX
     return [
         Spec(p + "n_joints", Parameter.Type.INTEGER, "joints per profile", 1, 199, True),

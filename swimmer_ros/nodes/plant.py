@@ -118,7 +118,7 @@ _SWIMMER_DOCS = {
     "friction_coefficient": ("axial skin-friction coefficient C_f [-]", 0.0, 100.0),
     "moment_coefficient": ("added-mass moment coefficient C_M [-]", 0.0, 100.0),
     "accel_perp": ("lateral acceleration model: projected | link_frame", None, None),
-    "lateral_drag": ("lateral drag model: centre | strip", None, None),
+    "lateral_drag": ("lateral drag model: center | strip", None, None),
     "inertia": ("link inertia model: cylinder | rod", None, None),
 }
 _SETTINGS_DOCS = {
@@ -147,7 +147,7 @@ def _specs() -> list[Spec]:
     specs += [Spec("joint_prefix", "joint_", "joint names are <prefix>1 .. <prefix>n-1",
                    read_only=True),
               Spec("frame_id", "odom", "odometry frame", read_only=True),
-              Spec("child_frame_id", "base_link", "body frame (centre of mass, head-link yaw)",
+              Spec("child_frame_id", "base_link", "body frame (center of mass, head-link yaw)",
                    read_only=True)]
     return specs
 

@@ -6,7 +6,7 @@ rosbag2 stores it: ``ros2 bag play --message-order sent`` and PlotJuggler use it
 to the writer. Topics are looked for every polling interval, so topics that
 appear later are recorded too; a topic whose type has no definition or cannot
 be imported is logged once and listed in :attr:`RecorderNode.unrecorded`.
-SIGINT and SIGTERM stop :func:`run_recorder`, which then finalises the bag.
+SIGINT and SIGTERM stop :func:`run_recorder`, which then finalizes the bag.
 """
 from __future__ import annotations
 

@@ -2,7 +2,7 @@
 
 One publisher per replayed topic (remappable), with the QoS the recorded
 publishers offered (rosbag2's choice, :func:`playback_profile`); raw CDR is
-published as recorded, never re-serialised. With ``--clock``, ``/clock`` carries
+published as recorded, never re-serialized. With ``--clock``, ``/clock`` carries
 the recorded clock when the bag holds one, else the bag time at the rate asked
 (:class:`Player`), so nodes with ``use_sim_time`` follow the recording. Playback
 runs in its own thread; the file is only read.

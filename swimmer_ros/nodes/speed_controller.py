@@ -5,7 +5,7 @@ default, or ``thesis``: Fig. 5.8; see :mod:`swimmer_ros.control.speed`) fed with
 the cycle-averaged speed of :class:`~swimmer_ros.control.feedback.SwimmerFeedback`
 (averaging window: one period of the frequency this node commands). One update
 per ``odom`` message, at the message's stamp; each publishes the whole command as
-``gait/speed_command`` (std_msgs/Float64MultiArray labelled set_point, frequency,
+``gait/speed_command`` (std_msgs/Float64MultiArray labeled set_point, frequency,
 brake; reliable; the gait generator answers it at once), and, for observers
 (navigator, recordings), ``gait/frequency`` and ``gait/set_point``
 (std_msgs/Float64). The goal ``speed_goal`` (std_msgs/Float64 [m/s]) must be

@@ -2,7 +2,7 @@
 
 Conventions (docs/physics.md has the derivation):
 
-- links 0..n-1 run head to tail; link i has centre of mass c_i, angle theta_i and
+- links 0..n-1 run head to tail; link i has center of mass c_i, angle theta_i and
   unit vectors e_i = (cos, sin) pointing towards the head, n_i = (-sin, cos);
 - joint j joins links j and j+1 at c_j - (L/2) e_j; its angle is
   phi_j = theta_{j+1} - theta_j (prescribed, with exact rates);
@@ -240,7 +240,7 @@ def loads(state, q, p, W, u, torque, rec, row):
     """Joint torques (n-1,) [N m] and the energetics of one instant, after head_accelerations.
 
     torque[j] is the moment link j+1 exerts on link j; joint power is -torque[j] * phi_dot[j]
-    (eq. 2.23; positive when the actuator delivers energy). Writes centre-of-mass,
+    (eq. 2.23; positive when the actuator delivers energy). Writes center-of-mass,
     tail-tip, power and residual columns of rec[row].
     """
     n = W.shape[0]

@@ -13,7 +13,7 @@ amplitude.
 Cold, the orbit is first found roughly with a few steps per period (from rest in the head
 frame: two plain iterations z <- P(z), the Jacobian, Newton-Broyden), then polished at the full
 step count from there. A warm start (a nearby gait's z* and monodromy dP/dz, for instance the
-same particle's at the previous iteration of an optimiser) goes straight to the full step
+same particle's at the previous iteration of an optimizer) goes straight to the full step
 count and typically needs one to three periods.
 """
 from __future__ import annotations

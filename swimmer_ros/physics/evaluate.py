@@ -1,12 +1,12 @@
-"""Gait evaluation: batched steady state (the optimiser's workhorse), recorded trajectories,
-and manoeuvre metrics (average/peak acceleration over a window).
+"""Gait evaluation: batched steady state (the optimizer's workhorse), recorded trajectories,
+and maneuver metrics (average/peak acceleration over a window).
 
 Two ways to the steady state (``SimSettings.steady``; docs/physics.md compares them):
 
 - ``"periodic"`` (default): the limit cycle itself, as the fixed point of the period map of
   the head-frame velocity (``_periodic.py``), closed to ``orbit_tol``;
 - ``"thesis"``: the thesis's rule (Ch. 2.4), from rest, period after period, until the
-  cycle-mean speed (centre-of-mass displacement over one period, divided by the period)
+  cycle-mean speed (center-of-mass displacement over one period, divided by the period)
   changes by less than ``tol`` (1 %) from one cycle to the next, judged from the first cycle
   that starts after the start ramp.
 
@@ -221,7 +221,7 @@ class Trajectory:
                    residual=rec[:, [k.R_RESF, k.R_REST]])
 
     def cycle_mean_speed(self, period: float) -> np.ndarray:
-        """Speed [m/s] of the centre of mass averaged over each whole period in the record."""
+        """Speed [m/s] of the center of mass averaged over each whole period in the record."""
         per = int(round(period / (self.t[1] - self.t[0])))
         idx = np.arange(0, self.t.size, per)
         return np.linalg.norm(np.diff(self.com[idx], axis=0), axis=1) / period
@@ -250,8 +250,8 @@ def maneuver_metrics(traj: Trajectory, window: float) -> dict:
     """Acceleration metrics of a start from rest over [0, window] s (thesis Ch. 5.2.2).
 
     Forward means along the body's initial heading (+x). accel_avg [m/s^2] is the
-    forward centre-of-mass velocity at the window's end over the window; accel_peak
-    the largest forward centre-of-mass acceleration; window_speed_peak/_end [m/s];
+    forward center-of-mass velocity at the window's end over the window; accel_peak
+    the largest forward center-of-mass acceleration; window_speed_peak/_end [m/s];
     window_power_avg and _peak [W] of sum_j |P_j|; window_joint_power_peak [W] the
     largest single-joint |P_j| (the 10 W limit of eq. 5.4 applies to this).
     """

@@ -25,7 +25,7 @@ numbers); 3 refused before simulating, a joint angle beyond ``max_joint_angle``.
 STEADY, NO_STEADY_STATE, DIVERGED, JOINT_LIMIT = range(len(STATUSES))
 
 # A row is "absurd" beyond these multiples of the body length: no swimming gait moves its
-# tail or its centre of mass by more, so such values come from a diverged integration.
+# tail or its center of mass by more, so such values come from a diverged integration.
 _ABSURD_BODY_LENGTHS = 10.0         # tail-tip excursion [body lengths]
 _ABSURD_BODY_LENGTHS_PER_S = 100.0  # cycle-mean speed [body lengths / s]
 

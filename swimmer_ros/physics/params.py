@@ -5,10 +5,10 @@ the joint axes, so lateral flow sees D and the in-plane width is the minor
 diameter. Where the thesis is ambiguous the most literal reading is the default
 and the alternative is an option (see docs/physics.md):
 
-- ``accel_perp``: "projected" (a_perp = centre-of-mass acceleration projected on
+- ``accel_perp``: "projected" (a_perp = center-of-mass acceleration projected on
   the link normal, as eq. 2.18 reads) or "link_frame" (a_perp = d/dt of the
   link-frame lateral velocity, which adds the -omega * v_parallel term);
-- ``lateral_drag``: "centre" (eq. 2.18 with the centre-of-mass velocity) or
+- ``lateral_drag``: "center" (eq. 2.18 with the center-of-mass velocity) or
   "strip" (the same strip integral the drag moment of eq. 2.22 uses);
 - ``inertia``: "cylinder" (solid elliptical cylinder, m (L^2/12 + b^2/16) with b
   the minor diameter) or "rod" (slender rod, m L^2/12);
@@ -25,7 +25,7 @@ import numpy as np
 from swimmer_ros.errors import GeometryParameterError, check_range
 
 ACCEL_PERP_MODES = ("projected", "link_frame")
-LATERAL_DRAG_MODES = ("centre", "strip")
+LATERAL_DRAG_MODES = ("center", "strip")
 INERTIA_MODES = ("cylinder", "rod")
 
 
@@ -50,7 +50,7 @@ class SwimmerParams:
     friction_coefficient: float = 0.03   # C_f, axial skin friction
     moment_coefficient: float = 1.0      # C_M, added-mass moment
     accel_perp: str = "projected"
-    lateral_drag: str = "centre"
+    lateral_drag: str = "center"
     inertia: str = "cylinder"
 
     def __post_init__(self) -> None:
@@ -96,7 +96,7 @@ class SwimmerParams:
 
     @property
     def link_inertia(self) -> float:
-        """[kg m^2] about the joint-axis direction through the link's centre of mass."""
+        """[kg m^2] about the joint-axis direction through the link's center of mass."""
         rod = self.link_length ** 2 / 12.0
         if self.inertia == "rod":
             return self.link_mass * rod

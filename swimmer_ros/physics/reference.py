@@ -6,7 +6,7 @@ torques T_j, link accelerations a_i (2) and angular accelerations theta_dd_i),
 and solved with a dense linear solve; the head state is integrated with SciPy's
 adaptive RK45 (the thesis used MATLAB's ODE45). Only the head is integrated: the
 other links follow from the prescribed joint angles, so the constraints cannot
-drift. Plain numpy, deliberately unoptimised: it is the baseline of the benchmark.
+drift. Plain numpy, deliberately unoptimized: it is the baseline of the benchmark.
 It shares only the link kinematics and velocity-dependent fluid loads with the kernel.
 """
 from __future__ import annotations
@@ -115,7 +115,7 @@ def _cycle(res, coef: GaitCoefficients, params: SwimmerParams, t0: float, t1: fl
            samples: int) -> dict:
     """Speed and powers of one integrated period [t0, t1] (dense output ``res.sol``)."""
     period = t1 - t0
-    com_start, com_end = (_centre_of_mass(res.sol(t), coef.joints(t), params) for t in (t0, t1))
+    com_start, com_end = (_center_of_mass(res.sol(t), coef.joints(t), params) for t in (t0, t1))
     ts = np.linspace(t0, t1, samples + 1)
     powers = np.array([-full_system(res.sol(t), coef.joints(t), params)["torque"]
                        * coef.joints(t)[1] for t in ts])
@@ -129,7 +129,7 @@ def steady_state_reference(coef: GaitCoefficients, params: SwimmerParams = Swimm
                            max_cycles: int = 120, samples_per_cycle: int = 512) -> dict:
     """The thesis's steady-state evaluation done literally: RK45 on the full system.
 
-    Same steady-state rule as the kernel (cycle-mean centre-of-mass speed changes by
+    Same steady-state rule as the kernel (cycle-mean center-of-mass speed changes by
     less than tol, judged after the ramp). Powers are averaged over the last cycle on
     ``samples_per_cycle`` points of the dense output. Returns speed, power_abs,
     power_net, cycles and the number of right-hand-side evaluations.
@@ -148,7 +148,7 @@ def steady_state_reference(coef: GaitCoefficients, params: SwimmerParams = Swimm
         y = res.y[:, -1]
         if cycle < first:
             continue
-        com_start, com_end = (_centre_of_mass(res.sol(t), coef.joints(t), params) for t in (t0, t1))
+        com_start, com_end = (_center_of_mass(res.sol(t), coef.joints(t), params) for t in (t0, t1))
         speed = float(np.linalg.norm(com_end - com_start) / period)
         converged = prev >= 0.0 and abs(speed - prev) <= tol * speed + 1e-9
         prev = speed
@@ -194,8 +194,8 @@ def limit_cycle_reference(coef: GaitCoefficients, params: SwimmerParams = Swimme
     raise SimulationError("reference: no cycle simulated")
 
 
-def _centre_of_mass(state: np.ndarray, q: np.ndarray, params: SwimmerParams) -> np.ndarray:
-    """Centre of mass [m] (2,) of the body for head state and joint angles."""
+def _center_of_mass(state: np.ndarray, q: np.ndarray, params: SwimmerParams) -> np.ndarray:
+    """Center of mass [m] (2,) of the body for head state and joint angles."""
     theta = state[2] + np.concatenate([[0.0], np.cumsum(q[0])])
     e = np.column_stack([np.cos(theta), np.sin(theta)])
     h = 0.5 * params.link_length

@@ -24,7 +24,7 @@ class SwimmerSample:
     """The swimmer at one instant.
 
     t [s]; head (6,) head-link x, y [m], theta [rad], vx, vy [m/s], omega [rad/s];
-    links (n, 3) every link's centre x, y [m] and angle [rad]; link_velocities (n, 3)
+    links (n, 3) every link's center x, y [m] and angle [rad]; link_velocities (n, 3)
     their vx, vy [m/s] and angular rate [rad/s]; joints (3, n-1) as
     commanded; torque (n-1,) [N m] (moment of link j+1 on link j); joint_power (n-1,)
     [W] (-torque * phi_dot, positive when the actuator delivers energy); com, com_velocity

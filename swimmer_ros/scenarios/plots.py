@@ -50,7 +50,7 @@ def _ripple_axes(axes: Sequence[plt.Axes], sweeps: Sequence[tuple[str, Sequence[
             ax.plot(v, [np.nan if m[key] is None else m[key] for m in records], "o-", label=label)
     axes[0].set_ylabel("speed ripple\n[% of set speed]")
     axes[1].set_ylabel("set-point ripple\n(peak-to-peak)")
-    axes[2].set_ylabel("energy per metre\nvs efficient gait [%]")
+    axes[2].set_ylabel("energy per meter\nvs efficient gait [%]")
     axes[2].axhline(0.0, color="k", lw=0.6)
     axes[-1].set_xlabel("set speed [m/s]")
     axes[0].legend(fontsize=8)
@@ -61,7 +61,7 @@ def _ripple_axes(axes: Sequence[plt.Axes], sweeps: Sequence[tuple[str, Sequence[
 def plot_comparison(traces: Mapping[str, Mapping[str, Sequence[tuple[str, dict]]]],
                     sweeps: Mapping[str, Sequence[dict]], path: Path) -> None:
     """Controllers side by side. traces: controller -> scenario -> (label, record-like mapping);
-    one speed panel per scenario, a line style per controller, a colour per run. sweeps:
+    one speed panel per scenario, a line style per controller, a color per run. sweeps:
     controller -> ripple records, plotted against set speed on the right."""
     scenarios = list(dict.fromkeys(s for runs in traces.values() for s in runs))
     rows = max(len(scenarios), 3 if sweeps else 1)
@@ -100,7 +100,7 @@ def plot_mission(r: dict, waypoints: np.ndarray, path: Path, title: str) -> None
     ax.plot(waypoints[:, 0], waypoints[:, 1], "ks")
     for i, (wx, wy) in enumerate(waypoints):
         ax.annotate(f"WP{i}", (wx, wy), textcoords="offset points", xytext=(5, 5))
-    ax.plot(r["x"], r["y"], label="swimmer (centre of mass)")
+    ax.plot(r["x"], r["y"], label="swimmer (center of mass)")
     ax.set_aspect("equal")
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")

@@ -74,7 +74,7 @@ def load_run(path: str | Path, *, recover: bool = False) -> RecordedRun:
         topics = {name: info.type for name, info in reader.topics.items()}
         odom = _find(topics, "nav_msgs/msg/Odometry", "odom")
         if odom is None:
-            raise RecordingError(f"{path}: no nav_msgs/msg/Odometry topic to analyse; it has "
+            raise RecordingError(f"{path}: no nav_msgs/msg/Odometry topic to analyze; it has "
                                  f"{sorted(topics)}")
         wanted = {odom: "odom"}
         for suffix, key in _COMMANDS.items():

@@ -51,7 +51,7 @@ def ripple(loop: ClosedLoop, speed: float, duration: float) -> dict:
     the efficient gait's own (``efficient_only``: its set point and feedforward frequency, no
     feedback): efficient_speed, its mean speed [m/s] (not quite the set speed: nothing corrects
     it), efficient_energy_per_metre [J/m] and energy_excess_percent, the controller's steady
-    energy per metre above it [%]."""
+    energy per meter above it [%]."""
     m = steady_metrics(loop.run(duration, speed_goal=lambda _t: speed).data, speed)
     e = steady_metrics(loop.run(duration, speed_goal=lambda _t: speed, efficient_only=True).data, speed)
     own = e["steady_energy_per_metre"]

@@ -45,7 +45,7 @@ provenance:
     evaluations: 120000
   fitness: 0.7542807792284543
   objective: acceleration
-  parameterisation: acceleration
+  parameterization: acceleration
   desired_speed: null
   work: absolute
   swimmer_ros_version: 0.1.0

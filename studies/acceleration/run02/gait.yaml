@@ -44,7 +44,7 @@ provenance:
     evaluations: 120000
   fitness: 0.7544013999107593
   objective: acceleration
-  parameterisation: acceleration
+  parameterization: acceleration
   desired_speed: null
   work: absolute
   swimmer_ros_version: 0.1.0

@@ -31,7 +31,7 @@ provenance:
     evaluations: 30000
   fitness: 2.717946363894813
   objective: efficiency
-  parameterisation: exponential
+  parameterization: exponential
   desired_speed: 0.3
   work: absolute
   swimmer_ros_version: 0.1.0

@@ -32,7 +32,7 @@ provenance:
     evaluations: 30000
   fitness: 1.381891859880047
   objective: efficiency
-  parameterisation: exponential
+  parameterization: exponential
   desired_speed: 0.3
   work: absolute
   swimmer_ros_version: 0.1.0

@@ -32,7 +32,7 @@ provenance:
     evaluations: 30000
   fitness: 1.7850847793551665
   objective: efficiency
-  parameterisation: exponential
+  parameterization: exponential
   desired_speed: 0.3
   work: absolute
   swimmer_ros_version: 0.1.0

@@ -32,7 +32,7 @@ provenance:
     evaluations: 30000
   fitness: 0.26518305912029033
   objective: efficiency
-  parameterisation: exponential
+  parameterization: exponential
   desired_speed: 0.7
   work: absolute
   swimmer_ros_version: 0.1.0

@@ -31,7 +31,7 @@ provenance:
     evaluations: 30000
   fitness: 0.26517635832224273
   objective: efficiency
-  parameterisation: exponential
+  parameterization: exponential
   desired_speed: 0.7
   work: absolute
   swimmer_ros_version: 0.1.0

@@ -30,7 +30,7 @@ provenance:
     evaluations: 10000
   fitness: 0.7960099424603873
   objective: braking
-  parameterisation: braking
+  parameterization: braking
   desired_speed: 0.8
   work: absolute
   swimmer_ros_version: 0.1.0

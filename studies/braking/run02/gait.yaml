@@ -30,7 +30,7 @@ provenance:
     evaluations: 10000
   fitness: 0.7968387208770275
   objective: braking
-  parameterisation: braking
+  parameterization: braking
   desired_speed: 0.8
   work: absolute
   swimmer_ros_version: 0.1.0

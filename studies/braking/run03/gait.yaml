@@ -30,7 +30,7 @@ provenance:
     evaluations: 10000
   fitness: 0.797166437772426
   objective: braking
-  parameterisation: braking
+  parameterization: braking
   desired_speed: 0.8
   work: absolute
   swimmer_ros_version: 0.1.0

@@ -36,7 +36,7 @@ provenance:
     evaluations: 120000
   fitness: 6.82099823842553
   objective: efficiency
-  parameterisation: spline-a
+  parameterization: spline-a
   desired_speed: 0.2
   work: absolute
   swimmer_ros_version: 0.1.0

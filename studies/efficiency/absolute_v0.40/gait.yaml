@@ -36,7 +36,7 @@ provenance:
     evaluations: 120000
   fitness: 1.6405090566742886
   objective: efficiency
-  parameterisation: spline-a
+  parameterization: spline-a
   desired_speed: 0.4
   work: absolute
   swimmer_ros_version: 0.1.0

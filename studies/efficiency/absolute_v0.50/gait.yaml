@@ -36,7 +36,7 @@ provenance:
     evaluations: 120000
   fitness: 0.9349952053312217
   objective: efficiency
-  parameterisation: spline-a
+  parameterization: spline-a
   desired_speed: 0.5
   work: absolute
   swimmer_ros_version: 0.1.0

@@ -36,7 +36,7 @@ provenance:
     evaluations: 120000
   fitness: 0.005559871843116947
   objective: efficiency
-  parameterisation: spline-a
+  parameterization: spline-a
   desired_speed: 1.0
   work: absolute
   swimmer_ros_version: 0.1.0

@@ -37,7 +37,7 @@ provenance:
     evaluations: 120000
   fitness: 0.006864130700927392
   objective: efficiency
-  parameterisation: spline-a
+  parameterization: spline-a
   desired_speed: 1.0
   work: absolute
   swimmer_ros_version: 0.1.0

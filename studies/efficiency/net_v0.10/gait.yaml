@@ -36,7 +36,7 @@ provenance:
     evaluations: 120000
   fitness: 277.2410626326771
   objective: efficiency
-  parameterisation: spline-a
+  parameterization: spline-a
   desired_speed: 0.1
   work: net
   swimmer_ros_version: 0.1.0

@@ -36,7 +36,7 @@ provenance:
     evaluations: 120000
   fitness: 59.013967065791306
   objective: efficiency
-  parameterisation: spline-a
+  parameterization: spline-a
   desired_speed: 0.2
   work: net
   swimmer_ros_version: 0.1.0

@@ -36,7 +36,7 @@ provenance:
     evaluations: 120000
   fitness: 31.719148497875906
   objective: efficiency
-  parameterisation: spline-a
+  parameterization: spline-a
   desired_speed: 0.3
   work: net
   swimmer_ros_version: 0.1.0

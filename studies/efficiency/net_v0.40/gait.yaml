@@ -36,7 +36,7 @@ provenance:
     evaluations: 120000
   fitness: 18.138466899077144
   objective: efficiency
-  parameterisation: spline-a
+  parameterization: spline-a
   desired_speed: 0.4
   work: net
   swimmer_ros_version: 0.1.0

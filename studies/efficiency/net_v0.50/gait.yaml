@@ -36,7 +36,7 @@ provenance:
     evaluations: 120000
   fitness: 11.60423834465978
   objective: efficiency
-  parameterisation: spline-a
+  parameterization: spline-a
   desired_speed: 0.5
   work: net
   swimmer_ros_version: 0.1.0

@@ -36,7 +36,7 @@ provenance:
     evaluations: 120000
   fitness: 6.340418163606867
   objective: efficiency
-  parameterisation: spline-a
+  parameterization: spline-a
   desired_speed: 0.6
   work: net
   swimmer_ros_version: 0.1.0

@@ -36,7 +36,7 @@ provenance:
     evaluations: 120000
   fitness: 1.8027278232072945
   objective: efficiency
-  parameterisation: spline-a
+  parameterization: spline-a
   desired_speed: 0.7
   work: net
   swimmer_ros_version: 0.1.0

@@ -36,7 +36,7 @@ provenance:
     evaluations: 120000
   fitness: 0.6459025230216532
   objective: efficiency
-  parameterisation: spline-a
+  parameterization: spline-a
   desired_speed: 0.8
   work: net
   swimmer_ros_version: 0.1.0

@@ -36,7 +36,7 @@ provenance:
     evaluations: 120000
   fitness: 0.29253310060126886
   objective: efficiency
-  parameterisation: spline-a
+  parameterization: spline-a
   desired_speed: 0.9
   work: net
   swimmer_ros_version: 0.1.0

@@ -36,7 +36,7 @@ provenance:
     evaluations: 120000
   fitness: 0.005979060389245201
   objective: efficiency
-  parameterisation: spline-a
+  parameterization: spline-a
   desired_speed: 1.0
   work: net
   swimmer_ros_version: 0.1.0

@@ -1,0 +1,164 @@
+"""The braking maneuver, an objective beyond the thesis (which names poor braking as its
+speed controller's weakness, Ch. 5.4.3: the swimmer slows down by taking the slowest gait
+and drifting)::
+
+    f = d_avg - 1e10 [H(P_max - 10 W)(P_max - 10 W)^2 + H(-v_min) v_min^2
+                      + H(|dpsi| - 0.2 rad)(|dpsi| - 0.2 rad)^2]
+
+The swimmer first swims the gait table's efficient gait for ``start_speed`` to steady
+state. At t0 the gait generator is told to brake (brake command 1, the candidate's
+frequency), exactly as the speed controller commands it, so the candidate is judged
+through the same blend the robot will use. d_avg [m/s^2] = (v_0 - v_W) / W over
+W = ``BRAKE_WINDOW``, with v_0 the cycle-mean forward speed before t0 and v_W the mean
+forward center-of-mass velocity over the window's last ``END_AVERAGE`` seconds.
+The penalties keep the 10 W per-joint limit of the acceleration study (eq. 5.4), forbid
+swimming backwards (v_min: the lowest forward center-of-mass velocity in the window) and
+turning (dpsi: the change of the body's mean link angle, averaged over the last period
+before t0 and over the window's last part; the head angle alone swings with the gait).
+"""
+from __future__ import annotations
+
+import functools
+import math
+from dataclasses import dataclass, field, replace
+
+import numpy as np
+
+from swimmer_ros.control.gait_generator import GaitGenerator, GaitGeneratorParams
+from swimmer_ros.errors import SimulationError, check_range
+from swimmer_ros.gait_optimization.objectives import INFEASIBLE_FITNESS, PENALTY, POWER_LIMIT, _space
+from swimmer_ros.gait_optimization.parameterizations import Parameterization
+from swimmer_ros.gaits.families import JOINT_AMPLITUDE_RANGE, Braking
+from swimmer_ros.gaits.table import GaitTable
+from swimmer_ros.physics.params import SwimmerParams
+from swimmer_ros.physics.simulator import Swimmer
+from swimmer_ros.resources import config_path
+
+BRAKE_WINDOW = 1.0        # [s]
+END_AVERAGE = 0.25        # [s] the end speed is averaged over the window's last part
+HEADING_LIMIT = 0.2       # [rad]
+WARM_UP = 60.0            # [s] of the efficient gait before braking (steady to < 0.1 %)
+STEP = 0.01               # [s] RK4 step, as the in-process loop's
+MANEUVER_COLUMNS = ("decel_avg", "start_speed", "end_speed", "min_forward_velocity",
+                    "heading_change", "joint_power_peak", "power_avg", "stop_distance")
+
+
+def with_brake(table: GaitTable, gait: Braking, params: SwimmerParams) -> GaitTable:
+    """``table`` with ``gait`` as its braking gait; the splined joint amplitudes are clipped to
+    the table's amplitude range (a spline through in-range nodes can overshoot it)."""
+    amplitudes = np.clip(gait.joint_sinusoids(params)[0], *JOINT_AMPLITUDE_RANGE)
+    return replace(table, brake_profile=amplitudes, brake_wavenumber=gait.wavenumber,
+                   brake_frequency=min(1.0 / gait.period, table.frequency_limit))
+
+
+@dataclass(frozen=True)
+class _Start:
+    """The steady efficient swimmer braking starts from."""
+
+    table: GaitTable
+    generator: GaitGenerator
+    head: np.ndarray
+    t0: float
+    forward: np.ndarray      # unit vector of the mean velocity over the last period
+    speed: float             # cycle-mean speed [m/s]
+    heading: float           # mean link angle over the last period [rad]
+
+
+def _body_angle(sample) -> float:
+    """Mean link angle [rad]: the body's axis, steadier than the head's swinging angle."""
+    return float(sample.links[:, 2].mean())
+
+
+@functools.lru_cache(maxsize=4)
+def _start(table_path: str, start_speed: float, params: SwimmerParams) -> _Start:
+    table = GaitTable.read_yaml(table_path)
+    generator = GaitGenerator(table, GaitGeneratorParams(), params.link_length)
+    frequency = table.feedforward(start_speed)
+    generator.command(0.0, table.efficient_set_point(start_speed), frequency, 0.0)
+    swimmer = Swimmer(params)
+    period = 1.0 / frequency
+    steps = int(round((WARM_UP - period) / STEP))
+    swimmer.advance(STEP, steps, generator.joints_at)
+    x0 = swimmer.sample(generator.joints_at).com
+    headings = []
+    for _ in range(int(round(period / STEP))):
+        headings.append(_body_angle(swimmer.advance(STEP, 1, generator.joints_at)))
+    sample = swimmer.sample(generator.joints_at)
+    displacement = sample.com - x0
+    distance = float(np.linalg.norm(displacement))
+    return _Start(table, generator, swimmer.head, swimmer.t, displacement / distance,
+                  distance / period, float(np.mean(headings)))
+
+
+@dataclass(frozen=True)
+class BrakingObjective:
+    """Largest deceleration from a steady efficient gait within the joint power limit
+    (module doc), maximized over the braking parameterization.
+
+    start_speed [m/s]: the efficient gait braking starts from; table: the gait table
+    whose efficient gait that is (default: the package's config/gait_table.yaml).
+    ``details(x)`` returns one dict of ``MANEUVER_COLUMNS`` per gait.
+    """
+
+    start_speed: float = 0.8
+    table: str = ""
+    params: SwimmerParams = field(default_factory=SwimmerParams)
+    parameterization: str = "braking"
+
+    def __post_init__(self) -> None:
+        check_range("BrakingObjective", "start_speed", self.start_speed, 0.0, 5.0, "m/s",
+                    low_open=True)
+        if not self.table:
+            object.__setattr__(self, "table", str(config_path("gait_table.yaml")))
+
+    @property
+    def space(self) -> Parameterization:
+        return _space(self.parameterization, self.params)
+
+    def _one(self, start: _Start, row: np.ndarray) -> dict:
+        table = with_brake(start.table, self.space.gait(row), self.params)
+        frequency = table.brake_frequency
+        generator = start.generator.with_table(table)
+        generator.command(start.t0, table.efficient_set_point(self.start_speed), frequency, 0.0,
+                          brake=1.0)
+        swimmer = Swimmer(self.params, head=start.head, t0=start.t0)
+        n = int(round(BRAKE_WINDOW / STEP))
+        forward, heading, power = np.empty(n), np.empty(n), np.empty(n)
+        peak = 0.0
+        x0 = swimmer.sample(generator.joints_at).com
+        for i in range(n):
+            sample = swimmer.advance(STEP, 1, generator.joints_at)
+            forward[i] = float(sample.com_velocity @ start.forward)
+            heading[i] = _body_angle(sample)
+            power[i] = float(np.abs(sample.joint_power).sum())
+            peak = max(peak, float(np.abs(sample.joint_power).max()))
+        tail = max(1, int(round(END_AVERAGE / STEP)))
+        end_speed = float(forward[-tail:].mean())
+        return {"decel_avg": (start.speed - end_speed) / BRAKE_WINDOW,
+                "start_speed": start.speed, "end_speed": end_speed,
+                "min_forward_velocity": float(forward.min()),
+                "heading_change": float(heading[-tail:].mean() - start.heading),
+                "joint_power_peak": peak, "power_avg": float(power.mean()),
+                "stop_distance": float((sample.com - x0) @ start.forward)}
+
+    def details(self, x: np.ndarray) -> list[dict]:
+        start = _start(self.table, self.start_speed, self.params)
+        rows = []
+        for row in np.atleast_2d(np.asarray(x, dtype=np.float64)):
+            try:
+                rows.append(self._one(start, row))
+            except SimulationError:
+                rows.append({name: math.nan for name in MANEUVER_COLUMNS})
+        return rows
+
+    def fitness_from(self, rows: list[dict]) -> np.ndarray:
+        decel = np.array([r["decel_avg"] for r in rows])
+        over = np.maximum(np.array([r["joint_power_peak"] for r in rows]) - POWER_LIMIT, 0.0)
+        back = np.maximum(-np.array([r["min_forward_velocity"] for r in rows]), 0.0)
+        turn = np.maximum(np.abs([r["heading_change"] for r in rows]) - HEADING_LIMIT, 0.0)
+        with np.errstate(invalid="ignore"):
+            fitness = decel - PENALTY * (over ** 2 + back ** 2 + turn ** 2)
+        return np.where(np.isfinite(fitness), fitness, INFEASIBLE_FITNESS["diverged"])
+
+    def __call__(self, x: np.ndarray) -> np.ndarray:
+        return self.fitness_from(self.details(x))

@@ -1,0 +1,223 @@
+"""The thesis's objectives as picklable, vectorized callables ``x (n, d) -> fitness (n,)``.
+
+Efficiency (eqs. 3.1-3.2)::
+
+    F = V / P_avg - 1e10 * H(V_d - V) * (V_d - V)^2
+
+The thesis prints ``F = V/P_avg + C_v`` with ``C_v = 1e10 [H(V_d - V)(V_d - V)^2] >= 0``, which
+would *reward* gaits slower than V_d; its own text says C_v "penalizes" them, so the penalty
+is subtracted here. P_avg is the cycle mean of sum_j |P_j| (absolute work, eq. 2.27) or of
+sum_j P_j (net work, full energy recovery).
+
+Acceleration (eqs. 5.3-5.4)::
+
+    f = a_avg - 1e10 * H(P_max - 10 W) * (P_max - 10 W)^2
+
+over a 1.5 s maneuver from rest with T = 1 s; a_avg is the forward center-of-mass speed
+at 1.5 s over 1.5 s, P_max the largest single-joint |P_j| during the maneuver (the
+thesis prints ``+ C_P``; subtracted for the same reason).
+
+An infeasible gait gets a finite fitness below every penalized gait the bounds allow, one
+value per reason (``INFEASIBLE_FITNESS``), so optimizers can rank it and a run's history
+can count why (``infeasible_counts``): no steady state within the cycle budget, a
+non-positive (or non-finite) power, a diverged integration, or a joint angle beyond the
+plant's limit (refused before simulating). The closer to feasible, the higher the value.
+"""
+from __future__ import annotations
+
+import functools
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from swimmer_ros.errors import ParameterError, check_range
+from swimmer_ros.gait_optimization.parameterizations import (
+    ACCEL_PERIOD,
+    Parameterization,
+    get_parameterization,
+)
+from swimmer_ros.gait_optimization.warm import NearestCycles
+from swimmer_ros.gaits.coefficients import GaitCoefficients
+from swimmer_ros.physics.evaluate import (
+    STEADY_COLUMNS,
+    SimSettings,
+    limit_cycles,
+    maneuver_metrics,
+    simulate,
+    statuses,
+    steady_state,
+)
+from swimmer_ros.physics.limits import (
+    DIVERGED,
+    JOINT_LIMIT,
+    NO_STEADY_STATE,
+    JointLimits,
+    peak_joint_angles,
+)
+from swimmer_ros.physics.params import SwimmerParams
+
+PENALTY = 1e10                 # eqs. 3.2 and 5.4
+INFEASIBLE_FITNESS = {         # all below any penalized gait: 1e10 * (1 m/s)^2 = 1e10
+    "no_steady_state": -1e12, "non_positive_power": -2e12, "diverged": -3e12,
+    "joint_limit": -4e12,
+}
+FAILED_FITNESS = max(INFEASIBLE_FITNESS.values())   # every infeasible gait is at or below it
+POWER_LIMIT = 10.0             # [W] per joint, eq. 5.4
+MANEUVER_TIME = 1.5            # [s] Ch. 5.2.2
+WORK_MODES = ("absolute", "net")
+_COL = {name: i for i, name in enumerate(STEADY_COLUMNS)}
+
+
+def infeasible_counts(fitness: np.ndarray) -> dict[str, int]:
+    """How many of ``fitness`` (n,) are infeasible, per reason of ``INFEASIBLE_FITNESS``."""
+    f = np.asarray(fitness)
+    return {reason: int(np.count_nonzero(f == value)) for reason, value in INFEASIBLE_FITNESS.items()}
+
+
+def shortfall_penalty(value: np.ndarray, limit: float) -> np.ndarray:
+    """1e10 * H(limit - value) * (limit - value)^2 (eq. 3.2): zero at or above the limit."""
+    gap = np.maximum(limit - np.asarray(value, dtype=np.float64), 0.0)
+    return PENALTY * gap * gap
+
+
+@functools.lru_cache(maxsize=32)
+def _space(name: str, params: SwimmerParams) -> Parameterization:
+    return get_parameterization(name, params)
+
+
+@dataclass(frozen=True)
+class EfficiencyObjective:
+    """Transport economy at a desired speed (eqs. 3.1-3.2), maximized.
+
+    parameterization: a name from ``PARAMETERIZATIONS``; desired_speed V_d [m/s];
+    work: "absolute" (eq. 2.27) or "net"; warm_start: start each limit cycle from that of the
+    nearest point of the previous call (gait_optimization/warm.py: faster, but no longer
+    bit-identical across resume or executors). ``details(x)`` returns the steady-state rows.
+    """
+
+    parameterization: str
+    desired_speed: float
+    work: str = "absolute"
+    params: SwimmerParams = field(default_factory=SwimmerParams)
+    settings: SimSettings = field(default_factory=SimSettings)
+    limits: JointLimits = field(default_factory=JointLimits)
+    warm_start: bool = False
+    _warm: NearestCycles | None = field(default=None, init=False, repr=False, compare=False)
+
+    def __post_init__(self) -> None:
+        check_range("EfficiencyObjective", "desired_speed", self.desired_speed, 0.0, 5.0, "m/s",
+                    low_open=True)
+        if self.work not in WORK_MODES:
+            raise ParameterError(f"EfficiencyObjective: work={self.work!r} is not one of "
+                                 f"{', '.join(WORK_MODES)}")
+        space = _space(self.parameterization, self.params)
+        if space.name in MANEUVERS:
+            raise ParameterError(f"EfficiencyObjective: the {space.name} parameterization "
+                                 f"belongs to the {space.name} objective")
+        if self.warm_start:
+            if self.settings.steady != "periodic":
+                raise ParameterError("EfficiencyObjective: warm_start needs settings.steady="
+                                     f"'periodic', got {self.settings.steady!r}")
+            object.__setattr__(self, "_warm", NearestCycles(space.low, space.high))
+
+    @property
+    def space(self) -> Parameterization:
+        return _space(self.parameterization, self.params)
+
+    def details(self, x: np.ndarray) -> np.ndarray:
+        """Steady-state rows (n, len(STEADY_COLUMNS)) of the gaits x (n, d)."""
+        coefs = self.space.coefficients(x, self.params)
+        if self._warm is None:
+            return steady_state(coefs, self.params, self.settings, self.limits)
+        rows, cycles = limit_cycles(coefs, self.params, self.settings, self._warm.guess(x),
+                                    self.limits)
+        self._warm.keep(x, rows, cycles)
+        return rows
+
+    def fitness_from(self, rows: np.ndarray) -> np.ndarray:
+        """Fitness (n,) from steady-state rows."""
+        speed = rows[:, _COL["speed"]]
+        power = rows[:, _COL["power_abs" if self.work == "absolute" else "power_net"]]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            fitness = speed / power - shortfall_penalty(speed, self.desired_speed)
+        powered = (power > 0) & np.isfinite(power) & np.isfinite(fitness)
+        code = statuses(rows, self.params)
+        bad = INFEASIBLE_FITNESS
+        return np.select([code == JOINT_LIMIT, code == DIVERGED, code == NO_STEADY_STATE, ~powered],
+                         [bad["joint_limit"], bad["diverged"], bad["no_steady_state"],
+                          bad["non_positive_power"]], fitness)
+
+    def __call__(self, x: np.ndarray) -> np.ndarray:
+        return self.fitness_from(self.details(x))
+
+
+@dataclass(frozen=True)
+class AccelerationObjective:
+    """Average acceleration of a 1.5 s start from rest under a 10 W per-joint limit
+    (eqs. 5.3-5.4), maximized, over the acceleration parameterization (5.1).
+
+    ``details(x)`` returns one ``maneuver_metrics`` dict per gait.
+    """
+
+    params: SwimmerParams = field(default_factory=SwimmerParams)
+    steps_per_cycle: int = SimSettings.steps_per_cycle
+    parameterization: str = "acceleration"
+    limits: JointLimits = field(default_factory=JointLimits)
+
+    def __post_init__(self) -> None:
+        if self.parameterization != "acceleration":
+            raise ParameterError(f"AccelerationObjective: parameterization="
+                                 f"{self.parameterization!r}; only 'acceleration' (5.1) applies")
+        check_range("AccelerationObjective", "steps_per_cycle", self.steps_per_cycle, 8, 100000)
+
+    @property
+    def space(self) -> Parameterization:
+        return _space(self.parameterization, self.params)
+
+    def details(self, x: np.ndarray) -> list[dict | None]:
+        """One ``maneuver_metrics`` dict per gait, None for a gait beyond ``limits`` (not
+        simulated)."""
+        coefs: list[GaitCoefficients] = self.space.coefficients(x, self.params)
+        allowed = peak_joint_angles(coefs) <= self.limits.max_joint_angle
+        kept = [c for c, ok in zip(coefs, allowed) if ok]
+        trajectories = iter(simulate(kept, MANEUVER_TIME + ACCEL_PERIOD / self.steps_per_cycle,
+                                     self.params, self.steps_per_cycle) if kept else [])
+        return [maneuver_metrics(next(trajectories), MANEUVER_TIME) if ok else None
+                for ok in allowed]
+
+    def fitness_from(self, rows: list[dict | None]) -> np.ndarray:
+        refused = np.array([r is None for r in rows], dtype=bool)
+        accel = np.array([np.nan if r is None else r["accel_avg"] for r in rows])
+        peak = np.array([np.nan if r is None else r["window_joint_power_peak"] for r in rows])
+        with np.errstate(invalid="ignore"):
+            fitness = accel - PENALTY * np.maximum(peak - POWER_LIMIT, 0.0) ** 2
+        fitness = np.where(np.isfinite(fitness), fitness, INFEASIBLE_FITNESS["diverged"])
+        return np.where(refused, INFEASIBLE_FITNESS["joint_limit"], fitness)
+
+    def __call__(self, x: np.ndarray) -> np.ndarray:
+        return self.fitness_from(self.details(x))
+
+
+OBJECTIVES = ("efficiency", "acceleration", "braking")
+MANEUVERS = ("acceleration", "braking")
+"""Objectives with a parameterization of their own (of the same name)."""
+
+
+def make_objective(objective: str, parameterization: str, *, desired_speed: float | None = None,
+                   work: str = "absolute", params: SwimmerParams = SwimmerParams(),
+                   settings: SimSettings = SimSettings()):
+    """Build an objective by name; efficiency needs ``desired_speed``, braking takes it as the
+    speed it brakes from."""
+    if objective == "efficiency":
+        if desired_speed is None:
+            raise ParameterError("the efficiency objective needs a desired speed")
+        return EfficiencyObjective(parameterization, float(desired_speed), work, params, settings)
+    if objective == "acceleration":
+        return AccelerationObjective(params, settings.steps_per_cycle, parameterization)
+    if objective == "braking":
+        from swimmer_ros.gait_optimization.braking import BrakingObjective  # it imports this module
+        if desired_speed is None:
+            raise ParameterError("the braking objective needs the speed it brakes from")
+        return BrakingObjective(float(desired_speed), params=params,
+                                parameterization=parameterization)
+    raise ParameterError(f"objective={objective!r} is not one of {', '.join(OBJECTIVES)}")

@@ -1,0 +1,343 @@
+"""One optimization run on disk: its specification, checkpoints, resume and outputs.
+
+A run directory holds::
+
+    spec.json         the RunSpec (what is optimized, how, with which budget and seed)
+    checkpoint.pkl    optimizer state every ``CHECKPOINT_EVERY`` iterations and on interrupt
+    elapsed.json      compute seconds spent so far (kept across resumes) and, per iteration,
+                      how many gaits were infeasible for each reason (written before the
+                      checkpoint, so it covers at least the checkpointed iterations)
+    history.json      best point, fitness, per-iteration history, metrics of the best gait,
+                      and ``problem``: why the result is not usable (None when it is)
+    convergence.png   best-so-far and iteration-best fitness against evaluations
+    gait.yaml         the best gait (``gait:``), its metrics and provenance; written last,
+                      so its presence marks a finished run
+
+Resuming loads the checkpoint and continues bit-identically: the optimizer state holds
+the pending population and the random state, and every objective here is deterministic.
+"""
+from __future__ import annotations
+
+import json
+import math
+import os
+import time
+from collections.abc import Callable
+from dataclasses import asdict, dataclass, fields
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+from swimmer_ros import __version__
+from swimmer_ros.errors import ParameterError, SwimmerError, check_range
+from swimmer_ros.gait_optimization import plots
+from swimmer_ros.gait_optimization.objectives import (
+    FAILED_FITNESS,
+    INFEASIBLE_FITNESS,
+    MANEUVERS,
+    OBJECTIVES,
+    WORK_MODES,
+    AccelerationObjective,
+    EfficiencyObjective,
+    infeasible_counts,
+    make_objective,
+)
+from swimmer_ros.gait_optimization.parameterizations import PARAMETERIZATIONS, ga_bits
+from swimmer_ros.gaits.families import Gait
+from swimmer_ros.optimizers import (
+    Executor,
+    OptimizationResult,
+    Optimizer,
+    available_optimizers,
+    load_checkpoint,
+    make_optimizer,
+    run,
+    save_checkpoint,
+)
+from swimmer_ros.physics.evaluate import STEADY_MODES, SimSettings, steady_state_dicts
+
+CHECKPOINT_EVERY = 10   # iterations between checkpoints
+# The penalty (eq. 3.2) leaves an optimum a hair below V_d (1e-5 m/s short costs 1 in
+# fitness); a shortfall within this fraction of V_d still counts as reaching it.
+SPEED_SHORTFALL_TOLERANCE = 1e-3
+SPEC, CHECKPOINT, ELAPSED, HISTORY, PLOT, GAIT = (
+    "spec.json", "checkpoint.pkl", "elapsed.json", "history.json", "convergence.png", "gait.yaml")
+
+
+class RunError(SwimmerError):
+    """A run directory or specification that cannot be used as asked."""
+
+
+@dataclass(frozen=True)
+class RunSpec:
+    """objective: "efficiency" | "acceleration" | "braking"; parameterization: a PARAMETERIZATIONS
+    name; algorithm: "pso" | "ga" | "cmaes"; desired_speed [m/s] (efficiency; braking: the
+    speed it brakes from; acceleration: None);
+    work: "absolute" | "net" (efficiency); population and iterations: the budget; seed;
+    steady: how the steady state is found, a STEADY_MODES name ("thesis" for a spec.json
+    written before the periodic solver, which has no such key)."""
+
+    objective: str
+    parameterization: str
+    algorithm: str
+    desired_speed: float | None
+    work: str
+    population: int
+    iterations: int
+    seed: int
+    steady: str = "periodic"
+
+    def __post_init__(self) -> None:
+        for name, allowed in (("objective", OBJECTIVES), ("parameterization", PARAMETERIZATIONS),
+                              ("algorithm", available_optimizers()), ("work", WORK_MODES),
+                              ("steady", STEADY_MODES)):
+            if getattr(self, name) not in allowed:
+                raise ParameterError(f"RunSpec: {name}={getattr(self, name)!r} is not one of "
+                                     f"{', '.join(allowed)}")
+        own = self.objective if self.objective in MANEUVERS else None
+        if own != (self.parameterization if self.parameterization in MANEUVERS else None):
+            raise ParameterError("RunSpec: the acceleration and braking objectives go with the "
+                                 f"parameterizations of their names, got objective="
+                                 f"{self.objective!r}, parameterization={self.parameterization!r}")
+        if self.objective != "acceleration":
+            if self.desired_speed is None:
+                raise ParameterError(f"RunSpec: the {self.objective} objective needs desired_speed")
+            check_range("RunSpec", "desired_speed", self.desired_speed, 0.0, 5.0, "m/s",
+                        low_open=True)
+        elif self.desired_speed is not None:
+            raise ParameterError("RunSpec: desired_speed does not apply to the acceleration "
+                                 "objective")
+        for name, low in (("population", 2), ("iterations", 1), ("seed", 0)):
+            value = getattr(self, name)
+            if not isinstance(value, int) or isinstance(value, bool):
+                raise ParameterError(f"RunSpec: {name}={value!r} must be an integer")
+            check_range("RunSpec", name, value, low, 1e9)
+
+    @classmethod
+    def from_dict(cls, data: dict, where: str = "run spec") -> RunSpec:
+        names = {f.name for f in fields(cls)}
+        if isinstance(data, dict) and "steady" not in data:
+            data = {**data, "steady": "thesis"}
+        if not isinstance(data, dict) or set(data) != names:
+            raise RunError(f"{where}: expected the keys {', '.join(sorted(names))}")
+        return cls(**data)
+
+    def objective_fn(self) -> EfficiencyObjective | AccelerationObjective:
+        return make_objective(self.objective, self.parameterization,
+                              desired_speed=self.desired_speed, work=self.work,
+                              settings=SimSettings(steady=self.steady))
+
+    def optimizer(self) -> Optimizer:
+        space = self.objective_fn().space
+        options = {"bits": ga_bits(space)} if self.algorithm == "ga" else {}
+        return make_optimizer(self.algorithm, space.bounds, population=self.population,
+                              seed=self.seed, **options)
+
+    def same_run(self, other: RunSpec) -> bool:
+        """Equal apart from the iteration budget (which a resume may extend)."""
+        return asdict(self) | {"iterations": 0} == asdict(other) | {"iterations": 0}
+
+
+def _write_text(path: Path, text: str) -> None:
+    tmp = path.with_name(path.name + ".tmp")
+    tmp.write_text(text, encoding="utf-8")
+    tmp.replace(path)
+
+
+def _usable_directory(directory: Path) -> None:
+    """Create ``directory`` or refuse it in one line (a file, /dev/null, under /proc...)."""
+    if directory.exists() and not directory.is_dir():
+        raise RunError(f"--out {directory}: exists and is not a directory")
+    try:
+        directory.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise RunError(f"--out {directory}: cannot create the directory: {exc.strerror}") from None
+    if not os.access(directory, os.W_OK | os.X_OK):
+        raise RunError(f"--out {directory}: the directory is not writable")
+
+
+def _prepare(spec: RunSpec, directory: Path, resume: bool) -> Optimizer:
+    """A fresh optimizer, or the checkpointed one when resuming."""
+    _usable_directory(directory)
+    spec_path, ckpt = directory / SPEC, directory / CHECKPOINT
+    if spec_path.is_file():
+        old = RunSpec.from_dict(json.loads(spec_path.read_text()), str(spec_path))
+        if not resume:
+            raise RunError(f"{directory} already holds a run; pass --resume to continue it or "
+                           "choose another --out")
+        if not old.same_run(spec):
+            raise RunError(f"{directory} holds a different run ({json.dumps(asdict(old))}); "
+                           "resume it with the same settings or choose another --out")
+    _write_text(spec_path, json.dumps(asdict(spec), indent=1))
+    if resume and ckpt.is_file():
+        return load_checkpoint(ckpt)
+    return spec.optimizer()
+
+
+def gait_metrics(spec: RunSpec, best_x: np.ndarray) -> dict:
+    """Metrics of the best gait: steady state (efficiency), the maneuver plus the steady
+    state reached by continuing the gait (acceleration), or the maneuver (braking)."""
+    objective = spec.objective_fn()
+    if spec.objective == "braking":
+        return {"maneuver": objective.details(best_x[None, :])[0]}
+    gait = objective.space.gait(best_x)
+    steady = steady_state_dicts([gait], settings=SimSettings(steady=spec.steady))[0]
+    steady["frequency"] = 1.0 / gait.period
+    if isinstance(objective, AccelerationObjective):
+        return {"maneuver": objective.details(best_x[None, :])[0], "steady": steady}
+    return {"steady": steady}
+
+
+def result_problem(spec: RunSpec, best_fitness: float, metrics: dict) -> str | None:
+    """Why a finished run's best gait is not a usable result, or None if it is."""
+    if best_fitness <= FAILED_FITNESS:
+        return "every gait evaluated was infeasible (see history.infeasible for the reasons)"
+    if spec.objective == "efficiency":
+        speed = metrics["steady"]["speed"]
+        if speed is None or speed < spec.desired_speed * (1.0 - SPEED_SHORTFALL_TOLERANCE):
+            reached = "no steady speed" if speed is None else f"{speed:.4g} m/s at best"
+            return (f"no gait reached the desired speed {spec.desired_speed:g} m/s ({reached}); "
+                    "the fitness is the speed penalty, not a transport economy")
+    elif best_fitness < plots.PENALIZED_BELOW:
+        return (f"every gait broke a constraint of the {spec.objective} objective (10 W per "
+                "joint, and for braking no swimming backwards or turning); the fitness is the "
+                "penalty")
+    return None
+
+
+def write_outputs(spec: RunSpec, result: OptimizationResult, directory: Path, command: str,
+                  elapsed: float, infeasible: dict[str, list[int]] | None = None) -> dict:
+    """history.json, convergence.png and (last) gait.yaml; returns the history document.
+    ``infeasible``: per reason, the per-iteration count of infeasible gaits."""
+    objective = spec.objective_fn()
+    gait: Gait = objective.space.gait(result.best_x)
+    metrics = gait_metrics(spec, result.best_x)
+    problem = result_problem(spec, result.best_fitness, metrics)
+    budget = {"population": spec.population, "iterations": result.iterations,
+              "evaluations": result.evaluations}
+    provenance = {"command": command, "seed": spec.seed, "algorithm": spec.algorithm,
+                  "budget": budget, "fitness": result.best_fitness, "objective": spec.objective,
+                  "parameterization": spec.parameterization, "desired_speed": spec.desired_speed,
+                  "work": spec.work, "swimmer_ros_version": __version__,
+                  "compute_seconds": round(elapsed, 2)}
+    history = result.history.as_dict()
+    history["infeasible"] = infeasible or {}
+    doc = {"spec": asdict(spec), "provenance": provenance,
+           "parameter_names": list(objective.space.names), "best_x": result.best_x.tolist(),
+           "best_fitness": result.best_fitness, "gait": gait.to_dict(), "metrics": metrics,
+           "problem": problem, "history": history}
+    _write_text(directory / HISTORY, json.dumps(doc, indent=1))
+    plots.save(plots.convergence_figure(doc["history"], _title(spec), empty_note=problem),
+               directory / PLOT)
+    text = yaml.safe_dump({"gait": gait.to_dict(), "metrics": metrics, "problem": problem,
+                           "provenance": provenance}, sort_keys=False, width=100)
+    _write_text(directory / GAIT, text)
+    return doc
+
+
+def _title(spec: RunSpec) -> str:
+    where = (f" at {spec.desired_speed:g} m/s, {spec.work} work" if spec.objective == "efficiency"
+             else f" from {spec.desired_speed:g} m/s" if spec.objective == "braking" else "")
+    return f"{spec.algorithm} {spec.parameterization} {spec.objective}{where}, seed {spec.seed}"
+
+
+class RunProgress:
+    """One run directory's optimizer with its bookkeeping: compute seconds and per-iteration
+    infeasible counts, checkpointed together and continued across sessions."""
+
+    def __init__(self, spec: RunSpec, directory: str | Path, resume: bool) -> None:
+        self.spec = spec
+        self.directory = Path(directory)
+        self.optimizer = _prepare(spec, self.directory, resume)
+        path = self.directory / ELAPSED
+        saved = json.loads(path.read_text()) if path.is_file() else {}
+        self.seconds = float(saved.get("seconds", 0.0))
+        done = self.optimizer.iteration
+        old = saved.get("infeasible", {})
+        self.infeasible = {reason: (list(old.get(reason, [])) + [0] * done)[:done]
+                           for reason in INFEASIBLE_FITNESS}
+
+    def record(self, fitness: np.ndarray) -> None:
+        """Count the infeasible gaits of the iteration just told."""
+        for reason, count in infeasible_counts(fitness).items():
+            self.infeasible[reason].append(count)
+
+    def checkpoint(self) -> None:
+        _write_text(self.directory / ELAPSED,
+                    json.dumps({"seconds": self.seconds, "infeasible": self.infeasible}))
+        save_checkpoint(self.optimizer, self.directory / CHECKPOINT)
+
+    def finish(self, command: str) -> dict:
+        """Checkpoint, then write the outputs of the finished run."""
+        self.checkpoint()
+        return write_outputs(self.spec, self.optimizer.result(), self.directory, command,
+                             self.seconds, self.infeasible)
+
+
+def advance(spec: RunSpec, state: dict, stop: int) -> tuple[dict, list[dict[str, int]], float]:
+    """Continue the optimizer saved in ``state`` (``Optimizer.state_dict()``) up to iteration
+    ``stop``, in this process: what a cluster worker runs for one piece of a run. Returns
+    the new state, each iteration's ``infeasible_counts`` and the compute seconds."""
+    start = time.perf_counter()
+    optimizer = spec.optimizer()
+    optimizer.load_state_dict(state)
+    counts: list[dict[str, int]] = []
+    run(optimizer, spec.objective_fn(), stop,
+        callback=lambda opt: counts.append(infeasible_counts(opt.last_fitness)))
+    return optimizer.state_dict(), counts, time.perf_counter() - start
+
+
+def optimize(spec: RunSpec, directory: str | Path, *, command: str, resume: bool = False,
+             executor: Executor | None = None,
+             progress: Callable[[Optimizer], None] | None = None) -> dict:
+    """Run (or continue) ``spec`` in ``directory`` and write its outputs; returns the history
+    document. ``progress(optimizer)`` is called after every iteration. On KeyboardInterrupt
+    or a lost cluster (ClusterError) the optimizer is checkpointed before the error
+    propagates."""
+    state = RunProgress(spec, directory, resume)
+    spent = state.seconds
+    start = time.perf_counter()
+
+    def checkpoint() -> None:
+        state.seconds = spent + time.perf_counter() - start
+        state.checkpoint()
+
+    def after_iteration(opt: Optimizer) -> None:
+        state.record(opt.last_fitness)
+        if progress is not None:
+            progress(opt)
+        if opt.iteration % CHECKPOINT_EVERY == 0:
+            checkpoint()
+
+    try:
+        run(state.optimizer, spec.objective_fn(), spec.iterations, executor=executor,
+            callback=after_iteration)
+    except (KeyboardInterrupt, SwimmerError):
+        checkpoint()
+        raise
+    state.seconds = spent + time.perf_counter() - start
+    return state.finish(command)
+
+
+def read_history(directory: str | Path) -> dict:
+    """The history document of a finished run."""
+    path = Path(directory) / HISTORY
+    try:
+        return json.loads(path.read_text(encoding="utf-8"))
+    except OSError as exc:
+        raise RunError(f"{path}: cannot read: {exc.strerror}") from None
+    except json.JSONDecodeError as exc:
+        raise RunError(f"{path}: not valid JSON ({exc.msg})") from None
+
+
+def flat_fraction(best_so_far: list[float], tail: float = 0.25) -> float:
+    """Share of the final best fitness gained over the last ``tail`` of the run, in [0, 1]:
+    0 means the history was flat there; 1 that the run was still penalized (or at zero)
+    when that part began."""
+    values = np.asarray(best_so_far, dtype=float)
+    k = min(len(values) - 1, max(0, int(math.floor(len(values) * (1.0 - tail))) - 1))
+    final = values[-1]
+    if final <= 0:
+        return 1.0
+    return float(min(1.0, (final - values[k]) / final))

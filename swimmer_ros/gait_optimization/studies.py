@@ -1,0 +1,148 @@
+"""The thesis's four studies as plans of runs, executed resumably under one output folder.
+
+``OUT/<study>/<run>/`` is one run directory (see ``runs``). Running a study again skips
+finished runs and resumes checkpointed ones, so an interrupted study (Ctrl-C, ``kill``)
+continues where it stopped; a larger iteration budget extends finished runs.
+
+| study | thesis | runs (default budget: population x iterations) |
+| --- | --- | --- |
+| efficiency | Ch. 4.2 | spline-A, PSO, 0.1..1.0 m/s, absolute then net work (200 x 600) |
+| acceleration | Ch. 5.3 | acceleration gait (5.1), PSO, 10 runs (200 x 600) |
+| algorithms | Ch. 3.4 | 4-parameter gait, PSO/GA/CMA-ES, 10 runs each at 0.3 and 0.7 m/s (100 x 300) |
+| parameterizations | Ch. 4.1 | Fourier-wave, flapping, spline-AP, spline-A at 0.2/0.5/0.8 m/s (200 x 300) |
+| braking | ours | braking gait from the table's efficient 0.8 m/s gait, PSO, 3 runs (100 x 100) |
+"""
+from __future__ import annotations
+
+import json
+import re
+from collections.abc import Callable
+from dataclasses import dataclass, replace
+from pathlib import Path
+
+from swimmer_ros.errors import ParameterError, check_range
+from swimmer_ros.gait_optimization.objectives import WORK_MODES
+from swimmer_ros.gait_optimization.runs import GAIT, SPEC, RunSpec, optimize
+from swimmer_ros.optimizers import Executor, Optimizer
+
+EFFICIENCY_SPEEDS = tuple(round(0.1 * k, 1) for k in range(1, 11))   # [m/s]
+ALGORITHM_SPEEDS = (0.3, 0.7)
+ALGORITHMS = ("pso", "ga", "cmaes")
+PARAMETERIZATION_SPEEDS = (0.2, 0.5, 0.8)
+COMPARED_PARAMETERIZATIONS = ("fourier-wave", "flapping", "spline-ap", "spline-a")
+
+
+@dataclass(frozen=True)
+class Budget:
+    """population and iterations per run; runs: repeats (algorithms: per algorithm and speed;
+    acceleration: runs; the others: 1, one run per speed and mode)."""
+
+    population: int
+    iterations: int
+    runs: int = 1
+
+    def __post_init__(self) -> None:
+        for name, low in (("population", 2), ("iterations", 1), ("runs", 1)):
+            check_range("Budget", name, getattr(self, name), low, 1e7)
+
+    @classmethod
+    def parse(cls, text: str) -> Budget:
+        """``POPxITERS`` or ``POPxITERSxRUNS``, e.g. ``200x600`` or ``100x300x10``."""
+        m = re.fullmatch(r"(\d+)x(\d+)(?:x(\d+))?", text.strip())
+        if not m:
+            raise ParameterError(f"budget {text!r}: expected POPxITERS or POPxITERSxRUNS, "
+                                 "e.g. 200x600 or 100x300x10")
+        return cls(int(m[1]), int(m[2]), int(m[3] or 1))
+
+
+DEFAULT_BUDGETS = {
+    "efficiency": Budget(200, 600),          # thesis Ch. 4.2
+    "acceleration": Budget(200, 600, 10),    # thesis Ch. 5.3.1
+    "algorithms": Budget(100, 300, 10),      # thesis Ch. 3.2.3, 3.3.3
+    "parameterizations": Budget(200, 300),   # thesis: not stated
+    "braking": Budget(100, 100, 3),          # ours: ~6 ms an evaluation, about 1 min a run
+}
+BRAKING_SPEED = 0.8   # [m/s] braking starts from the efficient gait of the fastest mission leg
+STUDIES = tuple(DEFAULT_BUDGETS)
+ALL_ORDER = (("efficiency", "absolute"), ("acceleration", None), ("efficiency", "net"),
+             ("algorithms", None), ("parameterizations", None))
+"""``study all``: the gait table's inputs first (absolute-work efficiency, acceleration).
+Braking is not in it: it starts from a table's efficient gait, so it runs after
+``swimmer table`` (then ``swimmer table`` again adds the braking gait)."""
+
+
+def _speed_tag(v: float) -> str:
+    return f"v{v:.2f}"
+
+
+def plan(study: str, budget: Budget, seed: int = 1, works: tuple[str, ...] = WORK_MODES,
+         steady: str = "periodic") -> list[tuple[str, RunSpec]]:
+    """(run name, spec) of every run of ``study``, in execution order. The r-th repeat of the
+    g-th group (one algorithm/parameterization/work mode at one speed) gets the seed
+    ``seed + 1000 g + r``, so a run's seed does not change with ``runs`` or ``works``."""
+    if study not in DEFAULT_BUDGETS:
+        raise ParameterError(f"study={study!r} is not one of {', '.join(STUDIES)}")
+    base = RunSpec("efficiency", "spline-a", "pso", 0.5, "absolute", budget.population,
+                   budget.iterations, seed, steady)
+    if study == "efficiency":
+        groups = [(f"{work}_{_speed_tag(v)}", dict(desired_speed=v, work=work))
+                  for work in WORK_MODES for v in EFFICIENCY_SPEEDS]
+    elif study in ("acceleration", "braking"):
+        groups = [("run", dict(objective=study, parameterization=study,
+                               desired_speed=None if study == "acceleration" else BRAKING_SPEED))]
+    elif study == "algorithms":
+        groups = [(f"{algorithm}_{_speed_tag(v)}", dict(parameterization="exponential",
+                                                       algorithm=algorithm, desired_speed=v))
+                  for algorithm in ALGORITHMS for v in ALGORITHM_SPEEDS]
+    else:
+        groups = [(f"{name}_{_speed_tag(v)}", dict(parameterization=name, desired_speed=v))
+                  for name in COMPARED_PARAMETERIZATIONS for v in PARAMETERIZATION_SPEEDS]
+    repeats = budget.runs if study in ("acceleration", "braking", "algorithms") else 1
+    runs = []
+    for g, (label, changes) in enumerate(groups):
+        spec = replace(base, **changes)
+        if spec.objective == "efficiency" and spec.work not in works:
+            continue
+        for r in range(repeats):
+            maneuver = study in ("acceleration", "braking")
+            name = label if repeats == 1 and not maneuver else (
+                f"{label}{'' if maneuver else '_r'}{r + 1:02d}")
+            runs.append((name, replace(spec, seed=seed + 1000 * g + r)))
+    return runs
+
+
+def run_finished(directory: Path, spec: RunSpec) -> bool:
+    """Finished with at least the iterations ``spec`` asks for."""
+    if not (directory / GAIT).is_file():
+        return False
+    done = json.loads((directory / SPEC).read_text())["iterations"]
+    return done >= spec.iterations
+
+
+def study_runs(study: str, out: str | Path, budget: Budget, *, seed: int = 1,
+               works: tuple[str, ...] = WORK_MODES,
+               steady: str = "periodic") -> list[tuple[str, RunSpec, Path, bool]]:
+    """(name, spec, directory, finished) of every run of ``study`` under ``out/study``."""
+    root = Path(out) / study
+    return [(name, spec, root / name, run_finished(root / name, spec))
+            for name, spec in plan(study, budget, seed, works, steady)]
+
+
+def run_study(study: str, out: str | Path, budget: Budget, *, seed: int = 1,
+              works: tuple[str, ...] = WORK_MODES, steady: str = "periodic", command: str,
+              executor: Executor | None = None,
+              progress: Callable[[str], Callable[[Optimizer], None] | None] | None = None,
+              report: Callable[[str, dict | None], None] | None = None) -> None:
+    """Run every unfinished run of ``study`` under ``out/study``. ``progress(name)`` gives a
+    per-iteration callback for that run; ``report(name, doc)`` is told each outcome (doc
+    None: skipped as already finished)."""
+    for name, spec, directory, finished in study_runs(study, out, budget, seed=seed, works=works,
+                                                       steady=steady):
+        if finished:
+            if report is not None:
+                report(name, None)
+            continue
+        doc = optimize(spec, directory, command=f"{command}  # run {study}/{name}", resume=True,
+                       executor=executor, progress=None if progress is None else progress(name))
+        if report is not None:
+            report(name, doc)
