@@ -4,12 +4,13 @@ import pytest
 
 from swimmer_ros.control.trajectory import Trajectory, TrajectoryError
 from swimmer_ros.errors import SimulationError
+from swimmer_ros.physics.limits import THESIS_LIMITS
 from swimmer_ros.physics.params import SwimmerParams
-from swimmer_ros.sim.plant import Limits, PlantCore
+from swimmer_ros.sim.plant import PlantCore
 
 PARAMS = SwimmerParams()
 N = PARAMS.n_joints
-LIMITS = Limits(max_joint_angle=2.0, max_lead=10.0)
+MAX_LEAD = 10.0
 HEAD = np.array([1.0, 2.0, 0.5, 0.0, 0.0, 0.0])
 
 
@@ -32,7 +33,7 @@ def _core(**kwargs) -> PlantCore:
 
 def test_a_followed_trajectory_bends_the_joints_and_time_advances():
     core = _core()
-    core.accept(_trajectory(0.0), LIMITS)
+    core.accept(_trajectory(0.0), MAX_LEAD)
     for _ in range(8):
         sample, error = core.advance()
     assert error is None
@@ -46,7 +47,7 @@ def test_a_followed_trajectory_bends_the_joints_and_time_advances():
 def test_refused_trajectories_are_counted_and_leave_the_motion_alone(trajectory, reason):
     core = _core()
     with pytest.raises(TrajectoryError, match=reason):
-        core.accept(trajectory, LIMITS)
+        core.accept(trajectory, MAX_LEAD)
     assert core.counters["refused"] == 1 and core.counters["trajectories"] == 0
     sample, _ = core.advance()
     assert np.allclose(sample.joints[0], 0.0)
@@ -56,8 +57,8 @@ def test_a_trajectory_a_full_period_old_is_late():
     core = _core()
     for _ in range(4):
         core.advance()
-    core.accept(_trajectory(0.16), LIMITS)    # 0.04 s old: on time
-    core.accept(_trajectory(0.15), LIMITS)    # 0.05 s old: one control period
+    core.accept(_trajectory(0.16), MAX_LEAD)    # 0.04 s old: on time
+    core.accept(_trajectory(0.15), MAX_LEAD)    # 0.05 s old: one control period
     assert core.counters["late"] == 1
 
 
@@ -67,14 +68,14 @@ def test_latency_is_timed_from_the_odometry_it_answers():
     core.published("a")
     clock.now = 0.004
     core.published("b")
-    core.accept(_trajectory(0.0), LIMITS, key="a", arrival=0.010)
-    core.accept(_trajectory(0.0), LIMITS, key="unknown", arrival=0.011)
+    core.accept(_trajectory(0.0), MAX_LEAD, key="a", arrival=0.010)
+    core.accept(_trajectory(0.0), MAX_LEAD, key="unknown", arrival=0.011)
     assert core.latencies() == [pytest.approx(0.010)]
 
 
 def test_reset_returns_to_the_initial_pose_at_rest_keeping_time():
     core = _core()
-    core.accept(_trajectory(0.0, 1.0), LIMITS)
+    core.accept(_trajectory(0.0, 1.0), MAX_LEAD)
     for _ in range(20):
         core.advance()
     moved = core.sample()
@@ -88,16 +89,17 @@ def test_reset_returns_to_the_initial_pose_at_rest_keeping_time():
 
 def test_a_failed_simulation_holds_the_last_good_pose_at_rest_and_goes_on():
     """Joint rates of 1e6 rad/s make the integration fail (issue #12): the swimmer must not
-    teleport to its initial pose; it holds the last good pose at rest, the clock runs on."""
-    core = _core()
-    core.accept(_trajectory(0.0), LIMITS)
+    teleport to its initial pose; it holds the last good pose at rest, the clock runs on.
+    Without joint limits: with them this trajectory is refused before it runs."""
+    core = _core(limits=THESIS_LIMITS)
+    core.accept(_trajectory(0.0), MAX_LEAD)
     for _ in range(6):
         good, _ = core.advance()
     n, t = N, core.t
     wild = Trajectory(t, np.array([0.05, 0.1]), np.array([np.full(n, 0.3), np.full(n, -0.3)]),
                       np.array([np.full(n, 1e6), np.full(n, -1e6)]),
                       np.array([np.full(n, 1e12), np.full(n, -1e12)]))
-    core.accept(wild, LIMITS)
+    core.accept(wild, MAX_LEAD)
     sample, error = core.advance()
     assert isinstance(error, SimulationError)
     assert core.counters["simulation_errors"] == 1
@@ -108,7 +110,7 @@ def test_a_failed_simulation_holds_the_last_good_pose_at_rest_and_goes_on():
     after, error = core.advance()
     assert error is None and after.t == pytest.approx(t + 0.1)
     assert np.allclose(after.head[:3], good.head[:3], atol=1e-9)   # held, at rest
-    core.accept(_trajectory(core.t, 0.1), LIMITS)                  # and a new trajectory moves it
+    core.accept(_trajectory(core.t, 0.1), MAX_LEAD)                  # and a new trajectory moves it
     for _ in range(4):
         moved, error = core.advance()
     assert error is None and not np.allclose(moved.joints[0], good.joints[0])

@@ -224,6 +224,12 @@ class TrajectoryFollower:
                                       f"finite values, got {hold!r}")
         self._hold(hold)
 
+    def delay(self, seconds: float) -> None:
+        """Shift the current motion ``seconds`` later (what a slowed playback fell behind); a
+        waiting trajectory keeps its start."""
+        a = self._active
+        self._active = _Pieces(a.knots + float(seconds), a.coefficients, a.hold)
+
     @property
     def end(self) -> float:
         """Time from which the current motion is a hold [s] (-inf while holding)."""

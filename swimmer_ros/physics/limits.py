@@ -1,18 +1,19 @@
 """Physical limits a gait must respect, and how a simulated steady state is classified.
 
-One source for the joint-angle limit: the plant node refuses trajectories beyond it and
-gait evaluation refuses gaits beyond it before simulating (a gait from an in-range
-exponential with a large exponent can ask for ~1000 rad at the tail).
+One source for the joint limits: the plant enforces all of them (swimmer_ros.sim), gait
+evaluation refuses gaits beyond ``max_joint_angle`` before simulating (a gait from an
+in-range exponential with a large exponent can ask for ~1000 rad at the tail).
 """
 from __future__ import annotations
 
 import math
+import numbers
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field, fields
 
 import numpy as np
 
-from swimmer_ros.errors import check_range
+from swimmer_ros.errors import ParameterError, check_range
 from swimmer_ros.gaits.coefficients import GaitCoefficients
 
 MAX_JOINT_ANGLE = 2.0                    # [rad] default limit, ~115 degrees
@@ -30,20 +31,43 @@ _ABSURD_BODY_LENGTHS = 10.0         # tail-tip excursion [body lengths]
 _ABSURD_BODY_LENGTHS_PER_S = 100.0  # cycle-mean speed [body lengths / s]
 
 
+def _limit(default: float, high: float, unit: str, doc: str) -> float:
+    """A limit field: in (0, high] [unit], or inf."""
+    return field(default=default, metadata={"range": (0.0, high), "unit": unit, "doc": doc})
+
+
 @dataclass(frozen=True)
 class JointLimits:
-    """max_joint_angle [rad] in (0, pi], the largest |joint angle| a gait may command; or
-    inf: no limit, the thesis's way (it simulated every gait its bounds allowed)."""
+    """Per-joint limits, as ros2_control's joint_limits (position, velocity, acceleration,
+    effort) plus the thesis's actuator power (eq. 5.4: a 10 W hobby servo). Each is a float
+    in (0, high] or inf, no limit: the thesis's way (it simulated every gait its bounds
+    allowed). Built from a mapping as ``JointLimits(**mapping)``.
 
-    max_joint_angle: float = MAX_JOINT_ANGLE
+    The velocity, acceleration and effort defaults are servo-class figures with room for
+    the committed gait table (test_sim_joint_limits computes its gaits' steady peaks
+    through the plant and checks them against every default)."""
+
+    max_joint_angle: float = _limit(MAX_JOINT_ANGLE, MAX_JOINT_ANGLE_RANGE[1], "rad",
+                                    "largest |joint angle|; beyond pi two links overlap")
+    max_joint_velocity: float = _limit(20.0, 1e4, "rad/s", "largest |joint rate|")
+    max_joint_acceleration: float = _limit(500.0, 1e6, "rad/s^2",
+                                           "largest |joint acceleration|")
+    max_joint_effort: float = _limit(10.0, 1e4, "N m", "largest |joint torque|")
+    max_joint_power: float = _limit(10.0, 1e5, "W", "largest |joint power| (thesis: 10 W)")
 
     def __post_init__(self) -> None:
-        if self.max_joint_angle != math.inf:
-            check_range("JointLimits", "max_joint_angle", self.max_joint_angle,
-                        *MAX_JOINT_ANGLE_RANGE, "rad", low_open=True)
+        for f in fields(self):
+            value, (_, high), unit = getattr(self, f.name), f.metadata["range"], f.metadata["unit"]
+            if isinstance(value, bool) or not isinstance(value, numbers.Real):
+                raise ParameterError(f"JointLimits: {f.name}={value!r} is not a number; give one "
+                                     f"in (0, {high:g}] {unit}, or inf for no limit")
+            if value != math.inf:
+                check_range("JointLimits", f.name, value, 0.0, high, unit, low_open=True)
+            object.__setattr__(self, f.name, float(value))
 
 
-THESIS_LIMITS = JointLimits(math.inf)
+THESIS_LIMITS = JointLimits(*[math.inf] * len(fields(JointLimits)))
+"""No limit at all: the thesis's way."""
 
 
 def peak_joint_angles(coefficients: Sequence[GaitCoefficients]) -> np.ndarray:

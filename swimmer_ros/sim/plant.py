@@ -1,5 +1,14 @@
 """The simulated plant without ROS: the swimmer, the trajectory it follows, the refusal
-of trajectories, the counters, the odometry -> trajectory latencies and the reset.
+of trajectories, the joint limits, the counters, the odometry -> trajectory latencies and
+the reset.
+
+Joint limits (sim.joint_limits says which are refused and which saturated, and why): a
+chunk (one publish period) whose motion would go beyond the velocity or acceleration
+limit at any RK4 stage, or whose end sample is beyond the effort or power limit, is run
+again with the trajectory played slower (rate s < 1, the same for every joint and constant
+over the chunk); the motion then falls behind its stamps by (1 - s) * period until the next
+trajectory joins the state reached. Effort and power are checked at the chunk's end, the
+samples the plant publishes, not between them.
 
 Simulated time starts at ``t0`` and only moves forward: a reset puts the swimmer back
 at its initial pose, at rest, at the current time. A failed simulation step (the state
@@ -9,30 +18,37 @@ stalls or runs back), until a new trajectory moves it.
 """
 from __future__ import annotations
 
+import copy
 import time
 from collections import deque
-from collections.abc import Callable
-from dataclasses import dataclass
+from collections.abc import Callable, Sequence
 
 import numpy as np
 
 from swimmer_ros.control.trajectory import Trajectory, TrajectoryError, TrajectoryFollower
 from swimmer_ros.errors import SimulationError
+from swimmer_ros.physics.limits import JointLimits
 from swimmer_ros.physics.params import SwimmerParams
 from swimmer_ros.physics.simulator import Swimmer, SwimmerSample
+from swimmer_ros.sim.joint_limits import (
+    REFUSED,
+    SATURATED,
+    JointLimitError,
+    check_trajectory,
+    dynamic_excess,
+    kinematic_excess,
+)
 
 LATENCY_WINDOW = 4096   # latencies kept
 _ODOM_KEPT = 64         # odometry send times kept for matching answers
-COUNTERS = ("trajectories", "refused", "late", "simulation_errors")
-
-
-@dataclass(frozen=True)
-class Limits:
-    """max_joint_angle [rad]: trajectories beyond it are refused; max_lead [s]: trajectories
-    stamped further ahead of the plant clock are refused."""
-
-    max_joint_angle: float
-    max_lead: float
+COUNTERS = ("trajectories", "refused", "late", "simulation_errors",
+            *(f"refused_{r}" for r in REFUSED), *(f"saturated_{r}" for r in SATURATED),
+            "limits_unmet")
+"""refused_<reason>: trajectories refused beyond a limit; saturated_<reason>: chunks played
+slower for that limit; limits_unmet: chunks still beyond a limit at the slowest try (a
+torque the body's own motion through the water needs cannot be slowed away)."""
+_TRIES = 6          # chunk simulations at most, the first at full rate
+_MARGIN = 1.02      # each retry aims this factor below the limit
 
 
 class PlantCore:
@@ -40,8 +56,15 @@ class PlantCore:
     TrajectoryError naming the reason. ``clock``: wall seconds for the latencies."""
 
     def __init__(self, swimmer: SwimmerParams, head: np.ndarray, period: float, steps: int,
-                 t0: float = 0.0, clock: Callable[[], float] = time.perf_counter) -> None:
+                 t0: float = 0.0, clock: Callable[[], float] = time.perf_counter,
+                 limits: JointLimits = JointLimits(),
+                 joint_names: Sequence[str] | None = None) -> None:
+        """``limits`` may be replaced at any time (``core.limits = ...``); ``joint_names`` (n-1,)
+        name the joints in refusals (default joint_1 ..)."""
         self._params = swimmer
+        self.limits = limits
+        self._names = (list(joint_names) if joint_names is not None
+                       else [f"joint_{j + 1}" for j in range(swimmer.n_joints)])
         self._head = np.array(head, dtype=float)
         self.period = float(period)
         self.steps = int(steps)
@@ -72,18 +95,53 @@ class PlantCore:
         return self.sim.sample(self.follower.sample)
 
     def advance(self) -> tuple[SwimmerSample, SimulationError | None]:
-        """One publish period; on a simulation error the swimmer holds the last good sample's
-        pose at rest from the period's end, and the error is returned beside that sample."""
-        target = self.t + self.period
-        try:
-            sample = self.sim.advance(self.period / self.steps, self.steps, self.follower.sample)
-        except SimulationError as exc:
-            self.counters["simulation_errors"] += 1
-            good = self._last_good
-            self._hold(good.head, good.joints[0], target)
-            return self._last_good, exc
+        """One publish period within the joint limits (see the module doc); on a simulation
+        error the swimmer holds the last good sample's pose at rest from the period's end, and
+        the error is returned beside that sample."""
+        t0, target = self.t, self.t + self.period
+        dt = self.period / self.steps
+        times = t0 + 0.5 * dt * np.arange(2 * self.steps + 1)
+        head, start = self.sim.head, self.follower
+        rate, cut, simulated = 1.0, set(), False
+        for attempt in range(_TRIES):
+            last = attempt == _TRIES - 1
+            follower = copy.copy(start)   # a try must not advance the real follower
+            q = follower.sample(t0 + rate * (times - t0))
+            q[:, 1] *= rate
+            q[:, 2] *= rate ** 2
+            over = {r: e for r, e in kinematic_excess(q, self.limits).items() if e > 1.0}
+            if not over or last:
+                if simulated:   # start the chunk again from its initial state
+                    self.sim = Swimmer(self._params, head=head, t0=t0)
+                try:
+                    sample = self.sim.advance(dt, self.steps, lambda _: q)
+                except SimulationError as exc:
+                    return self._failed(exc, target, cut)
+                simulated = True
+                over |= {r: e for r, e in dynamic_excess(sample, self.limits).items() if e > 1.0}
+                if not over or last:
+                    break
+            rate /= _MARGIN * max(over.values())
+            cut |= set(over)
+        self._count(cut, unmet=bool(over))
+        self.follower = follower
+        if rate < 1.0:
+            follower.delay((1.0 - rate) * self.period)
         self._last_good = sample
         return sample, None
+
+    def _count(self, cut: set[str], unmet: bool) -> None:
+        for reason in cut:
+            self.counters[f"saturated_{reason}"] += 1
+        self.counters["limits_unmet"] += unmet
+
+    def _failed(self, exc: SimulationError, target: float,
+                cut: set[str]) -> tuple[SwimmerSample, SimulationError]:
+        self._count(cut, unmet=False)
+        self.counters["simulation_errors"] += 1
+        good = self._last_good
+        self._hold(good.head, good.joints[0], target)
+        return good, exc
 
     def published(self, key: object) -> None:
         """An odometry with stamp ``key`` went out now (answers stamped with it are timed)."""
@@ -96,25 +154,27 @@ class PlantCore:
         """Odometry publish -> trajectory arrival [wall s], most recent ``LATENCY_WINDOW``."""
         return list(self._latencies)
 
-    def accept(self, trajectory: Trajectory, limits: Limits, key: object = None,
+    def accept(self, trajectory: Trajectory, max_lead: float, key: object = None,
                arrival: float | None = None) -> None:
-        """Follow ``trajectory`` from now, or raise TrajectoryError (counted as refused).
-        ``key``: the stamp it answers; ``arrival``: its arrival [wall s] (default: now)."""
+        """Follow ``trajectory`` from now, or raise TrajectoryError (counted as refused; a
+        JointLimitError also by its reason). ``max_lead`` [s]: a trajectory stamped further
+        ahead of the plant clock is refused; ``key``: the stamp it answers; ``arrival``: its
+        arrival [wall s] (default: now)."""
         arrival = self._clock() if arrival is None else arrival
         now = self.t
         try:
-            peak = float(np.abs(trajectory.positions).max())
-            if peak > limits.max_joint_angle:
-                raise TrajectoryError(f"a joint angle of {peak:.3g} rad exceeds max_joint_angle="
-                                      f"{limits.max_joint_angle:g} rad")
-            if trajectory.start > now + limits.max_lead:
+            if trajectory.n_joints == len(self._names):   # else set_trajectory names the fault
+                check_trajectory(trajectory, self.limits, self._names)
+            if trajectory.start > now + max_lead:
                 raise TrajectoryError(
                     f"stamp {trajectory.start:.3f} s is {trajectory.start - now:.3f} s ahead of the "
-                    f"plant clock ({now:.3f} s, max_lead={limits.max_lead:g} s): are all nodes "
+                    f"plant clock ({now:.3f} s, max_lead={max_lead:g} s): are all nodes "
                     f"running with use_sim_time:=true?")
             self.follower.set_trajectory(trajectory, now)
-        except TrajectoryError:
+        except TrajectoryError as exc:
             self.counters["refused"] += 1
+            if isinstance(exc, JointLimitError):
+                self.counters[f"refused_{exc.reason}"] += 1
             raise
         self.counters["trajectories"] += 1
         if trajectory.start > 0.0 and now - trajectory.start >= self.period - 1e-9:
