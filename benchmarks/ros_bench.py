@@ -110,8 +110,10 @@ def _bare_node_mib() -> dict[str, float]:
         process.wait()
 
 
-def footprint(table: Path, goal: float) -> dict:
-    """Cold start and memory of each node process (see the module doc)."""
+def footprint(table: Path, goal: float, repeats: int = 3) -> dict:
+    """Cold start and memory of each node process (see the module doc). Each node is started
+    ``repeats`` times (stopped in between, the last one kept running): discovery makes a single
+    start vary by seconds on a loaded machine, so the median is the figure."""
     context = rclpy.Context()
     rclpy.init(context=context)
     client = GraphClient("ros_bench_footprint", context=context)
@@ -120,30 +122,40 @@ def footprint(table: Path, goal: float) -> dict:
         if kind is not None:
             client.create_subscription(kind, topic, lambda _m, n=name: seen.setdefault(
                 n, time.monotonic()), qos.COMMAND, **qos.quiet_sub())
-    graphs, cold, out = [], {}, {}
+    graphs, cold, starts, out = [], {}, {}, {}
     log_dir = tempfile.mkdtemp(prefix="ros_bench_footprint_")
-    first = {"plant": lambda: client.odometry_count > 0,
-             "navigator": lambda: bool(client.progress_log)}
     try:
         for name in _FIRST_MESSAGE:
-            graph = GraphProcesses(GraphOptions(real_time_factor=1.0, gait_table=table,
-                                                log_dir=log_dir, nodes=(name,)))
-            start = time.monotonic()
-            graph.start()
-            graphs.append(graph)
-            arrived = first.get(name, lambda n=name: n in seen)
-            if name == "navigator":   # it answers a mission, sent once it subscribes
-                client.send_mission([(0.0, 0.0, goal), (100.0, 0.0, goal)], timeout=30.0)
-            if client.spin_until(arrived, 30.0):
-                seen.setdefault(name, time.monotonic())
-                cold[name] = round(seen[name] - start, 3)
-            else:
-                cold[name] = math.inf
-            client.spin_until(lambda: False, 3.0)   # done starting up before the next one starts
+            starts[name] = []
+            for attempt in range(repeats):
+                seen.pop(name, None)
+                before = (client.odometry_count, len(client.progress_log))
+                first = {"plant": lambda b=before: client.odometry_count > b[0],
+                         "navigator": lambda b=before: len(client.progress_log) > b[1]}
+                graph = GraphProcesses(GraphOptions(real_time_factor=1.0, gait_table=table,
+                                                    log_dir=log_dir, nodes=(name,)))
+                start = time.monotonic()
+                graph.start()
+                arrived = first.get(name, lambda n=name: n in seen)
+                if name == "navigator":   # it answers a mission, sent once it subscribes
+                    client.send_mission([(0.0, 0.0, goal), (100.0, 0.0, goal)], timeout=30.0)
+                if client.spin_until(arrived, 30.0):
+                    seen.setdefault(name, time.monotonic())
+                    starts[name].append(round(seen[name] - start, 3))
+                else:
+                    starts[name].append(math.inf)
+                if attempt < repeats - 1:
+                    graph.stop()
+                    client.spin_until(lambda: False, 1.0)   # its endpoints gone
+                else:
+                    graphs.append(graph)
+                    client.spin_until(lambda: False, 3.0)   # done starting up before the next one
+            cold[name] = float(np.median(starts[name]))
         client.spin_until(lambda: False, 10.0)   # swimming the mission
         pids = {name: g.processes[name].pid for g in graphs for name in g.processes}
         memory = {name: _memory_mib(pid) for name, pid in pids.items()}
-        out = {"cold_start_s": cold, "memory_mib": memory, "bare_rclpy_node_mib": _bare_node_mib(),
+        out = {"cold_start_s": cold, "cold_starts_s": starts, "memory_mib": memory,
+               "bare_rclpy_node_mib": _bare_node_mib(),
                "targets": {"memory_mib": MEMORY_TARGETS_MIB, "cold_start_s": COLD_START_TARGET_S},
                "met": {name: memory[name]["VmRSS"] <= MEMORY_TARGETS_MIB[name]
                        and cold[name] < COLD_START_TARGET_S for name in memory},
@@ -153,7 +165,8 @@ def footprint(table: Path, goal: float) -> dict:
         rclpy.try_shutdown(context=context)
         for graph in reversed(graphs):
             graph.stop()
-    print(f"  cold start [s]: {out.get('cold_start_s')}", flush=True)
+    print(f"  cold start [s], median: {out.get('cold_start_s')}; each: {out.get('cold_starts_s')}",
+          flush=True)
     print(f"  VmRSS [MiB]: {({n: m['VmRSS'] for n, m in out.get('memory_mib', {}).items()})}, "
           f"bare rclpy node {out.get('bare_rclpy_node_mib')}", flush=True)
     return out
