@@ -14,7 +14,11 @@ plant:
     initial_x: 0.0                # head link [m]
     initial_y: 0.0
     initial_heading: 0.0          # [rad]
-    max_joint_angle: 2.0          # trajectories beyond it are refused [rad]
+    max_joint_angle: 2.0          # joint limits (.inf = none): trajectories beyond it are refused [rad]
+    max_joint_velocity: 20.0      # refused beyond, saturated in the motion run [rad/s]
+    max_joint_acceleration: 500.0 # refused beyond, saturated in the motion run [rad/s^2]
+    max_joint_effort: 10.0        # saturated: the motion is slowed [N m]
+    max_joint_power: 10.0         # saturated: the motion is slowed (thesis, eq. 5.4) [W]
     max_lead: 10.0                # trajectories stamped further ahead are refused [s]
     lockstep: false               # true: wait for the answer to each odometry before stepping
     lockstep_timeout: 0.5         # longest such wait [wall s]

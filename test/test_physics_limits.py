@@ -33,9 +33,10 @@ def test_the_peak_joint_angle_is_the_largest_sampled_angle(gait):
 
 def test_the_plant_and_evaluation_read_one_limit():
     plant = pytest.importorskip("swimmer_ros.nodes.plant")
-    assert plant.PlantSettings().max_joint_angle == JointLimits().max_joint_angle == MAX_JOINT_ANGLE
+    defaults = {spec.name: spec.default for spec in plant._specs()}
+    assert defaults["max_joint_angle"] == JointLimits().max_joint_angle == MAX_JOINT_ANGLE
     with pytest.raises(ParameterError, match="max_joint_angle=4.0 rad is outside"):
-        plant.PlantSettings(max_joint_angle=4.0)
+        plant.plant_config({**defaults, "max_joint_angle": 4.0})
     with pytest.raises(ParameterError, match="max_joint_angle=4.0 rad is outside"):
         JointLimits(4.0)
 

@@ -22,6 +22,7 @@ at ``real_time_factor``.
 """
 from __future__ import annotations
 
+import dataclasses
 import math
 import time
 from collections.abc import Mapping
@@ -46,10 +47,10 @@ from swimmer_ros.nodes import conversions as conv
 from swimmer_ros.nodes import qos
 from swimmer_ros.nodes.parameters import ParameterBinding, Spec, build_dataclass, dataclass_specs
 from swimmer_ros.nodes.publisher_watch import watch_publishers
-from swimmer_ros.physics.limits import MAX_JOINT_ANGLE, MAX_JOINT_ANGLE_RANGE
+from swimmer_ros.physics.limits import JointLimits
 from swimmer_ros.physics.params import SwimmerParams
 from swimmer_ros.sim.pacing import Pacer
-from swimmer_ros.sim.plant import Limits, PlantCore
+from swimmer_ros.sim.plant import PlantCore
 
 
 @dataclass(frozen=True)
@@ -57,8 +58,7 @@ class PlantSettings:
     """real_time_factor [-] in (0, 1000]; step_size [s] physics RK4 step (rounded so a publish
     period holds a whole number of steps); publish_rate [Hz of sim time] of clock, odometry,
     joint states and power; marker_rate [Hz of sim time], 0 = none; initial pose of the head
-    link (x, y [m], heading [rad]); max_joint_angle [rad]: trajectories beyond it are refused;
-    max_lead [s]: trajectories stamped further ahead of the plant clock are refused;
+    link (x, y [m], heading [rad]); max_lead [s]: trajectories stamped further ahead of the plant clock are refused;
     lockstep: step the next chunk only once a trajectory has arrived after the latest
     odometry (or lockstep_timeout wall seconds have passed), real_time_factor being then an
     upper bound."""
@@ -70,7 +70,6 @@ class PlantSettings:
     initial_x: float = 0.0
     initial_y: float = 0.0
     initial_heading: float = 0.0
-    max_joint_angle: float = MAX_JOINT_ANGLE   # the limit gait evaluation applies too
     max_lead: float = 10.0
     lockstep: bool = False
     lockstep_timeout: float = 0.5
@@ -86,8 +85,6 @@ class PlantSettings:
                                  f"period (1/publish_rate = {1.0 / self.publish_rate:g} s)")
         for name in ("initial_x", "initial_y", "initial_heading"):
             check_range(o, name, getattr(self, name), -1e6, 1e6)
-        check_range(o, "max_joint_angle", self.max_joint_angle, *MAX_JOINT_ANGLE_RANGE, "rad",
-                    low_open=True)
         check_range(o, "max_lead", self.max_lead, 0.0, 3600.0, "s")
         check_range(o, "lockstep_timeout", self.lockstep_timeout, 0.0, 60.0, "s", low_open=True)
 
@@ -101,6 +98,7 @@ class PlantSettings:
 class PlantConfig:
     swimmer: SwimmerParams
     settings: PlantSettings
+    joint_limits: JointLimits
     joint_prefix: str
     frame_id: str
     child_frame_id: str
@@ -129,19 +127,22 @@ _SETTINGS_DOCS = {
     "initial_x": ("initial head-link x [m]", -1e6, 1e6),
     "initial_y": ("initial head-link y [m]", -1e6, 1e6),
     "initial_heading": ("initial heading [rad]", -10.0, 10.0),
-    "max_joint_angle": ("trajectories with |angle| above this are refused [rad]", 0.01,
-                        MAX_JOINT_ANGLE_RANGE[1]),
     "max_lead": ("trajectories stamped further ahead of the plant clock are refused [s]", 0.0,
                  3600.0),
     "lockstep": ("wait for the answer to each odometry before stepping on", None, None),
     "lockstep_timeout": ("longest wait for that answer [wall s]", 0.001, 60.0),
 }
-_DYNAMIC = {"real_time_factor", "max_joint_angle", "max_lead", "lockstep", "lockstep_timeout"}
+# No descriptor range: .inf (no limit) must pass; JointLimits refuses the rest with the reason.
+_LIMIT_DOCS = {f.name: (f"{f.metadata['doc']} [{f.metadata['unit']}], in (0, "
+                        f"{f.metadata['range'][1]:g}] or .inf (none); see sim/joint_limits.py",
+                        None, None) for f in dataclasses.fields(JointLimits)}
+_DYNAMIC = {"real_time_factor", "max_lead", "lockstep", "lockstep_timeout", *_LIMIT_DOCS}
 
 
 def _specs() -> list[Spec]:
     specs = dataclass_specs(SwimmerParams, "swimmer.", _SWIMMER_DOCS, read_only=True)
-    for spec in dataclass_specs(PlantSettings, "", _SETTINGS_DOCS):
+    for spec in (dataclass_specs(PlantSettings, "", _SETTINGS_DOCS)
+                 + dataclass_specs(JointLimits, "", _LIMIT_DOCS)):
         specs.append(Spec(spec.name, spec.default, spec.description, spec.low, spec.high,
                           read_only=spec.name not in _DYNAMIC))
     specs += [Spec("joint_prefix", "joint_", "joint names are <prefix>1 .. <prefix>n-1",
@@ -155,7 +156,7 @@ def _specs() -> list[Spec]:
 def plant_config(values: Mapping[str, Any]) -> PlantConfig:
     """The ROS parameters -> the core's SwimmerParams and the node's PlantSettings."""
     return PlantConfig(build_dataclass(SwimmerParams, values, "swimmer."),
-                       build_dataclass(PlantSettings, values),
+                       build_dataclass(PlantSettings, values), build_dataclass(JointLimits, values),
                        values["joint_prefix"], values["frame_id"], values["child_frame_id"])
 
 
@@ -172,7 +173,8 @@ class PlantNode(Node):
         self._names = conv.joint_names(cfg.joint_prefix, cfg.swimmer.n_joints)
         head = np.array([s.initial_x, s.initial_y, s.initial_heading, 0.0, 0.0, 0.0])
         self._core = PlantCore(cfg.swimmer, head, s.period,
-                               max(1, int(round(s.period / s.step_size))))
+                               max(1, int(round(s.period / s.step_size))),
+                               limits=cfg.joint_limits, joint_names=self._names)
 
         quiet = qos.quiet_pub()
         self._pub_clock = self.create_publisher(ClockMsg, "/clock", 10, **quiet)
@@ -189,6 +191,7 @@ class PlantNode(Node):
         self._pacer = Pacer(s.period / s.real_time_factor, s.lockstep, s.lockstep_timeout)
         self._next_marker = 0.0
         self._errors_reported = 0
+        self._saturations_reported = 0
         self._timer = None
         self._start_pacing()
         self._diag_anchor = (time.monotonic(), self._core.t)
@@ -220,6 +223,7 @@ class PlantNode(Node):
         self._timer = self.create_timer(self._pacer.chunk_wall, self._tick, clock=self._wall)
 
     def _reconfigure(self, cfg: PlantConfig) -> None:
+        self._core.limits = cfg.joint_limits
         self._start_pacing()
 
     def _tick(self) -> None:
@@ -264,8 +268,7 @@ class PlantNode(Node):
             self._refused(exc)
             return
         try:
-            self._core.accept(trajectory, Limits(s.max_joint_angle, s.max_lead),
-                              conv.stamp_ns(msg.header.stamp), arrival)
+            self._core.accept(trajectory, s.max_lead, conv.stamp_ns(msg.header.stamp), arrival)
         except TrajectoryError as exc:
             self._refused(exc)
             return
@@ -300,9 +303,13 @@ class PlantNode(Node):
         late = counters["late"] + counters["overruns"]
         failed = counters["simulation_errors"] > self._errors_reported   # since the last status
         self._errors_reported = counters["simulation_errors"]
+        saturations = sum(v for k, v in counters.items() if k.startswith("saturated_"))
+        saturated = saturations > self._saturations_reported   # since the last status
+        self._saturations_reported = saturations
         level, message = ((DiagnosticStatus.ERROR, "simulation failed: holding the last good pose")
                           if failed else (DiagnosticStatus.WARN, "deadlines missed") if late
-                          else (DiagnosticStatus.OK, "ok"))
+                          else (DiagnosticStatus.WARN, "joint limits saturated (motion slowed)")
+                          if saturated else (DiagnosticStatus.OK, "ok"))
         status = DiagnosticStatus(
             level=level, name="plant", message=message, hardware_id="swimmer",
             values=[KeyValue(key=k, value=v) for k, v in values.items()])

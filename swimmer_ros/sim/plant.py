@@ -141,7 +141,7 @@ class PlantCore:
         self.counters["simulation_errors"] += 1
         good = self._last_good
         self._hold(good.head, good.joints[0], target)
-        return good, exc
+        return self._last_good, exc
 
     def published(self, key: object) -> None:
         """An odometry with stamp ``key`` went out now (answers stamped with it are timed)."""
