@@ -165,3 +165,15 @@ def test_the_default_trajectory_follows_a_burst_and_a_brake_of_the_committed_tab
         times = np.linspace(t0, t0 + 0.5, 101)[1:]
         error = np.abs(follower.sample(times)[:, 0] - generator.joints_at(times)[:, 0]).max()
         assert error < 0.02, (t0, error)
+
+
+def test_a_delayed_motion_is_the_same_motion_later_and_a_waiting_trajectory_keeps_its_start():
+    follower = TrajectoryFollower(2)
+    follower.set_trajectory(Trajectory(0.0, [0.5, 1.0], [[0.2, -0.2], [0.4, 0.1]]), 0.0)
+    before = follower.sample(np.array([0.1, 0.3, 0.7]))
+    follower.delay(0.25)
+    assert np.allclose(follower.sample(np.array([0.35, 0.55, 0.95])), before)
+    assert follower.end == pytest.approx(1.25)
+    follower.set_trajectory(Trajectory(2.0, [0.5], [[1.0, 1.0]]), 1.0)   # waits for t = 2
+    follower.delay(0.5)
+    assert follower.waiting and follower.end == pytest.approx(2.5)

@@ -24,9 +24,11 @@ from rcl_interfaces.srv import SetParameters, SetParametersAtomically  # noqa: E
 from rclpy.parameter import Parameter  # noqa: E402
 from std_msgs.msg import Float64  # noqa: E402
 from std_srvs.srv import Trigger  # noqa: E402
+from trajectory_msgs.msg import JointTrajectory  # noqa: E402
 
 from swimmer_ros.control.closed_loop import ClosedLoop  # noqa: E402
 from swimmer_ros.control.navigator import Mission  # noqa: E402
+from swimmer_ros.control.trajectory import Trajectory  # noqa: E402
 from swimmer_ros.gaits.table import GaitTable  # noqa: E402
 from swimmer_ros.nodes import conversions as conv  # noqa: E402
 from swimmer_ros.nodes.client import RELIABLE, GraphClient, wait_for_mission  # noqa: E402
@@ -203,6 +205,39 @@ def test_bad_parameters_are_refused_with_a_reason_while_good_ones_apply(graph, c
     assert not results[0].successful and "point_interval=0.05" in results[0].reason
     results = _set(client, "navigator", [Parameter("k_gamma", value=0.15)])
     assert results[0].successful
+    _alive(graph)
+
+
+def test_a_trajectory_beyond_the_joint_limits_is_refused_and_saturation_is_counted(graph, client):
+    """Issue #12 item 5 through the real plant: a trajectory asking 1e6 rad/s is refused with
+    the joint and the numbers (log and diagnostics) and the plant goes on; a power limit
+    set below what the gait needs slows the motion, counted in /diagnostics."""
+    names = conv.joint_names("joint_", 9)
+    pub = client.create_publisher(JointTrajectory, "joint_trajectory", RELIABLE)
+    try:
+        assert client.spin_until(lambda: pub.get_subscription_count() >= 1, 10.0)
+        wild = Trajectory(0.0, [0.05, 0.1], np.zeros((2, 9)), np.full((2, 9), 1e6))
+        pub.publish(conv.to_joint_trajectory(wild, names))
+        log = lambda: (graph.log_dir / "plant.log").read_text()  # noqa: E731
+        deadline = time.monotonic() + 10.0
+        while "beyond max_joint_velocity" not in log() and time.monotonic() < deadline:
+            time.sleep(0.2)
+        assert ("trajectory refused: joint_1: velocity 1e+06 rad/s at point 0 (time_from_start "
+                "0.05 s) is beyond max_joint_velocity=20 rad/s") in log()
+        assert client.spin_until(lambda: int(client.snapshot.plant.get("refused_velocity", 0)) >= 1,
+                                 5.0)
+    finally:
+        client.destroy_publisher(pub)
+    results = _set(client, "plant", [Parameter("max_joint_power", value=-1.0)])
+    assert not results[0].successful and "max_joint_power=-1.0 W is outside (0, " in results[0].reason
+    assert _set(client, "plant", [Parameter("max_joint_power", value=0.02)])[0].successful
+    try:
+        assert client.spin_until(lambda: int(client.snapshot.plant.get("saturated_power", 0)) >= 5,
+                                 10.0), client.snapshot.plant
+    finally:
+        assert _set(client, "plant", [Parameter("max_joint_power", value=10.0)])[0].successful
+    t = client.snapshot.t
+    assert client.spin_until(lambda: client.snapshot.t > t + 2.0, 10.0)   # still running
     _alive(graph)
 
 

@@ -34,6 +34,9 @@ HELP = ("The main job: launch the node graph, fly the default mission (thesis Fi
 def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--mission", help="mission YAML (default config/mission_fig513.yaml)")
     p.add_argument("--gait-table", help="gait table YAML (default config/gait_table.yaml)")
+    p.add_argument("--params-file", action="append", default=[], metavar="FILE",
+                   help="extra ROS 2 parameter file, after config/nodes.yaml (repeatable; e.g. "
+                        "the plant's joint limits)")
     p.add_argument("--real-time-factor", "-r", type=float, default=4.0,
                    help="simulated seconds per wall second (default 4)")
     p.add_argument("--timeout", type=float, default=120.0,
@@ -70,7 +73,8 @@ def _run(args: argparse.Namespace, domain_id: int) -> int:
     # Lockstep: the plant waits for the answer to each odometry message, so the run is the
     # same whatever the machine's load (and matches the in-process closed loop).
     options = GraphOptions(real_time_factor=args.real_time_factor, gait_table=args.gait_table,
-                           log_dir=logs, parameters={"plant": {"lockstep": True}},
+                           params_files=args.params_file, log_dir=logs,
+                           parameters={"plant": {"lockstep": True}},
                            domain_id=domain_id)
     # this process's client and the recorder join the graph's domain (read at rclpy.init)
     env = graph_environment(domain_id)

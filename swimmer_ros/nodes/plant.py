@@ -58,10 +58,10 @@ class PlantSettings:
     """real_time_factor [-] in (0, 1000]; step_size [s] physics RK4 step (rounded so a publish
     period holds a whole number of steps); publish_rate [Hz of sim time] of clock, odometry,
     joint states and power; marker_rate [Hz of sim time], 0 = none; initial pose of the head
-    link (x, y [m], heading [rad]); max_lead [s]: trajectories stamped further ahead of the plant clock are refused;
-    lockstep: step the next chunk only once a trajectory has arrived after the latest
-    odometry (or lockstep_timeout wall seconds have passed), real_time_factor being then an
-    upper bound."""
+    link (x, y [m], heading [rad]); max_lead [s]: trajectories stamped further ahead of the
+    plant clock are refused (the joint limits: PlantConfig.joint_limits); lockstep: step the
+    next chunk only once a trajectory has arrived after the latest odometry (or
+    lockstep_timeout wall seconds have passed), real_time_factor being then an upper bound."""
 
     real_time_factor: float = 1.0
     step_size: float = 0.005

@@ -114,7 +114,7 @@ class PlantCore:
                 if simulated:   # start the chunk again from its initial state
                     self.sim = Swimmer(self._params, head=head, t0=t0)
                 try:
-                    sample = self.sim.advance(dt, self.steps, lambda _: q)
+                    sample = self.sim.advance(dt, self.steps, lambda _, q=q: q)
                 except SimulationError as exc:
                     return self._failed(exc, target, cut)
                 simulated = True
