@@ -2,8 +2,8 @@
 side by side, through the real node graph (lockstep): speed steps from rest with the default
 feedforward controller (time to 90 %, overshoot, settling, the largest single-joint power in
 the first 2 s after the goal, the plant's saturation counters of the last run), the
-in-process loop (no plant, no limits) beside them, and the Fig. 5.13 mission via
-``swimmer demo``.
+in-process loop (no plant, no limits) beside them, the Fig. 5.13 mission via ``swimmer demo``, and what the
+limits cost the plant core per chunk.
 
     .venv/bin/python benchmarks/joint_limits_bench.py [--goals 0.3 0.6 0.9] [--repeats 3]
         [--no-mission]
@@ -29,6 +29,8 @@ from std_msgs.msg import Float64MultiArray
 
 from swimmer_ros import __version__
 from swimmer_ros.control.closed_loop import ClosedLoop
+from swimmer_ros.control.gait_generator import GaitGenerator
+from swimmer_ros.control.trajectory import Trajectory
 from swimmer_ros.gaits.table import GaitTable
 from swimmer_ros.nodes import conversions as conv
 from swimmer_ros.nodes import qos
@@ -36,8 +38,10 @@ from swimmer_ros.nodes.client import RELIABLE, GraphClient
 from swimmer_ros.nodes.isolation import claim_free_domain, graph_environment
 from swimmer_ros.nodes.launching import GraphOptions, GraphProcesses
 from swimmer_ros.physics.limits import THESIS_LIMITS, JointLimits
+from swimmer_ros.physics.params import SwimmerParams
 from swimmer_ros.resources import config_path
 from swimmer_ros.scenarios.metrics import step_metrics
+from swimmer_ros.sim.plant import PlantCore
 
 DURATION = 10.0    # s of simulated time after the goal
 BURST = 2.0        # s after the goal over which the start's joint power is read
@@ -112,9 +116,28 @@ def loop_step(goal: float) -> dict:
             "joint_power_peak_start": float(np.max(data["joint_power_peak"][burst]))}
 
 
+def core_cost(limits: JointLimits, chunks: int = 400) -> float:
+    """Wall microseconds per PlantCore.advance (one 0.05 s chunk of 10 RK4 steps) on the
+    table's 0.6 m/s gait, steady (nothing saturated), best of three."""
+    table = GaitTable.read_yaml(config_path("gait_table.yaml"))
+    generator = GaitGenerator(table)
+    generator.command(0.0, table.efficient_set_point(0.6), table.feedforward(0.6), 0.0)
+    trajectory = Trajectory.from_motion(generator.joints_at, 0.0, chunks * 0.05 + 1.0, 0.05)
+    best = math.inf
+    for _ in range(3):
+        core = PlantCore(SwimmerParams(), np.zeros(6), 0.05, 10, limits=limits)
+        core.accept(trajectory, max_lead=10.0)
+        start = time.perf_counter()
+        for _ in range(chunks):
+            core.advance()
+        best = min(best, (time.perf_counter() - start) / chunks * 1e6)
+    return best
+
+
 def demo(limits: dict, out: Path) -> dict:
     """The Fig. 5.13 mission through ``swimmer demo`` with the plant's ``limits``."""
     params = out / "plant_limits.yaml"
+    out.mkdir(parents=True, exist_ok=True)
     params.write_text(yaml.safe_dump({"plant": {"ros__parameters": limits}}))
     done = subprocess.run([sys.executable, "-m", "swimmer_ros.cli.main", "demo", "--out",
                            str(out), "--params-file", str(params), "--timeout", "300"],
@@ -133,6 +156,8 @@ def main() -> int:
     p.add_argument("--no-mission", action="store_true")
     p.add_argument("--out", default=str(Path(__file__).parent / "results" / "joint_limits.json"))
     args = p.parse_args()
+    cost = {label: core_cost(JointLimits(**limits)) for label, limits in LIMITS.items()}
+    print(f"PlantCore.advance per chunk [us]: {cost}", flush=True)
     steps = []
     for goal in args.goals:
         row = {"goal": goal, "in_process": loop_step(goal)}
@@ -153,7 +178,7 @@ def main() -> int:
                 missions[f"limits_{label}"] = demo(limits, Path(tmp) / label)
                 print(label, json.dumps(missions[f"limits_{label}"]), flush=True)
     out = {"version": __version__, "load_average": os.getloadavg()[0],
-           "limits_on": LIMITS["on"], "steps": steps, "mission": missions}
+           "limits_on": LIMITS["on"], "plant_core_us_per_chunk": cost, "steps": steps, "mission": missions}
     Path(args.out).write_text(json.dumps(out, indent=2, default=str) + "\n")
     print(f"wrote {args.out}")
     return 0
