@@ -1,80 +1,96 @@
 # Parameters of the swimmer's four nodes (ROS 2 parameter-file layout), the defaults.
+# Generated from the parameters' declarations by `python -m swimmer_ros.nodes.parameter_file`:
+# change a default, range or description there, not here.
 # The gait table (gait_table.*) comes from its own file, config/gait_table.yaml.
-# Floating-point parameters must be written with a decimal point (5.0, not 5).
+# (start-up) marks read-only parameters: a running node refuses to change them.
 /**:
   ros__parameters:
-    use_sim_time: true            # the plant publishes /clock
+    use_sim_time: true  # the plant publishes /clock
 
 plant:
   ros__parameters:
-    real_time_factor: 1.0         # simulated s per wall s
-    step_size: 0.005              # physics RK4 step [s]
-    publish_rate: 20.0            # /clock, odom, joint_states, power [Hz of sim time]
-    marker_rate: 10.0             # body_markers [Hz of sim time]; 0 = off
-    initial_x: 0.0                # head link [m]
-    initial_y: 0.0
-    initial_heading: 0.0          # [rad]
-    max_joint_angle: 2.0          # trajectories beyond it are refused [rad]
-    max_lead: 10.0                # trajectories stamped further ahead are refused [s]
-    lockstep: false               # true: wait for the answer to each odometry before stepping
-    lockstep_timeout: 0.5         # longest such wait [wall s]
-    joint_prefix: joint_
-    frame_id: odom
-    child_frame_id: base_link     # center of mass, head-link yaw
-    swimmer.n_links: 10
-    swimmer.link_length: 0.1
+    swimmer.n_links: 10  # number of links; in [2, 200] (start-up)
+    swimmer.link_length: 0.1  # link length L [m]; in (0, 10] (start-up)
+    swimmer.major_diameter: 0.1  # major diameter D, parallel to the joint axes [m]; in (0, 10] (start-up)
+    swimmer.minor_diameter: 0.05  # minor diameter, the in-plane width [m]; in (0, 10] (start-up)
+    swimmer.fluid_density: 1000.0  # fluid density rho [kg/m^3]; in (0, 20000] (start-up)
+    swimmer.body_density: 1000.0  # body density [kg/m^3]; in (0, 20000] (start-up)
+    swimmer.drag_coefficient: 2.0  # lateral pressure drag coefficient C_D; in [0, 100] (start-up)
+    swimmer.added_mass_coefficient: 1.0  # lateral added-mass coefficient C_A; in [0, 100] (start-up)
+    swimmer.friction_coefficient: 0.03  # axial skin-friction coefficient C_f; in [0, 100] (start-up)
+    swimmer.moment_coefficient: 1.0  # added-mass moment coefficient C_M; in [0, 100] (start-up)
+    swimmer.accel_perp: projected  # lateral acceleration model; one of projected, link_frame (start-up)
+    swimmer.lateral_drag: center  # lateral drag model; one of center, strip (start-up)
+    swimmer.inertia: cylinder  # link inertia model; one of cylinder, rod (start-up)
+    real_time_factor: 1.0  # simulated seconds per wall second (1 = real time); in (0, 1000]
+    step_size: 0.005  # physics RK4 step [s]; in (0, 0.05] (start-up)
+    publish_rate: 20.0  # clock, odometry, joint-state and power rate, in simulated time [Hz]; in [0.1, 1000] (start-up)
+    marker_rate: 10.0  # body marker rate, in simulated time (0 = off) [Hz]; in [0, publish_rate] (start-up)
+    initial_x: 0.0  # initial head-link x [m]; in [-1e+06, 1e+06] (start-up)
+    initial_y: 0.0  # initial head-link y [m]; in [-1e+06, 1e+06] (start-up)
+    initial_heading: 0.0  # initial heading [rad]; in [-3.14159, 3.14159] (start-up)
+    max_joint_angle: 2.0  # trajectories with |angle| above this are refused (the limit gait evaluation applies too) [rad]; in (0, 3.14159]
+    max_lead: 10.0  # trajectories stamped further ahead of the plant clock are refused [s]; in [0, 3600]
+    lockstep: false  # wait for the answer to each odometry before stepping on
+    lockstep_timeout: 0.5  # longest wall-clock wait for that answer [s]; in (0, 60]
+    joint_prefix: joint_  # joint names are <prefix>1 .. <prefix>n-1 (start-up)
+    frame_id: odom  # frame of the odometry (and of missions) (start-up)
+    child_frame_id: base_link  # body frame (center of mass, head-link yaw) (start-up)
 
 gait_generator:
   ros__parameters:
-    publish_rate: 10.0            # refresh when no set point arrives [Hz of sim time]
-    horizon: 0.6                  # [s] (also the slack for late deliveries)
-    point_interval: 0.05          # [s] (quintic between points: the 0.1 s command followers need < 0.1 s)
-    link_length: 0.1              # must match the plant's swimmer.link_length [m]
-    joint_prefix: joint_
-    compiled_motion: false        # true: numba (~0.1 ms a trajectory, +64 MiB), false: ~1 ms
-    set_point_time_constant: 0.1  # [s]
-    frequency_time_constant: 0.1
-    offset_time_constant: 0.2
-    engagement_time_constant: 0.1
-    brake_time_constant: 0.1      # blend into the table's braking gait [s]
-    max_offset: 0.3               # [rad]
+    set_point_time_constant: 0.1  # set point smoothing time constant [s]; in (0, 10] (start-up)
+    frequency_time_constant: 0.1  # frequency smoothing time constant [s]; in (0, 10] (start-up)
+    offset_time_constant: 0.2  # offset smoothing time constant [s]; in (0, 10] (start-up)
+    engagement_time_constant: 0.1  # start/stop engagement time constant [s]; in (0, 10] (start-up)
+    brake_time_constant: 0.1  # braking-gait blend time constant [s]; in (0, 10] (start-up)
+    max_offset: 0.2  # limit on the turning offset |gamma| (the navigator saturates its command there, the gait generator clips any offset beyond it) [rad]; in (0, 1.5708] (start-up)
+    publish_rate: 10.0  # refresh rate when no command arrives, in simulated time [Hz]; in [0.1, 1000]
+    horizon: 0.6  # time covered by each trajectory (also the slack for late deliveries) [s]; in (0, 10]
+    point_interval: 0.05  # time between trajectory points (quintic between them) [s]; in [0.001, horizon]
+    link_length: 0.1  # link length L [m]; in (0, 10] (start-up)
+    joint_prefix: joint_  # joint names are <prefix>1 .. <prefix>n-1 (start-up)
+    compiled_motion: false  # evaluate the joint motion compiled (numba: ~0.1 ms a trajectory, +64 MiB) instead of in plain Python (~1 ms) (start-up)
 
 speed_controller:
   ros__parameters:
-    controller: feedforward       # or thesis (Fig. 5.8 as published, with the pid.* gains)
-    pid.kp: 3.0                   # [s/m]   thesis Ch. 5.4.1
-    pid.ki: 1.5                   # [1/m]
-    pid.kd: 0.1                   # [s^2/m]
-    pid.derivative_time_constant: 0.05
-    pid.output_min: 0.0
-    pid.output_max: 1.0
-    frequency_rate: 0.5           # [Hz/s] thesis controller only
-    feedforward.pid.kp: 5.5       # [s/m] effort around the table's efficient set point
-    feedforward.pid.ki: 0.3       # [1/m]
-    feedforward.pid.kd: 0.0
-    feedforward.pid.derivative_time_constant: 0.05
-    feedforward.pid.output_min: -2.0
-    feedforward.pid.output_max: 1.0   # 1: the acceleration gait
-    feedforward.pid.integral_limit: 0.1
-    feedforward.brake_onset: 0.3
-    feedforward.brake_span: 1.5
-    feedforward.brake_damping: 2.0    # [s^2/m]
-    feedforward.shrink_gain: 0.15
-    feedforward.prediction: 0.6
-    feedforward.slope_time_constant: 0.1  # [s]
-    max_speed: 1.5                # largest accepted goal [m/s]
+    controller: feedforward  # speed controller (feedforward; thesis: Fig. 5.8 as published); one of feedforward, thesis
+    frequency_rate: 0.5  # thesis: largest rate of change of the frequency command [Hz/s]; in (0, inf)
+    pid.kp: 3.0  # proportional gain K_P [s/m]; in [0, inf)
+    pid.ki: 1.5  # integral gain K_I [1/m]; in [0, inf)
+    pid.kd: 0.1  # derivative gain K_D [s^2/m]; in [0, inf)
+    pid.derivative_time_constant: 0.05  # time constant of the derivative's first-order filter (0: unfiltered) [s]; in [0, inf)
+    pid.output_min: 0.0  # lower output limit (narrowed here; the core allows (-inf, inf)); in [0, 1]
+    pid.output_max: 1.0  # upper output limit (narrowed here; the core allows (output_min, inf)); in [0, 1]
+    feedforward.pid.kp: 5.5  # proportional gain K_P [s/m]; in [0, inf)
+    feedforward.pid.ki: 0.3  # integral gain K_I [1/m]; in [0, inf)
+    feedforward.pid.kd: 0.0  # derivative gain K_D [s^2/m]; in [0, inf)
+    feedforward.pid.derivative_time_constant: 0.05  # time constant of the derivative's first-order filter (0: unfiltered) [s]; in [0, inf)
+    feedforward.pid.output_min: -2.0  # lower output limit; in (-inf, inf)
+    feedforward.pid.output_max: 1.0  # upper output limit; in (output_min, inf)
+    feedforward.pid.integral_limit: 0.1  # bound on the integral term's magnitude [output units] (inf: none); in (0, inf]
+    feedforward.brake_onset: 0.3  # negative effort beyond which the braking gait is blended in; in [0, inf)
+    feedforward.brake_span: 1.5  # further negative effort over which the braking blend goes from 0 to 1; in (0, inf)
+    feedforward.brake_damping: 2.0  # effort given back per m/s^2 of deceleration while the effort is negative [s^2/m]; in [0, inf)
+    feedforward.shrink_gain: 0.15  # largest set-point change per unit of negative effort; in (0, 1]
+    feedforward.prediction: 0.6  # fraction of the measurement's half-period lag the speed slope extrapolates over; in [0, 1]
+    feedforward.slope_time_constant: 0.1  # low-pass time constant of the cycle-mean acceleration estimate [s]; in [0, 5]
+    max_speed: 1.5  # largest speed goal accepted (the speed controller's goals, the navigator's waypoint speeds) [m/s]; in (0, 10]
+    feedback_max_period: 5.0  # longest speed/heading averaging window (used at 0 Hz) [s]; in [0.1, 60] (start-up)
 
 navigator:
   ros__parameters:
-    turning: anticipate           # R* = max(lead_distance, lead_time * speed); thesis: fixed R*
-    lead_distance: 1.0            # R* [m] (anticipate: its floor)
-    lead_time: 2.5                # [s], anticipate only
-    k_gamma: 0.25                 # thesis: 0.15 (with turning: thesis)
-    gamma_max: 0.2                # [rad]
-    gamma_sign: 1
-    max_speed_ratio: 3.0
-    default_speed: 0.5            # for waypoints with z = 0 [m/s]
-    max_speed: 1.5                # [m/s]
-    acceptance_radius: 0.5        # [m] (a Path cannot carry it; set it per mission)
-    progress_rate: 2.0            # [Hz of sim time]
-    max_coordinate: 10000.0       # missions with a waypoint's |x| or |y| beyond it are refused [m]
+    turning: anticipate  # how R* is set: anticipate scales it with speed (lead_time), thesis keeps lead_distance; one of anticipate, thesis
+    lead_distance: 1.0  # R*, the distance the virtual swimmer keeps ahead (the fixed lead, or the floor of anticipate's; one body length) [m]; in (0, inf)
+    lead_time: 2.5  # anticipate only: R* = max(lead_distance, lead_time * V) [s]; in (0, inf)
+    k_gamma: 0.25  # heading gain K_gamma (the thesis: 0.15 with its fixed R*) [rad/rad]; in [0, inf)
+    gamma_max: 0.2  # limit on the turning offset |gamma| (the navigator saturates its command there, the gait generator clips any offset beyond it) [rad]; in (0, 1.5708]
+    gamma_sign: 1  # +1: gamma = +K_gamma (psi - psi_desired) as in the thesis, -1 flips it; in [-1, 1]
+    max_speed_ratio: 3.0  # cap on R*/R in eq. 5.7, so V_virtual <= max_speed_ratio * V as R -> 0; in [1, inf)
+    default_speed: 0.5  # speed for waypoints whose z is 0 [m/s]; in (0, max_speed]
+    max_speed: 1.5  # largest speed goal accepted (the speed controller's goals, the navigator's waypoint speeds) [m/s]; in (0, 10]
+    acceptance_radius: 0.5  # distance to the last waypoint that completes a mission (half a body length) [m]; in (0, inf)
+    progress_rate: 2.0  # navigator/progress rate, in simulated time [Hz]; in (0, 100]
+    max_coordinate: 10000.0  # missions with a waypoint's |x| or |y| beyond this are refused [m]; in (0, 1e+07]
+    frame_id: odom  # frame of the odometry (and of missions) (start-up)
+    feedback_max_period: 5.0  # longest speed/heading averaging window (used at 0 Hz) [s]; in [0.1, 60] (start-up)

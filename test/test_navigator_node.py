@@ -1,12 +1,8 @@
 """The navigator node's turning parameters: declared from NavigatorGains, refused with the core's
-reason, handed to a running mission, and config/nodes.yaml in step with the defaults."""
+reason, and handed to a running mission."""
 from __future__ import annotations
 
-import dataclasses
-from pathlib import Path
-
 import pytest
-import yaml
 
 rclpy = pytest.importorskip("rclpy")
 
@@ -14,9 +10,7 @@ from rclpy.parameter import Parameter  # noqa: E402
 
 from swimmer_ros.control.navigator import NavigatorGains  # noqa: E402
 from swimmer_ros.nodes import conversions as conv  # noqa: E402
-from swimmer_ros.nodes.navigator import NavigatorNode, _specs  # noqa: E402
-
-ROOT = Path(__file__).resolve().parents[1]
+from swimmer_ros.nodes.navigator import NavigatorNode  # noqa: E402
 
 
 @pytest.fixture
@@ -27,15 +21,6 @@ def node():
     yield n
     n.destroy_node()
     rclpy.try_shutdown(context=ctx)
-
-
-def test_nodes_yaml_navigator_section_matches_the_declared_defaults():
-    section = yaml.safe_load((ROOT / "config" / "nodes.yaml").read_text())["navigator"][
-        "ros__parameters"]
-    defaults = {s.name: s.default for s in _specs()}
-    assert set(section) <= set(defaults)
-    assert {f.name for f in dataclasses.fields(NavigatorGains)} <= set(section)
-    assert {name: defaults[name] for name in section} == section
 
 
 def test_turning_parameter_is_refused_with_the_reason_and_reaches_a_running_mission(node):

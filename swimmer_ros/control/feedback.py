@@ -12,6 +12,11 @@ from dataclasses import dataclass
 
 from swimmer_ros.control.angles import wrap_angle
 from swimmer_ros.control.filters import CycleAverageFilter
+from swimmer_ros.params_spec import Param
+
+FEEDBACK_MAX_PERIOD = Param(5.0, "longest speed/heading averaging window (used at 0 Hz)", "s",
+                            low=0.1, high=60.0)
+"""The feedback window at rest, one fact for the speed controller and the navigator."""
 
 
 @dataclass(frozen=True)
@@ -29,7 +34,7 @@ class SwimmerFeedback:
     from rest) restarts the windows, so until one period has passed the mean is over the
     samples since the start, wherever the swimmer rested before."""
 
-    def __init__(self, max_period: float = 5.0) -> None:
+    def __init__(self, max_period: float = FEEDBACK_MAX_PERIOD.default) -> None:
         self._vx = CycleAverageFilter(max_period)
         self._vy = CycleAverageFilter(max_period)
         self._heading = CycleAverageFilter(max_period)

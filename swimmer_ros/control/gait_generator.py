@@ -25,25 +25,33 @@ import numpy as np
 from swimmer_ros.control import _gait_kernel as K
 from swimmer_ros.errors import ParameterError, check_range
 from swimmer_ros.gaits.table import GaitTable
+from swimmer_ros.params_spec import Param, check_params, param
+
+TURNING_OFFSET_LIMIT = Param(0.2, "limit on the turning offset |gamma| (the navigator "
+                             "saturates its command there, the gait generator clips any "
+                             "offset beyond it)", "rad", low=0.0, high=math.pi / 2,
+                             low_open=True)
+"""One fact for NavigatorGains.gamma_max and GaitGeneratorParams.max_offset: with two
+values the navigator's saturation and the generator's clip silently disagree."""
+
+
+def _time_constant(default: float, what: str) -> object:
+    return param(default, f"{what} time constant", "s", low=0.0, high=10.0, low_open=True)
 
 
 @dataclass(frozen=True)
 class GaitGeneratorParams:
     """Filter time constants [s] and the turning-offset limit [rad]."""
 
-    set_point_time_constant: float = 0.1
-    frequency_time_constant: float = 0.1
-    offset_time_constant: float = 0.2
-    engagement_time_constant: float = 0.1
-    brake_time_constant: float = 0.1
-    max_offset: float = 0.3
+    set_point_time_constant: float = _time_constant(0.1, "set point smoothing")
+    frequency_time_constant: float = _time_constant(0.1, "frequency smoothing")
+    offset_time_constant: float = _time_constant(0.2, "offset smoothing")
+    engagement_time_constant: float = _time_constant(0.1, "start/stop engagement")
+    brake_time_constant: float = _time_constant(0.1, "braking-gait blend")
+    max_offset: float = TURNING_OFFSET_LIMIT.field()
 
     def __post_init__(self) -> None:
-        for name in ("set_point_time_constant", "frequency_time_constant",
-                     "offset_time_constant", "engagement_time_constant", "brake_time_constant"):
-            check_range("GaitGeneratorParams", name, getattr(self, name), 0.0, 10.0, "s",
-                        low_open=True)
-        check_range("GaitGeneratorParams", "max_offset", self.max_offset, 0.0, math.pi / 2, "rad")
+        check_params(self)
 
 
 @dataclass(frozen=True)

@@ -58,13 +58,21 @@ from swimmer_ros.control.filters import (
     finite_array,
     require_finite,
 )
+from swimmer_ros.control.gait_generator import TURNING_OFFSET_LIMIT
 from swimmer_ros.errors import check_range
+from swimmer_ros.params_spec import Param, check_params, param
 
 __all__ = ["TURNING", "Mission", "MissionError", "Navigator", "NavigatorGains", "NavigatorOutput"]
 
 _MIN_SEGMENT = 1e-6  # m; consecutive waypoints closer than this count as duplicates
 _MIN_LEAD = 1e-9     # m; below this the virtual swimmer is "on" the swimmer
 TURNING = ("anticipate", "thesis")  # NavigatorGains.turning: R* scheduled with speed, or fixed
+
+
+ACCEPTANCE_RADIUS = Param(0.5, "distance to the last waypoint that completes a mission (half "
+                          "a body length)", "m", low=0.0, high=math.inf, low_open=True,
+                          high_open=True)
+"""One default for Mission and the navigator node (a nav_msgs/Path cannot carry it)."""
 
 
 class MissionError(ControlParameterError):
@@ -78,12 +86,13 @@ class Mission:
     waypoints: np.ndarray
     """(k, 2) waypoint positions [m], k >= 2, finite, no two consecutive ones coinciding."""
     speeds: np.ndarray
-    """(k,) desired speeds [m/s] >= 0: speeds[i] from waypoint i on, speeds[-1] after completion."""
-    acceptance_radius: float = 0.2
-    """Distance to the last waypoint that completes the mission [m], in (0, inf); passing the
-    last waypoint (the along-track position reaching the path's end) completes it too."""
+    """(k,) desired speeds [m/s] >= 0: speeds[i] from waypoint i on, speeds[-1] after completion.
+    ``acceptance_radius``: passing the last waypoint (the along-track position reaching the
+    path's end) completes the mission too."""
+    acceptance_radius: float = ACCEPTANCE_RADIUS.field()
 
     def __post_init__(self) -> None:
+        check_params(self, MissionError)
         waypoints = finite_array("Mission", "waypoints", self.waypoints, ndim=2, error=MissionError)
         if waypoints.shape[1] != 2 or waypoints.shape[0] < 2:
             raise MissionError(f"Mission: waypoints has shape {waypoints.shape}, expected (k, 2) "
@@ -103,8 +112,6 @@ class Mission:
         i = int(np.argmin(speeds))
         check_range("Mission", f"speeds[{i}]", float(speeds[i]), 0.0, math.inf, "m/s",
                     high_open=True, error=MissionError)
-        check_range("Mission", "acceptance_radius", self.acceptance_radius, 0.0, math.inf, "m",
-                    low_open=True, high_open=True, error=MissionError)
         object.__setattr__(self, "waypoints", waypoints)
         object.__setattr__(self, "speeds", speeds)
 
@@ -113,38 +120,27 @@ class Mission:
 class NavigatorGains:
     """Tuning of :class:`Navigator`; :meth:`thesis` gives the thesis's navigator."""
 
-    turning: str = "anticipate"
-    """How R* is set: "anticipate", scheduled with speed (see :meth:`lead`); "thesis", fixed."""
-    lead_distance: float = 1.0
-    """R* [m], in (0, inf): the fixed lead ("thesis") or its floor ("anticipate"); one body length."""
-    lead_time: float = 2.5
-    """"anticipate" only: R* = max(lead_distance, lead_time * V) [s], in (0, inf)."""
-    k_gamma: float = 0.25
-    """Heading gain K_gamma [rad/rad], in [0, inf); the thesis uses 0.15 with its fixed R*."""
-    gamma_max: float = 0.2
-    """Limit on |gamma| [rad], in (0, pi/2]. A tuning placeholder."""
-    gamma_sign: int = 1
-    """+1: gamma = +K_gamma (psi - psi_desired) as in the thesis; -1 flips it (see module doc)."""
-    max_speed_ratio: float = 3.0
-    """Cap on R*/R in eq. 5.7, so V_virtual <= max_speed_ratio * V as R -> 0; in [1, inf)."""
+    turning: str = param("anticipate", "how R* is set: anticipate scales it with speed "
+                         "(lead_time), thesis keeps lead_distance", choices=TURNING)
+    lead_distance: float = param(1.0, "R*, the distance the virtual swimmer keeps ahead (the "
+                                 "fixed lead, or the floor of anticipate's; one body length)",
+                                 "m", low=0.0, high=math.inf, low_open=True, high_open=True)
+    lead_time: float = param(2.5, "anticipate only: R* = max(lead_distance, lead_time * V)", "s",
+                             low=0.0, high=math.inf, low_open=True, high_open=True)
+    k_gamma: float = param(0.25, "heading gain K_gamma (the thesis: 0.15 with its fixed R*)",
+                           "rad/rad", low=0.0, high=math.inf, high_open=True)
+    gamma_max: float = TURNING_OFFSET_LIMIT.field()
+    gamma_sign: int = param(1, "+1: gamma = +K_gamma (psi - psi_desired) as in the thesis, -1 "
+                            "flips it", low=-1, high=1)
+    max_speed_ratio: float = param(3.0, "cap on R*/R in eq. 5.7, so V_virtual <= "
+                                   "max_speed_ratio * V as R -> 0", low=1.0, high=math.inf,
+                                   high_open=True)
 
     def __post_init__(self) -> None:
-        owner = "NavigatorGains"
-        if self.turning not in TURNING:
-            raise ControlParameterError(f"{owner}: turning={self.turning!r} is not one of "
-                                        f"{', '.join(TURNING)}")
-        check_range(owner, "lead_distance", self.lead_distance, 0.0, math.inf, "m",
-                    low_open=True, high_open=True, error=ControlParameterError)
-        check_range(owner, "lead_time", self.lead_time, 0.0, math.inf, "s",
-                    low_open=True, high_open=True, error=ControlParameterError)
-        check_range(owner, "k_gamma", self.k_gamma, 0.0, math.inf, "rad/rad",
-                    high_open=True, error=ControlParameterError)
-        check_range(owner, "gamma_max", self.gamma_max, 0.0, math.pi / 2, "rad",
-                    low_open=True, error=ControlParameterError)
+        check_params(self, ControlParameterError)
         if self.gamma_sign not in (1, -1):
-            raise ControlParameterError(f"{owner}: gamma_sign={self.gamma_sign!r} is not +1 or -1")
-        check_range(owner, "max_speed_ratio", self.max_speed_ratio, 1.0, math.inf,
-                    high_open=True, error=ControlParameterError)
+            raise ControlParameterError(f"NavigatorGains: gamma_sign={self.gamma_sign!r} is not "
+                                        "+1 or -1")
 
     @classmethod
     def thesis(cls) -> NavigatorGains:

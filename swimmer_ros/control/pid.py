@@ -34,7 +34,7 @@ from swimmer_ros.control.filters import (
     StepClock,
     require_finite,
 )
-from swimmer_ros.errors import check_range
+from swimmer_ros.params_spec import check_params, param
 
 __all__ = ["Pid", "PidGains", "PidOutput"]
 
@@ -47,32 +47,23 @@ class PidGains:
     K_P = 3 s/m, K_I = 1.5 /m, K_D = 0.1 s^2/m, output limited to [0, 1].
     """
 
-    kp: float = 3.0
-    """Proportional gain [s/m], in [0, inf)."""
-    ki: float = 1.5
-    """Integral gain [1/m], in [0, inf)."""
-    kd: float = 0.1
-    """Derivative gain [s^2/m], in [0, inf)."""
-    derivative_time_constant: float = 0.05
-    """Time constant of the derivative's first-order filter [s], in [0, inf); 0 = unfiltered."""
-    output_min: float = 0.0
-    """Lower output limit, finite."""
-    output_max: float = 1.0
-    """Upper output limit, in (output_min, inf)."""
-    integral_limit: float = math.inf
-    """Bound on the integral term's magnitude [output units], in (0, inf]; inf = none."""
+    kp: float = param(3.0, "proportional gain K_P", "s/m", low=0.0, high=math.inf,
+                      high_open=True)
+    ki: float = param(1.5, "integral gain K_I", "1/m", low=0.0, high=math.inf, high_open=True)
+    kd: float = param(0.1, "derivative gain K_D", "s^2/m", low=0.0, high=math.inf,
+                      high_open=True)
+    derivative_time_constant: float = param(
+        0.05, "time constant of the derivative's first-order filter (0: unfiltered)", "s",
+        low=0.0, high=math.inf, high_open=True)
+    output_min: float = param(0.0, "lower output limit", low=-math.inf, high=math.inf,
+                              low_open=True, high_open=True)
+    output_max: float = param(1.0, "upper output limit", low="output_min", high=math.inf,
+                              low_open=True, high_open=True)
+    integral_limit: float = param(math.inf, "bound on the integral term's magnitude [output "
+                                  "units] (inf: none)", low=0.0, high=math.inf, low_open=True)
 
     def __post_init__(self) -> None:
-        for name, unit in (("kp", "s/m"), ("ki", "1/m"), ("kd", "s^2/m"),
-                           ("derivative_time_constant", "s")):
-            check_range("PidGains", name, getattr(self, name), 0.0, math.inf, unit,
-                        high_open=True, error=ControlParameterError)
-        check_range("PidGains", "output_min", self.output_min, -math.inf, math.inf,
-                    low_open=True, high_open=True, error=ControlParameterError)
-        check_range("PidGains", "output_max", self.output_max, self.output_min, math.inf,
-                    low_open=True, high_open=True, error=ControlParameterError)
-        check_range("PidGains", "integral_limit", self.integral_limit, 0.0, math.inf,
-                    low_open=True, error=ControlParameterError)
+        check_params(self, ControlParameterError)
 
 
 @dataclass(frozen=True)

@@ -40,8 +40,9 @@ from swimmer_ros.control.filters import (
 from swimmer_ros.control.pid import Pid, PidGains
 from swimmer_ros.errors import check_range
 from swimmer_ros.gaits.table import GaitTable
+from swimmer_ros.params_spec import Param, check_params, param
 
-__all__ = ["CONTROLLERS", "FeedforwardParams", "FeedforwardSpeedController", "FrequencyMap",
+__all__ = ["CONTROLLERS", "MAX_SPEED", "FeedforwardParams", "FeedforwardSpeedController", "FrequencyMap",
            "SpeedCommand", "SpeedControllerParams", "ThesisSpeedController", "make_speed_controller"]
 
 
@@ -104,78 +105,71 @@ CONTROLLERS = ("feedforward", "thesis")
 """Names of the speed controllers; the first is the default."""
 
 
+MAX_SPEED = Param(1.5, "largest speed goal accepted (the speed controller's goals, the "
+                  "navigator's waypoint speeds)", "m/s", low=0.0, high=10.0, low_open=True)
+"""One fact for both nodes: the navigator must not ask for a speed the speed controller
+refuses."""
+
+
 @dataclass(frozen=True)
 class FeedforwardParams:
-    """Tuning of :class:`FeedforwardSpeedController`."""
+    """Tuning of :class:`FeedforwardSpeedController`.
+
+    ``pid``: PID on the predicted speed error [m/s]; its output u is an effort [-] added to
+    the table's efficient set point for the goal. The integral only trims
+    (|I| <= integral_limit <= brake_onset). ``brake_damping`` eases braking off as the
+    swimmer slows, before the lagging speed shows it. ``shrink_gain``: above s_ff = 0.5 a
+    full gain (s_ff) would make the loop far stiffer downwards than upwards (1 - s_ff) and
+    cycle near the table's top. ``prediction``: 1 works on the predicted speed now, 0 on the
+    lagging cycle mean.
+    """
 
     pid: PidGains = field(default_factory=lambda: PidGains(
         kp=5.5, ki=0.3, kd=0.0, output_min=-2.0, output_max=1.0, integral_limit=0.1))
-    """PID on the predicted speed error [m/s]; its output u is an effort [-] added to the
-    table's efficient set point for the goal (gains kp [s/m], ki [1/m], kd [s^2/m]). The
-    integral only trims (|I| <= integral_limit <= brake_onset)."""
-    brake_onset: float = 0.3
-    """Negative effort beyond which the braking gait is blended in, in [0, inf)."""
-    brake_span: float = 1.5
-    """Further negative effort over which the blend goes from 0 to 1, in (0, inf)."""
-    brake_damping: float = 2.0
-    """Effort [s^2/m] given back per m/s^2 of deceleration while the effort is negative, in
-    [0, inf): braking eases off as the swimmer slows, before the lagging speed shows it."""
-    shrink_gain: float = 0.15
-    """Largest set-point change per unit of negative effort, in (0, 1]: above s_ff = 0.5 a
-    full gain (s_ff) would make the loop far stiffer downwards than upwards (1 - s_ff)
-    and cycle near the table's top."""
-    prediction: float = 0.6
-    """Fraction of the measurement's half-period lag the slope extrapolates over, in [0, 1]:
-    1 works on the predicted speed now, 0 on the lagging cycle mean."""
-    slope_time_constant: float = 0.1
-    """Low-pass time constant [s] of the cycle-mean acceleration estimate, in [0, 5]."""
+    brake_onset: float = param(0.3, "negative effort beyond which the braking gait is blended in",
+                               low=0.0, high=math.inf, high_open=True)
+    brake_span: float = param(1.5, "further negative effort over which the braking blend goes "
+                              "from 0 to 1", low=0.0, high=math.inf, low_open=True, high_open=True)
+    brake_damping: float = param(2.0, "effort given back per m/s^2 of deceleration while the "
+                                 "effort is negative", "s^2/m", low=0.0, high=math.inf,
+                                 high_open=True)
+    shrink_gain: float = param(0.15, "largest set-point change per unit of negative effort",
+                               low=0.0, high=1.0, low_open=True)
+    prediction: float = param(0.6, "fraction of the measurement's half-period lag the speed "
+                              "slope extrapolates over", low=0.0, high=1.0)
+    slope_time_constant: float = param(0.1, "low-pass time constant of the cycle-mean "
+                                       "acceleration estimate", "s", low=0.0, high=5.0)
 
     def __post_init__(self) -> None:
         if not isinstance(self.pid, PidGains):
             raise ControlParameterError(f"FeedforwardParams: pid={self.pid!r} is not a PidGains")
-        check_range("FeedforwardParams", "brake_onset", self.brake_onset, 0.0, math.inf,
-                    high_open=True, error=ControlParameterError)
-        check_range("FeedforwardParams", "brake_span", self.brake_span, 0.0, math.inf,
-                    low_open=True, high_open=True, error=ControlParameterError)
+        check_params(self, ControlParameterError)
         if self.pid.integral_limit > self.brake_onset:
             raise ControlParameterError(
                 f"FeedforwardParams: pid.integral_limit={self.pid.integral_limit!r} must not "
                 f"exceed brake_onset={self.brake_onset!r} (the integral alone must never brake)")
-        check_range("FeedforwardParams", "brake_damping", self.brake_damping, 0.0, math.inf,
-                    "s^2/m", high_open=True, error=ControlParameterError)
-        check_range("FeedforwardParams", "shrink_gain", self.shrink_gain, 0.0, 1.0, low_open=True,
-                    error=ControlParameterError)
-        check_range("FeedforwardParams", "prediction", self.prediction, 0.0, 1.0,
-                    error=ControlParameterError)
-        check_range("FeedforwardParams", "slope_time_constant", self.slope_time_constant, 0.0, 5.0,
-                    "s", error=ControlParameterError)
 
 
 @dataclass(frozen=True)
 class SpeedControllerParams:
-    """Which speed controller runs (``controller``, one of :data:`CONTROLLERS`) and its tuning."""
+    """Which speed controller runs (``controller``, one of :data:`CONTROLLERS`) and its tuning:
+    ``pid`` (thesis: the amplitude set-point PID, thesis gains by default), ``frequency_rate``
+    (thesis; a tuning placeholder, the thesis gives none), ``feedforward`` (its tuning)."""
 
-    controller: str = CONTROLLERS[0]
-    """``feedforward`` (default) or ``thesis`` (Fig. 5.8 as published)."""
+    controller: str = param(CONTROLLERS[0], "speed controller (feedforward; thesis: Fig. 5.8 "
+                            "as published)", choices=CONTROLLERS)
     pid: PidGains = field(default_factory=PidGains)
-    """thesis: gains of the amplitude set-point PID (thesis values by default)."""
-    frequency_rate: float = 0.5
-    """thesis: largest rate of change of the frequency command [Hz/s], in (0, inf). A tuning
-    placeholder (the thesis gives none)."""
+    frequency_rate: float = param(0.5, "thesis: largest rate of change of the frequency "
+                                  "command", "Hz/s", low=0.0, high=math.inf, low_open=True,
+                                  high_open=True)
     feedforward: FeedforwardParams = field(default_factory=FeedforwardParams)
-    """feedforward: its tuning."""
 
     def __post_init__(self) -> None:
-        if self.controller not in CONTROLLERS:
-            raise ControlParameterError(
-                f"SpeedControllerParams: controller={self.controller!r} is not one of "
-                f"{', '.join(CONTROLLERS)}")
+        check_params(self, ControlParameterError)
         for name, kind in (("pid", PidGains), ("feedforward", FeedforwardParams)):
             if not isinstance(getattr(self, name), kind):
                 raise ControlParameterError(
                     f"SpeedControllerParams: {name}={getattr(self, name)!r} is not a {kind.__name__}")
-        check_range("SpeedControllerParams", "frequency_rate", self.frequency_rate, 0.0, math.inf,
-                    "Hz/s", low_open=True, high_open=True, error=ControlParameterError)
 
 
 @dataclass(frozen=True)

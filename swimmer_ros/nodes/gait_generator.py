@@ -23,7 +23,6 @@ or mismatched labels is refused whole and logged.
 from __future__ import annotations
 
 import dataclasses
-import math
 from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
@@ -35,11 +34,12 @@ from trajectory_msgs.msg import JointTrajectory
 from swimmer_ros.control.gait_generator import GaitGenerator, GaitGeneratorParams
 from swimmer_ros.control.restarts import GaitLoop
 from swimmer_ros.control.trajectory import Trajectory
-from swimmer_ros.errors import ParameterError, SwimmerError, check_range
+from swimmer_ros.errors import ParameterError, SwimmerError
 from swimmer_ros.gaits.table import GaitTable
 from swimmer_ros.nodes import conversions as conv
 from swimmer_ros.nodes import qos
 from swimmer_ros.nodes.parameters import (
+    JOINT_PREFIX,
     ParameterBinding,
     Spec,
     build_dataclass,
@@ -48,37 +48,28 @@ from swimmer_ros.nodes.parameters import (
 )
 from swimmer_ros.nodes.publisher_watch import watch_publishers
 from swimmer_ros.nodes.time_jumps import on_time_going_back
-
-_GENERATOR_DOCS = {
-    "set_point_time_constant": ("set point smoothing time constant [s]", 0.0, 10.0),
-    "frequency_time_constant": ("frequency smoothing time constant [s]", 0.0, 10.0),
-    "offset_time_constant": ("offset smoothing time constant [s]", 0.0, 10.0),
-    "engagement_time_constant": ("start/stop engagement time constant [s]", 0.0, 10.0),
-    "brake_time_constant": ("braking-gait blend time constant [s]", 0.0, 10.0),
-    "max_offset": ("limit on the turning offset [rad]", 0.0, math.pi / 2),
-}
-
+from swimmer_ros.params_spec import check_params, param, params_of
+from swimmer_ros.physics.params import SwimmerParams
 
 SPEED_COMMAND_FIELDS = ("set_point", "frequency", "brake")
 
 
 @dataclass(frozen=True)
 class TrajectorySettings:
-    """publish_rate [Hz of sim time] of the periodic refresh; horizon [s] covered by each
-    trajectory; point_interval [s] between its points (<= horizon)."""
+    """The trajectories published (point_interval <= horizon)."""
 
-    publish_rate: float = 10.0
-    horizon: float = 0.6
-    point_interval: float = 0.05
+    publish_rate: float = param(10.0, "refresh rate when no command arrives, in simulated time",
+                                "Hz", low=0.1, high=1000.0)
+    horizon: float = param(0.6, "time covered by each trajectory (also the slack for late "
+                           "deliveries)", "s", low=0.0, high=10.0, low_open=True)
+    point_interval: float = param(0.05, "time between trajectory points (quintic between "
+                                  "them)", "s", low=0.001, high="horizon")
 
     def __post_init__(self) -> None:
-        o = "TrajectorySettings"
-        check_range(o, "publish_rate", self.publish_rate, 0.1, 1000.0, "Hz")
-        check_range(o, "horizon", self.horizon, 0.0, 10.0, "s", low_open=True)
-        check_range(o, "point_interval", self.point_interval, 0.001, self.horizon, "s")
+        check_params(self)
         if self.horizon < 2.0 / self.publish_rate:
-            raise ParameterError(f"{o}: horizon={self.horizon!r} s must cover two refresh periods "
-                                 f"(2 / publish_rate = {2.0 / self.publish_rate:g} s)")
+            raise ParameterError(f"TrajectorySettings: horizon={self.horizon!r} s must cover two "
+                                 f"refresh periods (2 / publish_rate = {2.0 / self.publish_rate:g} s)")
 
 
 @dataclass(frozen=True)
@@ -86,38 +77,25 @@ class GaitGeneratorConfig:
     table: GaitTable
     generator: GaitGeneratorParams
     trajectory: TrajectorySettings
-    link_length: float
-    joint_prefix: str
-    compiled_motion: bool
+    # the plant's swimmer.link_length, declared alike (the two must match)
+    link_length: float = params_of(SwimmerParams)["link_length"].field()
+    joint_prefix: str = JOINT_PREFIX.field()
+    compiled_motion: bool = param(False, "evaluate the joint motion compiled (numba: ~0.1 ms a "
+                                  "trajectory, +64 MiB) instead of in plain Python (~1 ms)")
 
 
-_TRAJECTORY_DOCS = {
-    "publish_rate": ("refresh rate when no command arrives [Hz of simulated time]", 0.1, 1000.0),
-    "horizon": ("time covered by each trajectory [s]", 0.001, 10.0),
-    "point_interval": ("time between trajectory points [s]", 0.001, 10.0),
-}
-
-
-def _specs() -> list[Spec]:
-    return (dataclass_specs(GaitGeneratorParams, "", _GENERATOR_DOCS, read_only=True)
-            + dataclass_specs(TrajectorySettings, "", _TRAJECTORY_DOCS)
-            + [Spec("link_length", 0.1, "link length L of the swimmer [m]", 1e-3, 10.0,
-                    read_only=True),
-               Spec("joint_prefix", "joint_", "joint names are <prefix>1 .. <prefix>n-1",
-                    read_only=True),
-               Spec("compiled_motion", False, "evaluate the joint motion compiled (numba: "
-                    "~0.1 ms a trajectory, +64 MiB) instead of in plain Python (~1 ms)",
-                    read_only=True)]
+def parameter_specs() -> list[Spec]:
+    return (dataclass_specs(GaitGeneratorParams, read_only=True)
+            + dataclass_specs(TrajectorySettings)
+            + dataclass_specs(GaitGeneratorConfig, read_only=True)
             + gait_table_specs())
 
 
 def gait_generator_config(values: Mapping[str, Any]) -> GaitGeneratorConfig:
     """The ROS parameters -> the core's GaitTable and GaitGeneratorParams."""
-    return GaitGeneratorConfig(GaitTable.from_parameters(values),
-                               build_dataclass(GaitGeneratorParams, values),
-                               build_dataclass(TrajectorySettings, values),
-                               values["link_length"], values["joint_prefix"],
-                               values["compiled_motion"])
+    return build_dataclass(GaitGeneratorConfig, values, table=GaitTable.from_parameters(values),
+                           generator=build_dataclass(GaitGeneratorParams, values),
+                           trajectory=build_dataclass(TrajectorySettings, values))
 
 
 class GaitGeneratorNode(Node):
@@ -126,7 +104,7 @@ class GaitGeneratorNode(Node):
     def __init__(self, **kwargs: Any) -> None:
         super().__init__("gait_generator", **kwargs)
         watch_publishers(self)
-        self._params = ParameterBinding(self, _specs(), gait_generator_config, self._reconfigure)
+        self._params = ParameterBinding(self, parameter_specs(), gait_generator_config, self._reconfigure)
         cfg = self._params.config
         self._names = conv.joint_names(cfg.joint_prefix, cfg.table.n_joints)
         self._loop = GaitLoop(self._new_generator)

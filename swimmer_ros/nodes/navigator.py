@@ -36,83 +36,67 @@ from rclpy.node import Node
 from std_msgs.msg import Float64
 from std_srvs.srv import Trigger
 
+from swimmer_ros.control.feedback import FEEDBACK_MAX_PERIOD
 from swimmer_ros.control.filters import ControlInputError
-from swimmer_ros.control.navigator import TURNING, Mission, Navigator, NavigatorGains
+from swimmer_ros.control.navigator import ACCEPTANCE_RADIUS, Mission, Navigator, NavigatorGains
 from swimmer_ros.control.restarts import NavigationLoop
+from swimmer_ros.control.speed import MAX_SPEED
 from swimmer_ros.errors import ParameterError, SwimmerError, check_range
 from swimmer_ros.nodes import conversions as conv
 from swimmer_ros.nodes import qos
-from swimmer_ros.nodes.parameters import ParameterBinding, Spec, build_dataclass, dataclass_specs
+from swimmer_ros.nodes.parameters import (
+    ODOM_FRAME,
+    ParameterBinding,
+    Spec,
+    build_dataclass,
+    dataclass_specs,
+)
 from swimmer_ros.nodes.publisher_watch import watch_publishers
 from swimmer_ros.nodes.time_jumps import on_time_going_back
-
-_GAIN_DOCS = {
-    "turning": (f"how R* is set, one of {', '.join(TURNING)}: anticipate scales it with "
-                f"speed (lead_time), thesis keeps lead_distance", None, None),
-    "lead_distance": ("R*, distance the virtual swimmer keeps ahead (anticipate: at least) [m]",
-                      0.0, 100.0),
-    "lead_time": ("anticipate: R* = max(lead_distance, lead_time * speed) [s]", 0.0, 60.0),
-    "k_gamma": ("heading gain K_gamma [rad/rad]", 0.0, 100.0),
-    "gamma_max": ("limit on the turning offset [rad]", 0.0, math.pi / 2),
-    "gamma_sign": ("+1 thesis sign of gamma, -1 flipped", -1, 1),
-    "max_speed_ratio": ("cap on R*/R in the virtual swimmer's speed [-]", 1.0, 1e3),
-}
+from swimmer_ros.params_spec import check_params, param
 
 
 @dataclass(frozen=True)
 class NavigatorNodeSettings:
-    """default_speed [m/s] for poses with z = 0; max_speed [m/s] largest accepted;
-    acceptance_radius [m] completes the mission (a Path cannot carry it; default half a body
-    length; passing the last waypoint completes it as well, see Mission); progress_rate [Hz of
-    sim time]; max_coordinate [m]: missions with a waypoint's |x| or |y| beyond it are refused."""
+    """How missions are taken: the speed of waypoints whose z is 0, the largest waypoint
+    speed accepted, the acceptance radius (a Path cannot carry it; passing the last
+    waypoint completes a mission as well, see Mission), the progress rate, and the largest
+    waypoint coordinate accepted."""
 
-    default_speed: float = 0.5
-    max_speed: float = 1.5
-    acceptance_radius: float = 0.5
-    progress_rate: float = 2.0
-    max_coordinate: float = 1.0e4
+    default_speed: float = param(0.5, "speed for waypoints whose z is 0", "m/s", low=0.0,
+                                 high="max_speed", low_open=True)
+    max_speed: float = MAX_SPEED.field()
+    acceptance_radius: float = ACCEPTANCE_RADIUS.field()
+    progress_rate: float = param(2.0, "navigator/progress rate, in simulated time", "Hz",
+                                 low=0.0, high=100.0, low_open=True)
+    max_coordinate: float = param(1.0e4, "missions with a waypoint's |x| or |y| beyond this "
+                                  "are refused", "m", low=0.0, high=1.0e7, low_open=True)
 
     def __post_init__(self) -> None:
-        o = "NavigatorNodeSettings"
-        check_range(o, "max_speed", self.max_speed, 0.0, 10.0, "m/s", low_open=True)
-        check_range(o, "default_speed", self.default_speed, 0.0, self.max_speed, "m/s",
-                    low_open=True)
-        check_range(o, "acceptance_radius", self.acceptance_radius, 0.0, 100.0, "m", low_open=True)
-        check_range(o, "progress_rate", self.progress_rate, 0.0, 100.0, "Hz", low_open=True)
-        check_range(o, "max_coordinate", self.max_coordinate, 0.0, 1.0e7, "m", low_open=True)
+        check_params(self)
 
 
 @dataclass(frozen=True)
 class NavigatorConfig:
     gains: NavigatorGains
     settings: NavigatorNodeSettings
-    frame_id: str
-    feedback_max_period: float
+    frame_id: str = ODOM_FRAME.field()
+    feedback_max_period: float = FEEDBACK_MAX_PERIOD.field()
+
+    def __post_init__(self) -> None:
+        check_params(self)
 
 
-_SETTINGS_DOCS = {
-    "default_speed": ("speed for waypoints whose z is 0 [m/s]", 0.0, 10.0),
-    "max_speed": ("largest waypoint speed accepted [m/s]", 0.0, 10.0),
-    "acceptance_radius": ("distance to the last waypoint that completes a mission [m]", 0.0, 100.0),
-    "progress_rate": ("navigator/progress rate [Hz of simulated time]", 0.0, 100.0),
-    "max_coordinate": ("missions with a waypoint's |x| or |y| beyond this are refused [m]", 0.0,
-                       1.0e7),
-}
-
-
-def _specs() -> list[Spec]:
-    return (dataclass_specs(NavigatorGains, "", _GAIN_DOCS)
-            + dataclass_specs(NavigatorNodeSettings, "", _SETTINGS_DOCS)
-            + [Spec("frame_id", "odom", "frame of missions and odometry", read_only=True),
-               Spec("feedback_max_period", 5.0, "longest averaging window (at 0 Hz) [s]", 0.1,
-                    60.0, read_only=True)])
+def parameter_specs() -> list[Spec]:
+    return (dataclass_specs(NavigatorGains)
+            + dataclass_specs(NavigatorNodeSettings)
+            + dataclass_specs(NavigatorConfig, read_only=True))
 
 
 def navigator_config(values: Mapping[str, Any]) -> NavigatorConfig:
     """The ROS parameters -> the core's NavigatorGains and the node's settings."""
-    return NavigatorConfig(build_dataclass(NavigatorGains, values),
-                           build_dataclass(NavigatorNodeSettings, values),
-                           values["frame_id"], values["feedback_max_period"])
+    return build_dataclass(NavigatorConfig, values, gains=build_dataclass(NavigatorGains, values),
+                           settings=build_dataclass(NavigatorNodeSettings, values))
 
 
 class NavigatorNode(Node):
@@ -121,7 +105,7 @@ class NavigatorNode(Node):
     def __init__(self, **kwargs: Any) -> None:
         super().__init__("navigator", **kwargs)
         watch_publishers(self)
-        self._params = ParameterBinding(self, _specs(), navigator_config, self._reconfigure)
+        self._params = ParameterBinding(self, parameter_specs(), navigator_config, self._reconfigure)
         self._loop = NavigationLoop(self._params.config.feedback_max_period)
         self._time_jump = on_time_going_back(self, self._loop.restart)
         self._frequency = 0.0

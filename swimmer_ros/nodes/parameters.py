@@ -1,21 +1,24 @@
-"""Declaring ROS parameters once, with descriptors and ranges, and validating every change.
+"""Declaring ROS parameters, with descriptors and ranges, and validating every change.
 
-Each node lists its parameters as :class:`Spec` (most generated from the core's
-dataclass with :func:`dataclass_specs`, so defaults live in one place) and gives
-one ``build(values) -> config`` function that turns the flat name -> value map
-into the core's dataclasses. :class:`ParameterBinding` declares them, builds the
-config at start-up (a bad parameter file stops the node with the reason), and
-installs a set-parameters callback that builds the config from the current
-values plus the proposed change: if the core refuses (``SwimmerError`` /
-``ValueError`` naming field, value and range), the change is refused with that
-reason and the node keeps running with its old config; if not, the new config
-is handed to the node once the change is applied.
+A parameter's default, range, unit and description live once, on the core's dataclass
+field (:mod:`swimmer_ros.params_spec`); :func:`dataclass_specs` turns a dataclass's fields
+into :class:`Spec` (a node marks which are read-only and, where it narrows a range on
+purpose, says so there, once, with its reason). Each node gives one
+``build(values) -> config`` function that turns the flat name -> value map into the
+core's dataclasses. :class:`ParameterBinding` declares them, builds the config at
+start-up (a bad parameter file stops the node with the reason), and installs a
+set-parameters callback that builds the config from the current values plus the
+proposed change: if the core refuses (``SwimmerError`` / ``ValueError`` naming field,
+value and range), the change is refused with that reason and the node keeps running
+with its old config; if not, the new config is handed to the node once the change is
+applied. ``config/nodes.yaml`` is generated from the same specs
+(:mod:`swimmer_ros.nodes.parameter_file`).
 """
 from __future__ import annotations
 
 import dataclasses
 import math
-from collections.abc import Callable, Iterable, Mapping
+from collections.abc import Callable, Collection, Iterable, Mapping
 from dataclasses import dataclass
 from typing import Any, Generic, TypeVar
 
@@ -31,13 +34,19 @@ from rclpy.parameter import Parameter
 
 from swimmer_ros.errors import ParameterError, SwimmerError
 from swimmer_ros.gaits import table as gait_table
+from swimmer_ros.params_spec import Param, params_of, static_bounds
 
-__all__ = ["ParameterBinding", "Spec", "build_dataclass", "dataclass_specs", "gait_table_specs"]
+__all__ = ["JOINT_PREFIX", "ODOM_FRAME", "ParameterBinding", "Spec", "build_dataclass",
+           "dataclass_specs", "gait_table_specs"]
 
 T = TypeVar("T")
 
 _TYPES = {bool: Parameter.Type.BOOL, int: Parameter.Type.INTEGER, float: Parameter.Type.DOUBLE,
           str: Parameter.Type.STRING}
+
+# Node settings two nodes must agree on, declared once.
+JOINT_PREFIX = Param("joint_", "joint names are <prefix>1 .. <prefix>n-1")
+ODOM_FRAME = Param("odom", "frame of the odometry (and of missions)")
 
 
 @dataclass(frozen=True)
@@ -45,7 +54,8 @@ class Spec:
     """One parameter: name, default (a value, or a ``Parameter.Type`` for one that must be
     given, e.g. by a parameter file), description (with units), optional inclusive range
     [low, high] (numbers; open ends and cross-field rules are the core dataclass's job),
-    read_only (settable only at start-up)."""
+    read_only (settable only at start-up), constraints (the allowed range as people read
+    it; by default [low, high])."""
 
     name: str
     default: Any
@@ -53,6 +63,7 @@ class Spec:
     low: float | None = None
     high: float | None = None
     read_only: bool = False
+    constraints: str = ""
 
     @property
     def type(self) -> Parameter.Type:
@@ -76,33 +87,47 @@ class Spec:
                 d.floating_point_range = [FloatingPointRange(
                     from_value=float(max(low, -1e300)), to_value=float(min(high, 1e300)), step=0.0)]
             if math.isfinite(low) or math.isfinite(high):
-                d.additional_constraints = f"in [{low:g}, {high:g}]"
+                d.additional_constraints = self.constraints or f"in [{low:g}, {high:g}]"
         return d
 
 
-def _field_default(f: dataclasses.Field) -> Any:
-    if f.default is not dataclasses.MISSING:
-        return f.default
-    if f.default_factory is not dataclasses.MISSING:  # type: ignore[misc]
-        return f.default_factory()  # type: ignore[misc]
-    raise ParameterError(f"field {f.name} has no default")
-
-
-def dataclass_specs(cls: Any, prefix: str,
-                    docs: Mapping[str, tuple[str, float | None, float | None]],
-                    read_only: bool = False) -> list[Spec]:
-    """Specs for the fields of dataclass ``cls`` named in ``docs`` ({field: (description,
-    low, high)}), named ``prefix + field``, with the dataclass's defaults (or, for a
-    dataclass instance, its values)."""
-    found = {f.name: f for f in dataclasses.fields(cls)}
-    unknown = set(docs) - set(found)
+def dataclass_specs(cls: Any, prefix: str = "", *, read_only: bool = False,
+                    dynamic: Collection[str] = (), exclude: Collection[str] = (),
+                    narrow: Mapping[str, tuple[float, float]] | None = None) -> list[Spec]:
+    """Specs for the :class:`~swimmer_ros.params_spec.Param` fields of dataclass ``cls``
+    (but ``exclude``), named ``prefix + field``, with the dataclass's defaults (or, for a
+    dataclass instance, its values). ``read_only``: all are, but those named in
+    ``dynamic``. ``narrow`` {field: (low, high)}: this node accepts less than the core
+    (each must lie within the core's range; the descriptor then refuses the rest)."""
+    kind = cls if isinstance(cls, type) else type(cls)
+    params = params_of(kind)
+    narrow = dict(narrow or {})
+    unknown = (set(exclude) | set(narrow) | set(dynamic)) - set(params)
     if unknown:
-        raise ParameterError(f"{getattr(cls, '__name__', type(cls).__name__)} has no field(s) "
-                             f"{sorted(unknown)}")
-    instance = not isinstance(cls, type)
-    return [Spec(prefix + name, getattr(cls, name) if instance else _field_default(found[name]),
-                 description, low, high, read_only)
-            for name, (description, low, high) in docs.items()]
+        raise ParameterError(f"{kind.__name__} has no parameter field(s) {sorted(unknown)}")
+    specs = []
+    for name, p in params.items():
+        if name in exclude:
+            continue
+        default = p.default if cls is kind else getattr(cls, name)
+        specs.append(_spec(prefix + name, p, default, static_bounds(kind, name),
+                           narrow.pop(name, None), read_only and name not in dynamic))
+    return specs
+
+
+def _spec(name: str, p: Param, default: Any, core: tuple[float, float],
+          narrowed: tuple[float, float] | None, read_only: bool) -> Spec:
+    if not p.ranged:
+        return Spec(name, default, p.description(), read_only=read_only)
+    if narrowed is None:
+        return Spec(name, default, p.description(), *core, read_only, p.range_text())
+    low, high = narrowed
+    if not core[0] <= low <= high <= core[1]:
+        raise ParameterError(f"{name}: the node's range [{low:g}, {high:g}] is not within the "
+                             f"core's {p.range_text()}")
+    text = f"[{low:g}, {high:g}]"
+    return Spec(name, default, f"{p.description()} (narrowed here; the core allows "
+                f"{p.range_text()})", low, high, read_only, text)
 
 
 def build_dataclass(cls: type[T], values: Mapping[str, Any], prefix: str = "",

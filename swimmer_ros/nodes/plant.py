@@ -41,11 +41,19 @@ from trajectory_msgs.msg import JointTrajectory
 from visualization_msgs.msg import MarkerArray
 
 from swimmer_ros.control.trajectory import TrajectoryError
-from swimmer_ros.errors import ParameterError, check_range
+from swimmer_ros.errors import ParameterError
 from swimmer_ros.nodes import conversions as conv
 from swimmer_ros.nodes import qos
-from swimmer_ros.nodes.parameters import ParameterBinding, Spec, build_dataclass, dataclass_specs
+from swimmer_ros.nodes.parameters import (
+    JOINT_PREFIX,
+    ODOM_FRAME,
+    ParameterBinding,
+    Spec,
+    build_dataclass,
+    dataclass_specs,
+)
 from swimmer_ros.nodes.publisher_watch import watch_publishers
+from swimmer_ros.params_spec import check_params, param
 from swimmer_ros.physics.limits import MAX_JOINT_ANGLE, MAX_JOINT_ANGLE_RANGE
 from swimmer_ros.physics.params import SwimmerParams
 from swimmer_ros.sim.pacing import Pacer
@@ -54,42 +62,36 @@ from swimmer_ros.sim.plant import Limits, PlantCore
 
 @dataclass(frozen=True)
 class PlantSettings:
-    """real_time_factor [-] in (0, 1000]; step_size [s] physics RK4 step (rounded so a publish
-    period holds a whole number of steps); publish_rate [Hz of sim time] of clock, odometry,
-    joint states and power; marker_rate [Hz of sim time], 0 = none; initial pose of the head
-    link (x, y [m], heading [rad]); max_joint_angle [rad]: trajectories beyond it are refused;
-    max_lead [s]: trajectories stamped further ahead of the plant clock are refused;
-    lockstep: step the next chunk only once a trajectory has arrived after the latest
+    """How the plant runs (step_size is rounded so a publish period holds a whole number of
+    steps). lockstep: step the next chunk only once a trajectory has arrived after the latest
     odometry (or lockstep_timeout wall seconds have passed), real_time_factor being then an
     upper bound."""
 
-    real_time_factor: float = 1.0
-    step_size: float = 0.005
-    publish_rate: float = 20.0
-    marker_rate: float = 10.0
-    initial_x: float = 0.0
-    initial_y: float = 0.0
-    initial_heading: float = 0.0
-    max_joint_angle: float = MAX_JOINT_ANGLE   # the limit gait evaluation applies too
-    max_lead: float = 10.0
-    lockstep: bool = False
-    lockstep_timeout: float = 0.5
+    real_time_factor: float = param(1.0, "simulated seconds per wall second (1 = real time)",
+                                    low=0.0, high=1000.0, low_open=True)
+    step_size: float = param(0.005, "physics RK4 step", "s", low=0.0, high=0.05, low_open=True)
+    publish_rate: float = param(20.0, "clock, odometry, joint-state and power rate, in "
+                                "simulated time", "Hz", low=0.1, high=1000.0)
+    marker_rate: float = param(10.0, "body marker rate, in simulated time (0 = off)", "Hz",
+                               low=0.0, high="publish_rate")
+    initial_x: float = param(0.0, "initial head-link x", "m", low=-1e6, high=1e6)
+    initial_y: float = param(0.0, "initial head-link y", "m", low=-1e6, high=1e6)
+    initial_heading: float = param(0.0, "initial heading", "rad", low=-math.pi, high=math.pi)
+    max_joint_angle: float = param(MAX_JOINT_ANGLE, "trajectories with |angle| above this are "
+                                   "refused (the limit gait evaluation applies too)", "rad",
+                                   low=MAX_JOINT_ANGLE_RANGE[0], high=MAX_JOINT_ANGLE_RANGE[1],
+                                   low_open=True)
+    max_lead: float = param(10.0, "trajectories stamped further ahead of the plant clock are "
+                            "refused", "s", low=0.0, high=3600.0)
+    lockstep: bool = param(False, "wait for the answer to each odometry before stepping on")
+    lockstep_timeout: float = param(0.5, "longest wall-clock wait for that answer", "s",
+                                    low=0.0, high=60.0, low_open=True)
 
     def __post_init__(self) -> None:
-        o = "PlantSettings"
-        check_range(o, "real_time_factor", self.real_time_factor, 0.0, 1000.0, low_open=True)
-        check_range(o, "step_size", self.step_size, 0.0, 0.05, "s", low_open=True)
-        check_range(o, "publish_rate", self.publish_rate, 0.1, 1000.0, "Hz")
-        check_range(o, "marker_rate", self.marker_rate, 0.0, self.publish_rate, "Hz")
+        check_params(self)
         if self.step_size > 1.0 / self.publish_rate:
-            raise ParameterError(f"{o}: step_size={self.step_size!r} s is longer than a publish "
-                                 f"period (1/publish_rate = {1.0 / self.publish_rate:g} s)")
-        for name in ("initial_x", "initial_y", "initial_heading"):
-            check_range(o, name, getattr(self, name), -1e6, 1e6)
-        check_range(o, "max_joint_angle", self.max_joint_angle, *MAX_JOINT_ANGLE_RANGE, "rad",
-                    low_open=True)
-        check_range(o, "max_lead", self.max_lead, 0.0, 3600.0, "s")
-        check_range(o, "lockstep_timeout", self.lockstep_timeout, 0.0, 60.0, "s", low_open=True)
+            raise ParameterError(f"PlantSettings: step_size={self.step_size!r} s is longer than "
+                                 f"a publish period (1/publish_rate = {1.0 / self.publish_rate:g} s)")
 
     @property
     def period(self) -> float:
@@ -101,62 +103,25 @@ class PlantSettings:
 class PlantConfig:
     swimmer: SwimmerParams
     settings: PlantSettings
-    joint_prefix: str
-    frame_id: str
-    child_frame_id: str
+    joint_prefix: str = JOINT_PREFIX.field()
+    frame_id: str = ODOM_FRAME.field()
+    child_frame_id: str = param("base_link", "body frame (center of mass, head-link yaw)")
 
 
-_SWIMMER_DOCS = {
-    "n_links": ("number of links [-]", 2, 200),
-    "link_length": ("link length L [m]", 0.0, 10.0),
-    "major_diameter": ("major diameter D, parallel to the joint axes [m]", 0.0, 10.0),
-    "minor_diameter": ("minor diameter, in-plane width [m]", 0.0, 10.0),
-    "fluid_density": ("fluid density [kg/m^3]", 0.0, 2.0e4),
-    "body_density": ("body density [kg/m^3]", 0.0, 2.0e4),
-    "drag_coefficient": ("lateral drag coefficient C_D [-]", 0.0, 100.0),
-    "added_mass_coefficient": ("lateral added-mass coefficient C_A [-]", 0.0, 100.0),
-    "friction_coefficient": ("axial skin-friction coefficient C_f [-]", 0.0, 100.0),
-    "moment_coefficient": ("added-mass moment coefficient C_M [-]", 0.0, 100.0),
-    "accel_perp": ("lateral acceleration model: projected | link_frame", None, None),
-    "lateral_drag": ("lateral drag model: center | strip", None, None),
-    "inertia": ("link inertia model: cylinder | rod", None, None),
-}
-_SETTINGS_DOCS = {
-    "real_time_factor": ("simulated seconds per wall second (1 = real time) [-]", 0.001, 1000.0),
-    "step_size": ("physics RK4 step [s]", 1e-5, 0.05),
-    "publish_rate": ("clock/odometry/joint-state rate [Hz of simulated time]", 0.1, 1000.0),
-    "marker_rate": ("body marker rate [Hz of simulated time], 0 = off", 0.0, 1000.0),
-    "initial_x": ("initial head-link x [m]", -1e6, 1e6),
-    "initial_y": ("initial head-link y [m]", -1e6, 1e6),
-    "initial_heading": ("initial heading [rad]", -10.0, 10.0),
-    "max_joint_angle": ("trajectories with |angle| above this are refused [rad]", 0.01,
-                        MAX_JOINT_ANGLE_RANGE[1]),
-    "max_lead": ("trajectories stamped further ahead of the plant clock are refused [s]", 0.0,
-                 3600.0),
-    "lockstep": ("wait for the answer to each odometry before stepping on", None, None),
-    "lockstep_timeout": ("longest wait for that answer [wall s]", 0.001, 60.0),
-}
-_DYNAMIC = {"real_time_factor", "max_joint_angle", "max_lead", "lockstep", "lockstep_timeout"}
+_DYNAMIC = ("real_time_factor", "max_joint_angle", "max_lead", "lockstep", "lockstep_timeout")
 
 
-def _specs() -> list[Spec]:
-    specs = dataclass_specs(SwimmerParams, "swimmer.", _SWIMMER_DOCS, read_only=True)
-    for spec in dataclass_specs(PlantSettings, "", _SETTINGS_DOCS):
-        specs.append(Spec(spec.name, spec.default, spec.description, spec.low, spec.high,
-                          read_only=spec.name not in _DYNAMIC))
-    specs += [Spec("joint_prefix", "joint_", "joint names are <prefix>1 .. <prefix>n-1",
-                   read_only=True),
-              Spec("frame_id", "odom", "odometry frame", read_only=True),
-              Spec("child_frame_id", "base_link", "body frame (center of mass, head-link yaw)",
-                   read_only=True)]
-    return specs
+def parameter_specs() -> list[Spec]:
+    return (dataclass_specs(SwimmerParams, "swimmer.", read_only=True)
+            + dataclass_specs(PlantSettings, read_only=True, dynamic=_DYNAMIC)
+            + dataclass_specs(PlantConfig, read_only=True))
 
 
 def plant_config(values: Mapping[str, Any]) -> PlantConfig:
     """The ROS parameters -> the core's SwimmerParams and the node's PlantSettings."""
-    return PlantConfig(build_dataclass(SwimmerParams, values, "swimmer."),
-                       build_dataclass(PlantSettings, values),
-                       values["joint_prefix"], values["frame_id"], values["child_frame_id"])
+    return build_dataclass(PlantConfig, values,
+                           swimmer=build_dataclass(SwimmerParams, values, "swimmer."),
+                           settings=build_dataclass(PlantSettings, values))
 
 
 class PlantNode(Node):
@@ -166,7 +131,7 @@ class PlantNode(Node):
     def __init__(self, **kwargs: Any) -> None:
         super().__init__("plant", **kwargs)
         watch_publishers(self)
-        self._params = ParameterBinding(self, _specs(), plant_config, self._reconfigure)
+        self._params = ParameterBinding(self, parameter_specs(), plant_config, self._reconfigure)
         cfg = self._params.config
         s = cfg.settings
         self._names = conv.joint_names(cfg.joint_prefix, cfg.swimmer.n_joints)

@@ -27,10 +27,11 @@ from nav_msgs.msg import Odometry
 from rclpy.node import Node
 from std_msgs.msg import Float64, Float64MultiArray
 
+from swimmer_ros.control.feedback import FEEDBACK_MAX_PERIOD
 from swimmer_ros.control.filters import ControlInputError
 from swimmer_ros.control.pid import PidGains
 from swimmer_ros.control.restarts import SpeedLoop
-from swimmer_ros.control.speed import CONTROLLERS, FeedforwardParams, SpeedControllerParams
+from swimmer_ros.control.speed import MAX_SPEED, FeedforwardParams, SpeedControllerParams
 from swimmer_ros.errors import ParameterError, SwimmerError, check_range
 from swimmer_ros.gaits.table import GaitTable
 from swimmer_ros.nodes import conversions as conv
@@ -44,73 +45,46 @@ from swimmer_ros.nodes.parameters import (
 )
 from swimmer_ros.nodes.publisher_watch import watch_publishers
 from swimmer_ros.nodes.time_jumps import on_time_going_back
-
-_PID_DOCS = {
-    "kp": ("proportional gain K_P [s/m]", 0.0, 1e3),
-    "ki": ("integral gain K_I [1/m]", 0.0, 1e3),
-    "kd": ("derivative gain K_D [s^2/m]", 0.0, 1e3),
-    "derivative_time_constant": ("derivative filter time constant [s]", 0.0, 10.0),
-    "output_min": ("lowest set point [-]", 0.0, 1.0),
-    "output_max": ("highest set point [-] (> output_min)", 0.0, 1.0),
-}
-_FEEDFORWARD_PID_DOCS = {
-    "kp": ("feedforward: proportional gain of the effort PID [s/m]", 0.0, 1e3),
-    "ki": ("feedforward: integral gain [1/m]", 0.0, 1e3),
-    "kd": ("feedforward: derivative gain [s^2/m]", 0.0, 1e3),
-    "derivative_time_constant": ("feedforward: derivative filter time constant [s]", 0.0, 10.0),
-    "output_min": ("feedforward: most negative effort [-]", -10.0, 0.0),
-    "output_max": ("feedforward: largest effort [-] (1: the acceleration gait)", 0.0, 10.0),
-    "integral_limit": ("feedforward: bound on the integral trim [-] (<= brake_onset)", 0.0, 10.0),
-}
-_FEEDFORWARD_DOCS = {
-    "brake_onset": ("feedforward: negative effort where braking begins [-]", 0.0, 10.0),
-    "brake_span": ("feedforward: effort over which braking blends in fully [-]", 0.0, 10.0),
-    "brake_damping": ("feedforward: effort given back per m/s^2 of deceleration [s^2/m]", 0.0,
-                      100.0),
-    "shrink_gain": ("feedforward: set-point change per unit of negative effort [-]", 0.0, 1.0),
-    "prediction": ("feedforward: share of the half-period lag the speed is predicted over [-]",
-                   0.0, 1.0),
-    "slope_time_constant": ("feedforward: filter time constant of the speed slope [s]", 0.0, 5.0),
-}
+from swimmer_ros.params_spec import check_params
 
 
 @dataclass(frozen=True)
 class SpeedControllerConfig:
     controller: SpeedControllerParams
     table: GaitTable
-    max_speed: float
-    feedback_max_period: float
+    max_speed: float = MAX_SPEED.field()
+    feedback_max_period: float = FEEDBACK_MAX_PERIOD.field()
+
+    def __post_init__(self) -> None:
+        check_params(self)
 
 
-def _specs() -> list[Spec]:
+# The thesis PID's output is the table's amplitude set point s, so its limits lie in [0, 1]
+# (PidGains itself is any PID's); the thesis PID has no integral clamp (integral_limit inf).
+_THESIS_PID_LIMITS = {"output_min": (0.0, 1.0), "output_max": (0.0, 1.0)}
+
+
+def parameter_specs() -> list[Spec]:
     feedforward = FeedforwardParams()
-    specs = [Spec("controller", SpeedControllerParams.controller,
-                  f"speed controller: {' or '.join(CONTROLLERS)}")]
-    specs += dataclass_specs(PidGains, "pid.", _PID_DOCS)
-    specs += dataclass_specs(feedforward.pid, "feedforward.pid.", _FEEDFORWARD_PID_DOCS)
-    specs += dataclass_specs(feedforward, "feedforward.", _FEEDFORWARD_DOCS)
-    specs.append(Spec("frequency_rate", SpeedControllerParams.frequency_rate,
-                      "frequency rate limit [Hz/s]", 1e-6, 100.0))
-    specs.append(Spec("max_speed", 1.5, "largest speed goal accepted [m/s]", 0.0, 10.0))
-    specs.append(Spec("feedback_max_period", 5.0,
-                      "longest speed-averaging window (used at 0 Hz) [s]", 0.1, 60.0,
-                      read_only=True))
-    return specs + gait_table_specs()
+    return (dataclass_specs(SpeedControllerParams)
+            + dataclass_specs(PidGains, "pid.", exclude=("integral_limit",),
+                              narrow=_THESIS_PID_LIMITS)
+            + dataclass_specs(feedforward.pid, "feedforward.pid.")
+            + dataclass_specs(feedforward, "feedforward.")
+            + dataclass_specs(SpeedControllerConfig, read_only=True, dynamic=("max_speed",))
+            + gait_table_specs())
 
 
 def speed_controller_config(values: Mapping[str, Any]) -> SpeedControllerConfig:
     """The ROS parameters -> the core's SpeedControllerParams and FrequencyMap."""
-    table = GaitTable.from_parameters(values)
     feedforward = build_dataclass(
         FeedforwardParams, values, "feedforward.",
         pid=build_dataclass(PidGains, values, "feedforward.pid."))
-    params = SpeedControllerParams(controller=values["controller"],
-                                   pid=build_dataclass(PidGains, values, "pid."),
-                                   frequency_rate=values["frequency_rate"],
-                                   feedforward=feedforward)
-    check_range("speed_controller", "max_speed", values["max_speed"], 0.0, 10.0, "m/s",
-                low_open=True)
-    return SpeedControllerConfig(params, table, values["max_speed"], values["feedback_max_period"])
+    params = build_dataclass(SpeedControllerParams, values,
+                             pid=build_dataclass(PidGains, values, "pid."),
+                             feedforward=feedforward)
+    return build_dataclass(SpeedControllerConfig, values, controller=params,
+                           table=GaitTable.from_parameters(values))
 
 
 class SpeedControllerNode(Node):
@@ -119,7 +93,7 @@ class SpeedControllerNode(Node):
     def __init__(self, **kwargs: Any) -> None:
         super().__init__("speed_controller", **kwargs)
         watch_publishers(self)
-        self._params = ParameterBinding(self, _specs(), speed_controller_config, self._reconfigure)
+        self._params = ParameterBinding(self, parameter_specs(), speed_controller_config, self._reconfigure)
         cfg = self._params.config
         self._loop = SpeedLoop(cfg.table, cfg.controller, cfg.feedback_max_period)
         self._time_jump = on_time_going_back(self, self._loop.restart)

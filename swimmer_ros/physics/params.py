@@ -22,52 +22,47 @@ from dataclasses import dataclass, fields
 
 import numpy as np
 
-from swimmer_ros.errors import GeometryParameterError, check_range
+from swimmer_ros.errors import GeometryParameterError
+from swimmer_ros.params_spec import check_params, param
 
 ACCEL_PERP_MODES = ("projected", "link_frame")
 LATERAL_DRAG_MODES = ("center", "strip")
 INERTIA_MODES = ("cylinder", "rod")
 
 
-def _choice(name: str, value: str, allowed: tuple[str, ...]) -> None:
-    if value not in allowed:
-        raise GeometryParameterError(
-            f"SwimmerParams: {name}={value!r} is not one of {', '.join(allowed)}")
+def _length(default: float, doc: str) -> object:
+    return param(default, doc, "m", low=0.0, high=10.0, low_open=True)
+
+
+def _density(default: float, doc: str) -> object:
+    return param(default, doc, "kg/m^3", low=0.0, high=2.0e4, low_open=True)
+
+
+def _coefficient(default: float, doc: str) -> object:
+    return param(default, doc, low=0.0, high=100.0)
 
 
 @dataclass(frozen=True)
 class SwimmerParams:
-    """The swimmer and its fluid. Defaults reproduce the thesis swimmer (1 m, ~3.9 kg)."""
+    """The swimmer and its fluid. Defaults reproduce the thesis swimmer (1 m, ~3.9 kg); body
+    density equal to the fluid's: neutrally buoyant."""
 
-    n_links: int = 10                  # [-], >= 2
-    link_length: float = 0.1           # L [m]
-    major_diameter: float = 0.1        # D [m], parallel to the joint axes
-    minor_diameter: float = 0.05       # [m], in-plane width
-    fluid_density: float = 1000.0      # rho [kg/m^3]
-    body_density: float = 1000.0       # [kg/m^3]; equal to rho: neutrally buoyant
-    drag_coefficient: float = 2.0      # C_D, lateral pressure drag
-    added_mass_coefficient: float = 1.0  # C_A, lateral added mass
-    friction_coefficient: float = 0.03   # C_f, axial skin friction
-    moment_coefficient: float = 1.0      # C_M, added-mass moment
-    accel_perp: str = "projected"
-    lateral_drag: str = "center"
-    inertia: str = "cylinder"
+    n_links: int = param(10, "number of links", low=2, high=200)
+    link_length: float = _length(0.1, "link length L")
+    major_diameter: float = _length(0.1, "major diameter D, parallel to the joint axes")
+    minor_diameter: float = _length(0.05, "minor diameter, the in-plane width")
+    fluid_density: float = _density(1000.0, "fluid density rho")
+    body_density: float = _density(1000.0, "body density")
+    drag_coefficient: float = _coefficient(2.0, "lateral pressure drag coefficient C_D")
+    added_mass_coefficient: float = _coefficient(1.0, "lateral added-mass coefficient C_A")
+    friction_coefficient: float = _coefficient(0.03, "axial skin-friction coefficient C_f")
+    moment_coefficient: float = _coefficient(1.0, "added-mass moment coefficient C_M")
+    accel_perp: str = param("projected", "lateral acceleration model", choices=ACCEL_PERP_MODES)
+    lateral_drag: str = param("center", "lateral drag model", choices=LATERAL_DRAG_MODES)
+    inertia: str = param("cylinder", "link inertia model", choices=INERTIA_MODES)
 
     def __post_init__(self) -> None:
-        owner = "SwimmerParams"
-        if not isinstance(self.n_links, (int, np.integer)) or isinstance(self.n_links, bool):
-            raise GeometryParameterError(f"{owner}: n_links={self.n_links!r} must be an integer")
-        check_range(owner, "n_links", self.n_links, 2, 200, error=GeometryParameterError)
-        for name, high in (("link_length", 10.0), ("major_diameter", 10.0), ("minor_diameter", 10.0),
-                           ("fluid_density", 2.0e4), ("body_density", 2.0e4)):
-            check_range(owner, name, getattr(self, name), 0.0, high, low_open=True,
-                        error=GeometryParameterError)
-        for name in ("drag_coefficient", "added_mass_coefficient", "friction_coefficient",
-                     "moment_coefficient"):
-            check_range(owner, name, getattr(self, name), 0.0, 100.0, error=GeometryParameterError)
-        _choice("accel_perp", self.accel_perp, ACCEL_PERP_MODES)
-        _choice("lateral_drag", self.lateral_drag, LATERAL_DRAG_MODES)
-        _choice("inertia", self.inertia, INERTIA_MODES)
+        check_params(self, GeometryParameterError)
 
     @property
     def n_joints(self) -> int:
