@@ -97,3 +97,16 @@ def test_a_narrowed_range_is_refused_by_rclpy_and_the_core_refuses_the_rest():
     finally:
         node.destroy_node()
         rclpy.try_shutdown(context=ctx)
+
+
+def test_a_start_up_value_outside_the_narrowed_range_stops_the_node_with_one_line():
+    ctx = rclpy.Context()
+    rclpy.init(context=ctx, args=["x", "--ros-args", "-p", "pid.output_min:=-0.5"])
+    try:
+        with pytest.raises(ParameterError) as err:
+            _PidNode(context=ctx)
+        message = str(err.value)
+        assert message.startswith("narrowing_test: parameters refused:") and "\n" not in message
+        assert "pid.output_min" in message and "-0.5" in message and "Max: 1.0" in message
+    finally:
+        rclpy.try_shutdown(context=ctx)

@@ -28,7 +28,7 @@ from rcl_interfaces.msg import (
     ParameterDescriptor,
     SetParametersResult,
 )
-from rclpy.exceptions import ParameterUninitializedException
+from rclpy.exceptions import InvalidParameterValueException, ParameterUninitializedException
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 
@@ -191,7 +191,11 @@ class ParameterBinding(Generic[T]):
         self._pending: tuple[dict[str, Any], T] | None = None
         self.values: dict[str, Any] = {}
         for spec in self._specs.values():
-            param = node.declare_parameter(spec.name, spec.default, spec.descriptor())
+            try:
+                param = node.declare_parameter(spec.name, spec.default, spec.descriptor())
+            except InvalidParameterValueException as exc:   # outside the descriptor's range
+                reason = str(exc.args[0]).partition("Reason: ")[2] or str(exc)
+                raise ParameterError(f"{node.get_name()}: parameters refused: {reason}") from None
             try:
                 value = _plain(param.value)
             except ParameterUninitializedException:
