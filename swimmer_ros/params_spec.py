@@ -114,11 +114,15 @@ def static_bounds(cls: type, name: str) -> tuple[float, float]:
 def check_params(obj: Any, error: type[ParameterError] = ParameterError) -> None:
     """Validate every Param field of the dataclass instance ``obj`` (fixed bounds first, so a
     field another one's bound names is known good before it is used)."""
-    params = params_of(type(obj))
-    values = {name: getattr(obj, name) for name in params}
     owner = type(obj).__name__
-    for name, p in sorted(params.items(), key=lambda item: item[1].moving):
+    values = vars(obj)
+    for name, p in _check_order(type(obj)):
         p.check(owner, name, values[name], values, error)
+
+
+@functools.cache
+def _check_order(cls: type) -> tuple[tuple[str, Param], ...]:
+    return tuple(sorted(params_of(cls).items(), key=lambda item: item[1].moving))
 
 
 def _is_int(value: Any) -> bool:
