@@ -62,6 +62,7 @@ class Param:
         return f"{self.doc}{unit}" + (f"; one of {', '.join(self.choices)}" if self.choices else "")
 
     def range_text(self) -> str:
+        """The allowed range as people read it: ``(0, 10]``, ``[0, publish_rate]``."""
         low, high = _text(self.low, -math.inf), _text(self.high, math.inf)
         return f"{'(' if self.low_open else '['}{low}, {high}{')' if self.high_open else ']'}"
 
