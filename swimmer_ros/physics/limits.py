@@ -7,14 +7,13 @@ in-range exponential with a large exponent can ask for ~1000 rad at the tail).
 from __future__ import annotations
 
 import math
-import numbers
 from collections.abc import Sequence
-from dataclasses import dataclass, field, fields
+from dataclasses import dataclass, fields
 
 import numpy as np
 
-from swimmer_ros.errors import ParameterError, check_range
 from swimmer_ros.gaits.coefficients import GaitCoefficients
+from swimmer_ros.params_spec import check_params, param
 
 MAX_JOINT_ANGLE = 2.0                    # [rad] default limit, ~115 degrees
 MAX_JOINT_ANGLE_RANGE = (0.0, math.pi)   # [rad] (open at 0): beyond pi two links overlap
@@ -32,8 +31,8 @@ _ABSURD_BODY_LENGTHS_PER_S = 100.0  # cycle-mean speed [body lengths / s]
 
 
 def _limit(default: float, high: float, unit: str, doc: str) -> float:
-    """A limit field: in (0, high] [unit], or inf."""
-    return field(default=default, metadata={"range": (0.0, high), "unit": unit, "doc": doc})
+    """A limit field: in (0, high] [unit], or inf (no limit)."""
+    return param(default, doc, unit, low=0.0, high=high, low_open=True, unlimited=True)
 
 
 @dataclass(frozen=True)
@@ -56,14 +55,9 @@ class JointLimits:
     max_joint_power: float = _limit(10.0, 1e5, "W", "largest |joint power| (thesis: 10 W)")
 
     def __post_init__(self) -> None:
+        check_params(self)
         for f in fields(self):
-            value, (_, high), unit = getattr(self, f.name), f.metadata["range"], f.metadata["unit"]
-            if isinstance(value, bool) or not isinstance(value, numbers.Real):
-                raise ParameterError(f"JointLimits: {f.name}={value!r} is not a number; give one "
-                                     f"in (0, {high:g}] {unit}, or inf for no limit")
-            if value != math.inf:
-                check_range("JointLimits", f.name, value, 0.0, high, unit, low_open=True)
-            object.__setattr__(self, f.name, float(value))
+            object.__setattr__(self, f.name, float(getattr(self, f.name)))
 
 
 THESIS_LIMITS = JointLimits(*[math.inf] * len(fields(JointLimits)))
