@@ -13,7 +13,7 @@ CONSOLE_SCRIPTS = [
     "gait_generator = swimmer_ros.nodes.gait_generator:main",
     "speed_controller = swimmer_ros.nodes.speed_controller:main",
     "navigator = swimmer_ros.nodes.navigator:main",
-    "graph = swimmer_ros.nodes.graph:main",
+    "graph = swimmer_ros.nodes.single_process:main",
 ]
 
 # ROS 2 Kilted as PyPI wheels (rclpy 9.1); on a full ROS 2 install these come from the distro.

@@ -75,7 +75,7 @@ def _publisher(spec: list[dict]) -> None:
     import rclpy
     from rclpy.qos import QoSProfile
 
-    from swimmer_ros.nodes.recorder import message_class
+    from swimmer_ros.nodes.bag_nodes import message_class
     rclpy.init()
     node = rclpy.create_node("bench_publisher")
     pubs = [node.create_publisher(message_class(TYPES[t["kind"]]), t["name"],

@@ -57,7 +57,8 @@ from rclpy.parameter import Parameter
 from std_msgs.msg import Float64MultiArray
 from trajectory_msgs.msg import JointTrajectory
 
-from swimmer_ros.gaits.table import GaitTable, GaitTableError
+from swimmer_ros.gaits.errors import GaitTableError
+from swimmer_ros.gaits.table import GaitTable
 from swimmer_ros.nodes import qos
 from swimmer_ros.nodes.client import GraphClient
 from swimmer_ros.nodes.launching import GraphOptions, GraphProcesses

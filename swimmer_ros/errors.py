@@ -1,4 +1,8 @@
-"""One error base for the package; specific subclasses say which part refused what."""
+"""The error bases every package shares, and the range check that names field, value and range.
+
+Each package's own errors live in its ``errors.py`` (``physics``, ``gaits``, ``control``,
+``optimizers``, ``gait_optimization``, ``recording``, ``nodes``) and subclass these.
+"""
 import numbers
 
 
@@ -10,18 +14,6 @@ class ParameterError(SwimmerError, ValueError):
     """A parameter set was given a value outside its allowed range."""
 
 
-class GeometryParameterError(ParameterError):
-    """Swimmer geometry or fluid coefficients out of range."""
-
-
-class GaitParameterError(ParameterError):
-    """Gait parameters out of range."""
-
-
-class SimulationError(SwimmerError, RuntimeError):
-    """The simulation could not proceed (non-finite state, no steady state)."""
-
-
 def number(value: object) -> str:
     """A number as people read it (``0.2``, ``1e+300``, ``3``; numpy scalars too, whose repr is
     ``np.float64(0.2)``); anything else as its repr."""
@@ -30,10 +22,6 @@ def number(value: object) -> str:
     if isinstance(value, numbers.Integral):
         return str(int(value))
     return repr(float(value))
-
-
-class ClusterError(SwimmerError, RuntimeError):
-    """Workers or a scheduler were lost, refused, or made no progress within the timeout."""
 
 
 def check_range(owner: str, name: str, value: float, low: float, high: float,

@@ -20,8 +20,8 @@ import pytest
 
 from swimmer_ros.cli import exit_codes
 from swimmer_ros.cli.main import main
-from swimmer_ros.errors import ClusterError
 from swimmer_ros.optimizers import ProcessExecutor
+from swimmer_ros.optimizers.errors import ClusterError
 
 pytest.importorskip("distributed")
 

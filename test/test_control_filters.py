@@ -4,14 +4,8 @@ import math
 import numpy as np
 import pytest
 
-from swimmer_ros.control.filters import (
-    ControlInputError,
-    ControlParameterError,
-    CycleAverageFilter,
-    LowPassFilter,
-    RateLimiter,
-    StepClock,
-)
+from swimmer_ros.control.errors import ControlInputError, ControlParameterError
+from swimmer_ros.control.filters import CycleAverageFilter, LowPassFilter, RateLimiter, StepClock
 
 
 def test_step_clock_refuses_time_running_backwards():

@@ -6,13 +6,8 @@ import numpy as np
 import pytest
 
 from swimmer_ros.control.angles import angle_difference, wrap_angle
-from swimmer_ros.control.filters import ControlInputError, ControlParameterError
-from swimmer_ros.control.navigator import (
-    Mission,
-    MissionError,
-    Navigator,
-    NavigatorGains,
-)
+from swimmer_ros.control.errors import ControlInputError, ControlParameterError, MissionError
+from swimmer_ros.control.navigator import Mission, Navigator, NavigatorGains
 
 DT = 0.02  # s
 TURN_GAIN = 2.5  # rad/s per rad of joint offset: psi' = -TURN_GAIN * gamma (gamma_sign = +1 convention)

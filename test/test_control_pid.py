@@ -4,7 +4,7 @@ import math
 import numpy as np
 import pytest
 
-from swimmer_ros.control.filters import ControlInputError, ControlParameterError
+from swimmer_ros.control.errors import ControlInputError, ControlParameterError
 from swimmer_ros.control.pid import Pid, PidGains
 from swimmer_ros.control.speed import (
     FrequencyMap,

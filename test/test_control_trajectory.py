@@ -4,7 +4,8 @@ import math
 import numpy as np
 import pytest
 
-from swimmer_ros.control.trajectory import Trajectory, TrajectoryError, TrajectoryFollower
+from swimmer_ros.control.errors import TrajectoryError
+from swimmer_ros.control.trajectory import Trajectory, TrajectoryFollower
 
 N = 3
 W = 2.0 * math.pi * 0.8   # rad/s

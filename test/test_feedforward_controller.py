@@ -8,7 +8,7 @@ import math
 import numpy as np
 import pytest
 
-from swimmer_ros.control.filters import ControlParameterError
+from swimmer_ros.control.errors import ControlParameterError
 from swimmer_ros.control.gait_generator import GaitGenerator
 from swimmer_ros.control.pid import Pid, PidGains
 from swimmer_ros.control.speed import (
@@ -18,7 +18,8 @@ from swimmer_ros.control.speed import (
     ThesisSpeedController,
     make_speed_controller,
 )
-from swimmer_ros.gaits.table import GaitTable, GaitTableError
+from swimmer_ros.gaits.errors import GaitTableError
+from swimmer_ros.gaits.table import GaitTable
 
 NJ = 9
 

@@ -10,9 +10,9 @@ from swimmer_ros.gait_optimization.objectives import (
     AccelerationObjective,
     EfficiencyObjective,
     infeasible_counts,
-    make_objective,
     shortfall_penalty,
 )
+from swimmer_ros.gait_optimization.runs import make_objective
 from swimmer_ros.physics.evaluate import (
     STEADY_COLUMNS,
     maneuver_metrics,

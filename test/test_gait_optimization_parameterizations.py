@@ -4,12 +4,8 @@ import math
 import numpy as np
 import pytest
 
-from swimmer_ros.gait_optimization.parameterizations import (
-    PARAMETERIZATIONS,
-    ParameterisationError,
-    ga_bits,
-    get_parameterization,
-)
+from swimmer_ros.gait_optimization.errors import ParameterizationError
+from swimmer_ros.gait_optimization.parameterizations import PARAMETERIZATIONS, ga_bits, get_parameterization
 from swimmer_ros.physics.params import SwimmerParams
 
 DIMS = {"exponential": 4, "fourier": 28, "fourier-wave": 19, "flapping": 16, "spline-ap": 11,
@@ -73,12 +69,12 @@ def test_points_outside_the_bounds_or_of_the_wrong_shape_are_refused():
     space = get_parameterization("spline-a")
     x = random_points(space, 1)[0]
     x[5] = 3.5
-    with pytest.raises(ParameterisationError, match=r"wavelength=3.5 is outside \[0.2, 3\]"):
+    with pytest.raises(ParameterizationError, match=r"wavelength=3.5 is outside \[0.2, 3\]"):
         space.gait(x)
-    with pytest.raises(ParameterisationError, match=r"shape \(n, 7\)"):
+    with pytest.raises(ParameterizationError, match=r"shape \(n, 7\)"):
         space.batch(np.zeros((2, 6)), SwimmerParams())
-    with pytest.raises(ParameterisationError, match="not one of"):
+    with pytest.raises(ParameterizationError, match="not one of"):
         get_parameterization("chebyshev")
-    with pytest.raises(ParameterisationError, match="needs a 'spline' gait"):
+    with pytest.raises(ParameterizationError, match="needs a 'spline' gait"):
         space.vector(get_parameterization("acceleration").gait(random_points(
             get_parameterization("acceleration"), 1)[0]))

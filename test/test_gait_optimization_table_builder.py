@@ -5,8 +5,9 @@ import numpy as np
 import pytest
 
 from swimmer_ros.gait_optimization.table_builder import build_table
+from swimmer_ros.gaits.errors import GaitTableError
 from swimmer_ros.gaits.families import Acceleration, SplineA
-from swimmer_ros.gaits.table import GaitTable, GaitTableError
+from swimmer_ros.gaits.table import GaitTable
 from swimmer_ros.physics.params import SwimmerParams
 
 

@@ -3,7 +3,8 @@ import numpy as np
 import pytest
 import yaml
 
-from swimmer_ros.gaits.table import GaitTable, GaitTableError
+from swimmer_ros.gaits.errors import GaitTableError
+from swimmer_ros.gaits.table import GaitTable
 
 
 def _table(**changes):

@@ -5,7 +5,6 @@ import re
 import numpy as np
 import pytest
 
-from swimmer_ros.errors import GaitParameterError
 from swimmer_ros.gaits import (
     GAIT_FAMILIES,
     Acceleration,
@@ -19,7 +18,8 @@ from swimmer_ros.gaits import (
     SplineAP,
     gait_from_dict,
 )
-from swimmer_ros.physics import _kernel
+from swimmer_ros.gaits.errors import GaitParameterError
+from swimmer_ros.gaits.kernel import ramp
 from swimmer_ros.physics.params import SwimmerParams
 
 PARAMS = SwimmerParams()
@@ -67,12 +67,12 @@ def test_round_trip_through_plain_data(gait):
 
 def test_ramp_starts_at_rest_and_is_c2():
     for t_ramp in (0.3, 1.0):
-        assert _kernel.ramp(0.0, t_ramp) == (0.0, 0.0, 0.0)
-        assert _kernel.ramp(t_ramp, t_ramp) == (1.0, 0.0, 0.0)
+        assert ramp(0.0, t_ramp) == (0.0, 0.0, 0.0)
+        assert ramp(t_ramp, t_ramp) == (1.0, 0.0, 0.0)
         for t in (1e-9, t_ramp - 1e-9):
-            r, dr, ddr = _kernel.ramp(t, t_ramp)
+            r, dr, ddr = ramp(t, t_ramp)
             assert abs(dr) < 1e-5 and abs(ddr) < 1e-5
-        r, dr, ddr = _kernel.ramp(0.5 * t_ramp, t_ramp)
+        r, dr, ddr = ramp(0.5 * t_ramp, t_ramp)
         assert r == pytest.approx(0.5) and dr > 0
     # The whole body starts straight and at rest, joint accelerations included.
     q = EXAMPLES[2].coefficients(PARAMS).joints(0.0)

@@ -13,14 +13,9 @@ import pytest
 
 from swimmer_ros.errors import ParameterError, check_range, number
 from swimmer_ros.nodes import isolation
-from swimmer_ros.nodes.isolation import (
-    DomainClaim,
-    IsolationError,
-    claim_free_domain,
-    domain_in_use,
-    graph_environment,
-)
-from swimmer_ros.nodes.launching import GraphOptions, GraphProcesses, LaunchError, NodeEvent
+from swimmer_ros.nodes.errors import IsolationError, LaunchError
+from swimmer_ros.nodes.isolation import DomainClaim, claim_free_domain, domain_in_use, graph_environment
+from swimmer_ros.nodes.launching import GraphOptions, GraphProcesses, NodeEvent
 from swimmer_ros.nodes.launching import parameter_files as launch_files
 
 rclpy = pytest.importorskip("rclpy")

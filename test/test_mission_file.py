@@ -1,8 +1,8 @@
 """Mission files: the default mission loads; malformed ones are refused naming the problem."""
 import pytest
 
+from swimmer_ros.control.errors import MissionError
 from swimmer_ros.control.mission_file import load_mission, mission_from_dict, mission_to_dict
-from swimmer_ros.control.navigator import MissionError
 from swimmer_ros.resources import config_path
 
 

@@ -3,7 +3,8 @@ checkpoint contract across restarts and part-told generations."""
 import numpy as np
 import pytest
 
-from swimmer_ros.optimizers import Bounds, OptimizerParameterError, make_optimizer, run
+from swimmer_ros.optimizers import Bounds, make_optimizer, run
+from swimmer_ros.optimizers.errors import OptimizerParameterError
 
 RASTRIGIN_BOX = Bounds([-5.12] * 4, [5.12] * 4)
 

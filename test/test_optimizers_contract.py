@@ -5,13 +5,13 @@ import pytest
 from swimmer_ros.errors import ParameterError
 from swimmer_ros.optimizers import (
     Bounds,
-    OptimizerParameterError,
     available_optimizers,
     load_checkpoint,
     make_optimizer,
     run,
     save_checkpoint,
 )
+from swimmer_ros.optimizers.errors import OptimizerParameterError
 
 ALGORITHMS = available_optimizers()
 BOX = Bounds([-5.0, -5.0, 0.2, 1.0], [5.0, 5.0, 3.0, 5.0], names=("a", "b", "wavelength", "T"))

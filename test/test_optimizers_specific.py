@@ -6,7 +6,6 @@ from swimmer_ros.optimizers import (
     Bounds,
     DaskExecutor,
     GAOptions,
-    OptimizerParameterError,
     ProcessExecutor,
     PSOOptions,
     SerialExecutor,
@@ -14,6 +13,7 @@ from swimmer_ros.optimizers import (
     make_optimizer,
     run,
 )
+from swimmer_ros.optimizers.errors import OptimizerParameterError
 from swimmer_ros.optimizers.executors import split_population
 from swimmer_ros.optimizers.ga import crossover, decode, encode, mutate, select_couples
 from swimmer_ros.optimizers.pso import reflect, update_velocity

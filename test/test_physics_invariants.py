@@ -188,6 +188,6 @@ def test_advance_is_the_same_arithmetic_as_repeated_steps():
 
 
 def test_advance_refuses_motion_of_the_wrong_shape():
-    from swimmer_ros.errors import SimulationError
+    from swimmer_ros.physics.errors import SimulationError
     with pytest.raises(SimulationError, match="expected"):
         Swimmer(PARAMS).advance(0.01, 3, lambda t: np.zeros((3, PARAMS.n_joints)))

@@ -20,6 +20,7 @@ from rosbags.rosbag2 import Reader as RosbagsReader
 from rosbags.typesys import Stores, get_typestore
 from test_recording_roundtrip import stored_log_times
 
+from swimmer_ros.nodes.bag_options import RecordOptions
 from swimmer_ros.recording import (
     BagWriter,
     MessageDefinitions,
@@ -54,7 +55,7 @@ def _publisher_main(phases):
     """Publish each phase's topics at their rates, once every publisher has a subscriber."""
     from rclpy.qos import QoSProfile, ReliabilityPolicy
 
-    from swimmer_ros.nodes.recorder import message_class
+    from swimmer_ros.nodes.bag_nodes import message_class
     rclpy.init()
     node = rclpy.create_node("test_publisher")
     for phase in phases:
@@ -215,8 +216,8 @@ def test_topics_without_definitions_are_reported(tmp_path):
         empty.mkdir()
         writer = BagWriter(tmp_path / "bag", definitions=MessageDefinitions([empty]))
         with pytest.raises(RecordingOptionError, match="not both"):
-            RecorderNode(writer, ["/x"], all_topics=True, context=context)
-        recorder = RecorderNode(writer, ["/x"], context=context)
+            RecordOptions(topics=["/x"], all_topics=True)
+        recorder = RecorderNode(writer, RecordOptions(topics=["/x"]), context=context)
         talker = rclpy.create_node("talker", context=context)
         talker.create_publisher(String, "/x", 10)
         executor = SingleThreadedExecutor(context=context)
@@ -344,7 +345,7 @@ def test_recorder_resubscribes_when_a_publisher_it_cannot_match_appears(tmp_path
     rclpy.init()
     try:
         writer = BagWriter(tmp_path / "bag")
-        recorder = RecorderNode(writer, ["/goal"], polling_interval_s=0.05)
+        recorder = RecorderNode(writer, RecordOptions(topics=["/goal"], polling_interval_s=0.05))
         node = rclpy.create_node("resubscribe_publishers")
         executor = SingleThreadedExecutor()
         executor.add_node(recorder)

@@ -15,9 +15,11 @@ rclpy = pytest.importorskip("rclpy")
 from rclpy.node import Node  # noqa: E402
 from rclpy.parameter import Parameter  # noqa: E402
 
-from swimmer_ros.control.trajectory import Trajectory, TrajectoryError  # noqa: E402
+from swimmer_ros.control.errors import TrajectoryError  # noqa: E402
+from swimmer_ros.control.trajectory import Trajectory  # noqa: E402
 from swimmer_ros.errors import ParameterError, check_range  # noqa: E402
 from swimmer_ros.nodes import conversions as conv  # noqa: E402
+from swimmer_ros.nodes.launching import node_module  # noqa: E402
 from swimmer_ros.nodes.parameters import ParameterBinding, Spec, build_dataclass  # noqa: E402
 from swimmer_ros.physics.params import SwimmerParams  # noqa: E402
 from swimmer_ros.physics.simulator import Swimmer  # noqa: E402
@@ -156,7 +158,7 @@ def test_every_node_has_a_console_script_and_a_main():
     entries = dict(s.replace(" ", "").split("=") for s in scripts)
     for name in ("plant", "gait_generator", "speed_controller", "navigator", "graph"):
         module, func = entries[name].split(":")
-        assert module == f"swimmer_ros.nodes.{name}"
+        assert module == node_module(name)
         assert callable(getattr(importlib.import_module(module), func))
     assert (ROOT / "launch" / "swimmer.launch.py").is_file()
     assert (ROOT / "config" / "nodes.yaml").is_file()

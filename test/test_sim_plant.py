@@ -2,8 +2,9 @@
 import numpy as np
 import pytest
 
-from swimmer_ros.control.trajectory import Trajectory, TrajectoryError
-from swimmer_ros.errors import SimulationError
+from swimmer_ros.control.errors import TrajectoryError
+from swimmer_ros.control.trajectory import Trajectory
+from swimmer_ros.physics.errors import SimulationError
 from swimmer_ros.physics.params import SwimmerParams
 from swimmer_ros.sim.plant import Limits, PlantCore
 

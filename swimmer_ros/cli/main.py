@@ -15,7 +15,8 @@ from collections.abc import Sequence
 
 from swimmer_ros import __version__
 from swimmer_ros.cli import exit_codes
-from swimmer_ros.errors import ClusterError, SwimmerError
+from swimmer_ros.errors import SwimmerError
+from swimmer_ros.optimizers.errors import ClusterError
 
 _DESCRIPTION = ("swimmer_ros: simulate, optimize and control a multi-link anguilliform swimmer "
                 "(thesis models, optimizers, controllers, ROS 2 graph, MCAP recording).")

@@ -15,11 +15,12 @@ from swimmer_ros.cli._run_options import (
     progress_bar,
     sigterm_as_interrupt,
 )
-from swimmer_ros.errors import ClusterError, ParameterError, SwimmerError
+from swimmer_ros.errors import ParameterError, SwimmerError
 from swimmer_ros.gait_optimization.objectives import MANEUVERS, OBJECTIVES, WORK_MODES
 from swimmer_ros.gait_optimization.parameterizations import PARAMETERIZATIONS
 from swimmer_ros.gait_optimization.runs import GAIT, HISTORY, PLOT, RunSpec, optimize
 from swimmer_ros.optimizers import available_optimizers
+from swimmer_ros.optimizers.errors import ClusterError
 
 NAME = "optimize"
 HELP = ("Optimize a gait (efficiency at a desired speed, or acceleration from rest) and write "

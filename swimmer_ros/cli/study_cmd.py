@@ -17,7 +17,7 @@ from swimmer_ros.cli._run_options import (
     progress_bar,
     sigterm_as_interrupt,
 )
-from swimmer_ros.errors import ClusterError, SwimmerError
+from swimmer_ros.errors import SwimmerError
 from swimmer_ros.gait_optimization.distributed import run_on_cluster
 from swimmer_ros.gait_optimization.objectives import WORK_MODES
 from swimmer_ros.gait_optimization.studies import (
@@ -29,6 +29,7 @@ from swimmer_ros.gait_optimization.studies import (
     study_runs,
 )
 from swimmer_ros.optimizers import cluster
+from swimmer_ros.optimizers.errors import ClusterError
 
 NAME = "study"
 HELP = ("Run the thesis's studies (algorithms, parameterizations, efficiency, acceleration, or "

@@ -14,20 +14,9 @@ time ``t`` [s], deterministic, with ``reset()``, so ROS nodes and the
 in-process simulator wrap the same objects.
 """
 from swimmer_ros.control.angles import angle_difference, wrap_angle
-from swimmer_ros.control.filters import (
-    ControlInputError,
-    ControlParameterError,
-    CycleAverageFilter,
-    LowPassFilter,
-    RateLimiter,
-)
-from swimmer_ros.control.navigator import (
-    Mission,
-    MissionError,
-    Navigator,
-    NavigatorGains,
-    NavigatorOutput,
-)
+from swimmer_ros.control.errors import ControlInputError, ControlParameterError, MissionError
+from swimmer_ros.control.filters import CycleAverageFilter, LowPassFilter, RateLimiter
+from swimmer_ros.control.navigator import Mission, Navigator, NavigatorGains, NavigatorOutput
 from swimmer_ros.control.pid import Pid, PidGains, PidOutput
 from swimmer_ros.control.speed import (
     CONTROLLERS,

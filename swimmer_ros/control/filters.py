@@ -15,7 +15,8 @@ import math
 
 import numpy as np
 
-from swimmer_ros.errors import ParameterError, SwimmerError, check_range
+from swimmer_ros.control.errors import ControlInputError, ControlParameterError
+from swimmer_ros.errors import check_range
 
 __all__ = [
     "ControlInputError",
@@ -27,14 +28,6 @@ __all__ = [
     "finite_array",
     "require_finite",
 ]
-
-
-class ControlParameterError(ParameterError):
-    """A controller, filter or mission parameter is out of range."""
-
-
-class ControlInputError(SwimmerError, ValueError):
-    """A controller was given a non-finite input, or a time earlier than the previous one."""
 
 
 def require_finite(owner: str, name: str, value: float) -> float:

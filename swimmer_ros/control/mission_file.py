@@ -6,7 +6,8 @@ from pathlib import Path
 
 import numpy as np
 
-from swimmer_ros.control.navigator import Mission, MissionError
+from swimmer_ros.control.errors import MissionError
+from swimmer_ros.control.navigator import Mission
 from swimmer_ros.yaml_io import load_yaml
 
 _KEYS = ("waypoints", "speeds", "acceptance_radius")

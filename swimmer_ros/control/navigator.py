@@ -52,12 +52,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from swimmer_ros.control.angles import angle_difference
-from swimmer_ros.control.filters import (
-    ControlParameterError,
-    StepClock,
-    finite_array,
-    require_finite,
-)
+from swimmer_ros.control.errors import ControlParameterError, MissionError
+from swimmer_ros.control.filters import StepClock, finite_array, require_finite
 from swimmer_ros.errors import check_range
 
 __all__ = ["TURNING", "Mission", "MissionError", "Navigator", "NavigatorGains", "NavigatorOutput"]
@@ -65,10 +61,6 @@ __all__ = ["TURNING", "Mission", "MissionError", "Navigator", "NavigatorGains", 
 _MIN_SEGMENT = 1e-6  # m; consecutive waypoints closer than this count as duplicates
 _MIN_LEAD = 1e-9     # m; below this the virtual swimmer is "on" the swimmer
 TURNING = ("anticipate", "thesis")  # NavigatorGains.turning: R* scheduled with speed, or fixed
-
-
-class MissionError(ControlParameterError):
-    """A mission's waypoints, speeds or tolerance are malformed."""
 
 
 @dataclass(frozen=True, eq=False)

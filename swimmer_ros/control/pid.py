@@ -28,12 +28,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from swimmer_ros.control.filters import (
-    ControlParameterError,
-    LowPassFilter,
-    StepClock,
-    require_finite,
-)
+from swimmer_ros.control.errors import ControlParameterError
+from swimmer_ros.control.filters import LowPassFilter, StepClock, require_finite
 from swimmer_ros.errors import check_range
 
 __all__ = ["Pid", "PidGains", "PidOutput"]

@@ -29,14 +29,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from swimmer_ros.control.filters import (
-    ControlInputError,
-    ControlParameterError,
-    LowPassFilter,
-    RateLimiter,
-    finite_array,
-    require_finite,
-)
+from swimmer_ros.control.errors import ControlInputError, ControlParameterError
+from swimmer_ros.control.filters import LowPassFilter, RateLimiter, finite_array, require_finite
 from swimmer_ros.control.pid import Pid, PidGains
 from swimmer_ros.errors import check_range
 from swimmer_ros.gaits.table import GaitTable

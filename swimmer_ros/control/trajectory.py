@@ -31,15 +31,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from swimmer_ros.errors import SwimmerError
+from swimmer_ros.control.errors import TrajectoryError
 
 __all__ = ["Trajectory", "TrajectoryError", "TrajectoryFollower"]
 
 _EPS = 1e-9  # s; points closer than this to the switch time count as already reached
-
-
-class TrajectoryError(SwimmerError, ValueError):
-    """A joint trajectory is malformed, or has nothing left to execute."""
 
 
 def _matrix(name: str, values: object, k: int, n: int | None) -> np.ndarray:

@@ -25,11 +25,12 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 
 from swimmer_ros.control.gait_generator import GaitGenerator, GaitGeneratorParams
-from swimmer_ros.errors import SimulationError, check_range
+from swimmer_ros.errors import check_range
 from swimmer_ros.gait_optimization.objectives import INFEASIBLE_FITNESS, PENALTY, POWER_LIMIT, _space
 from swimmer_ros.gait_optimization.parameterizations import Parameterization
 from swimmer_ros.gaits.families import JOINT_AMPLITUDE_RANGE, Braking
 from swimmer_ros.gaits.table import GaitTable
+from swimmer_ros.physics.errors import SimulationError
 from swimmer_ros.physics.params import SwimmerParams
 from swimmer_ros.physics.simulator import Swimmer
 from swimmer_ros.resources import config_path

@@ -201,23 +201,3 @@ class AccelerationObjective:
 OBJECTIVES = ("efficiency", "acceleration", "braking")
 MANEUVERS = ("acceleration", "braking")
 """Objectives with a parameterization of their own (of the same name)."""
-
-
-def make_objective(objective: str, parameterization: str, *, desired_speed: float | None = None,
-                   work: str = "absolute", params: SwimmerParams = SwimmerParams(),
-                   settings: SimSettings = SimSettings()):
-    """Build an objective by name; efficiency needs ``desired_speed``, braking takes it as the
-    speed it brakes from."""
-    if objective == "efficiency":
-        if desired_speed is None:
-            raise ParameterError("the efficiency objective needs a desired speed")
-        return EfficiencyObjective(parameterization, float(desired_speed), work, params, settings)
-    if objective == "acceleration":
-        return AccelerationObjective(params, settings.steps_per_cycle, parameterization)
-    if objective == "braking":
-        from swimmer_ros.gait_optimization.braking import BrakingObjective  # it imports this module
-        if desired_speed is None:
-            raise ParameterError("the braking objective needs the speed it brakes from")
-        return BrakingObjective(float(desired_speed), params=params,
-                                parameterization=parameterization)
-    raise ParameterError(f"objective={objective!r} is not one of {', '.join(OBJECTIVES)}")

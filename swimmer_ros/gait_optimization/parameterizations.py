@@ -28,7 +28,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from swimmer_ros.errors import SwimmerError
+from swimmer_ros.gait_optimization.errors import ParameterizationError
 from swimmer_ros.gaits.coefficients import GaitCoefficients
 from swimmer_ros.gaits.families import (
     JOINT_AMPLITUDE_RANGE,
@@ -60,10 +60,6 @@ EFFICIENCY_RAMP = 1.0        # [s] start ramp of the efficiency gaits (the gaits
 BRAKE_PERIOD_RANGE = (1.0, 1.25)   # [s] the speed feedback averages over one period: a slow
 #                                    braking gait would blind the controller while it brakes
 EXPONENTIAL_BOUNDS = {"exponent": (0.0, 10.0), "amplitude": (0.0, 0.5)}   # (3.3)
-
-
-class ParameterisationError(SwimmerError, ValueError):
-    """An unknown parameterization, or a vector or gait that does not fit one."""
 
 
 Batch = tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]
@@ -117,7 +113,7 @@ class Parameterization:
     def _check(self, x: np.ndarray) -> np.ndarray:
         x = np.asarray(x, dtype=np.float64)
         if x.ndim != 2 or x.shape[1] != self.dims:
-            raise ParameterisationError(
+            raise ParameterizationError(
                 f"{self.name}: expected points of shape (n, {self.dims}) ({', '.join(self.names)}), "
                 f"got {x.shape}")
         return x
@@ -140,14 +136,14 @@ class Parameterization:
         bad = np.flatnonzero((row < np.array(self.low)) | (row > np.array(self.high)))
         if bad.size:
             k = bad[0]
-            raise ParameterisationError(f"{self.name}: {self.names[k]}={float(row[k])!r} is outside "
+            raise ParameterizationError(f"{self.name}: {self.names[k]}={float(row[k])!r} is outside "
                                         f"[{self.low[k]:g}, {self.high[k]:g}]")
         return self._gait(row)
 
     def vector(self, gait: Gait) -> np.ndarray:
         """Inverse of ``gait``: the (d,) point of a gait of this family."""
         if gait.name != self.gait_family:
-            raise ParameterisationError(f"{self.name}: needs a {self.gait_family!r} gait, got "
+            raise ParameterizationError(f"{self.name}: needs a {self.gait_family!r} gait, got "
                                         f"{gait.name!r}")
         return np.array(self._vector(gait), dtype=np.float64)
 
@@ -321,7 +317,7 @@ def get_parameterization(name: str, params: SwimmerParams = SwimmerParams()) -> 
     try:
         factory = _FACTORIES[name]
     except KeyError:
-        raise ParameterisationError(f"parameterization={name!r} is not one of "
+        raise ParameterizationError(f"parameterization={name!r} is not one of "
                                     f"{', '.join(PARAMETERIZATIONS)}") from None
     return factory(params)
 

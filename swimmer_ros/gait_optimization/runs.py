@@ -32,6 +32,8 @@ import yaml
 from swimmer_ros import __version__
 from swimmer_ros.errors import ParameterError, SwimmerError, check_range
 from swimmer_ros.gait_optimization import plots
+from swimmer_ros.gait_optimization.braking import BrakingObjective
+from swimmer_ros.gait_optimization.errors import RunError
 from swimmer_ros.gait_optimization.objectives import (
     FAILED_FITNESS,
     INFEASIBLE_FITNESS,
@@ -41,7 +43,6 @@ from swimmer_ros.gait_optimization.objectives import (
     AccelerationObjective,
     EfficiencyObjective,
     infeasible_counts,
-    make_objective,
 )
 from swimmer_ros.gait_optimization.parameterizations import PARAMETERIZATIONS, ga_bits
 from swimmer_ros.gaits.families import Gait
@@ -56,6 +57,7 @@ from swimmer_ros.optimizers import (
     save_checkpoint,
 )
 from swimmer_ros.physics.evaluate import STEADY_MODES, SimSettings, steady_state_dicts
+from swimmer_ros.physics.params import SwimmerParams
 
 CHECKPOINT_EVERY = 10   # iterations between checkpoints
 # The penalty (eq. 3.2) leaves an optimum a hair below V_d (1e-5 m/s short costs 1 in
@@ -65,8 +67,23 @@ SPEC, CHECKPOINT, ELAPSED, HISTORY, PLOT, GAIT = (
     "spec.json", "checkpoint.pkl", "elapsed.json", "history.json", "convergence.png", "gait.yaml")
 
 
-class RunError(SwimmerError):
-    """A run directory or specification that cannot be used as asked."""
+def make_objective(objective: str, parameterization: str, *, desired_speed: float | None = None,
+                   work: str = "absolute", params: SwimmerParams = SwimmerParams(),
+                   settings: SimSettings = SimSettings()):
+    """Build an objective by name; efficiency needs ``desired_speed``, braking takes it as the
+    speed it brakes from."""
+    if objective == "efficiency":
+        if desired_speed is None:
+            raise ParameterError("the efficiency objective needs a desired speed")
+        return EfficiencyObjective(parameterization, float(desired_speed), work, params, settings)
+    if objective == "acceleration":
+        return AccelerationObjective(params, settings.steps_per_cycle, parameterization)
+    if objective == "braking":
+        if desired_speed is None:
+            raise ParameterError("the braking objective needs the speed it brakes from")
+        return BrakingObjective(float(desired_speed), params=params,
+                                parameterization=parameterization)
+    raise ParameterError(f"objective={objective!r} is not one of {', '.join(OBJECTIVES)}")
 
 
 @dataclass(frozen=True)

@@ -39,8 +39,9 @@ import numpy as np
 from swimmer_ros import __version__
 from swimmer_ros.gait_optimization.braking import with_brake
 from swimmer_ros.gait_optimization.runs import HISTORY, read_history
+from swimmer_ros.gaits.errors import GaitTableError
 from swimmer_ros.gaits.families import JOINT_AMPLITUDE_RANGE, gait_from_dict
-from swimmer_ros.gaits.table import GaitTable, GaitTableError
+from swimmer_ros.gaits.table import GaitTable
 from swimmer_ros.physics.params import SwimmerParams
 
 FREQUENCY_LIMIT = 1.0      # [Hz], T >= 1 s (3.3)

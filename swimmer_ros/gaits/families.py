@@ -19,8 +19,9 @@ from typing import ClassVar
 
 import numpy as np
 
-from swimmer_ros.errors import GaitParameterError, check_range
+from swimmer_ros.errors import check_range
 from swimmer_ros.gaits.coefficients import GaitCoefficients
+from swimmer_ros.gaits.errors import GaitParameterError
 from swimmer_ros.physics.params import SwimmerParams
 
 PERIOD_RANGE = (1.0, 5.0)            # [s] (3.3), (4.2)

@@ -25,15 +25,10 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from swimmer_ros.errors import ParameterError
+from swimmer_ros.gaits.errors import GaitTableError
 from swimmer_ros.gaits.families import JOINT_AMPLITUDE_RANGE, WAVELENGTH_RANGE, WAVENUMBER_RANGE
 from swimmer_ros.gaits.pchip import evaluate, pchip_coefficients
 from swimmer_ros.yaml_io import load_yaml
-
-
-class GaitTableError(ParameterError):
-    """A gait table is malformed or out of bounds."""
-
 
 PREFIX = "gait_table."
 _ARRAYS = ("set_points", "profiles", "wavelengths", "anchor_speeds", "feedforward_speeds",

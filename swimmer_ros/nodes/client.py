@@ -31,13 +31,10 @@ from swimmer_ros.control.navigator import Mission
 from swimmer_ros.errors import SwimmerError
 from swimmer_ros.nodes import conversions as conv
 from swimmer_ros.nodes import qos
+from swimmer_ros.nodes.errors import GraphUnavailable
 
 LATCHED = qos.LATCHED
 RELIABLE = qos.COMMAND
-
-
-class GraphUnavailable(SwimmerError, RuntimeError):
-    """No node of the graph answered in time."""
 
 
 @dataclass

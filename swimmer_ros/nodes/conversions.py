@@ -43,8 +43,9 @@ from std_msgs.msg import Float64, Float64MultiArray, MultiArrayDimension
 from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
 from visualization_msgs.msg import Marker, MarkerArray
 
+from swimmer_ros.control.errors import TrajectoryError
 from swimmer_ros.control.navigator import NavigatorOutput
-from swimmer_ros.control.trajectory import Trajectory, TrajectoryError
+from swimmer_ros.control.trajectory import Trajectory
 from swimmer_ros.physics.params import SwimmerParams
 
 if TYPE_CHECKING:   # the simulator's compiled kernel loads only in the plant

@@ -39,6 +39,7 @@ from swimmer_ros.errors import ParameterError, SwimmerError, check_range
 from swimmer_ros.gaits.table import GaitTable
 from swimmer_ros.nodes import conversions as conv
 from swimmer_ros.nodes import qos
+from swimmer_ros.nodes.graph import run_nodes
 from swimmer_ros.nodes.parameters import (
     ParameterBinding,
     Spec,
@@ -202,7 +203,6 @@ class GaitGeneratorNode(Node):
 
 
 def main(args: list[str] | None = None) -> int:
-    from swimmer_ros.nodes.graph import run_nodes
     return run_nodes([GaitGeneratorNode], args)
 
 

@@ -1,5 +1,8 @@
 """Running nodes: one node per process (each node's ``main``) or several in one process.
 
+The runner knows no node: it is given node classes or factories. Each node's ``main`` hands
+it its own class; :mod:`swimmer_ros.nodes.single_process` hands it the swimmer's four.
+
 ``run_nodes([PlantNode, GaitGeneratorNode, ...], args)`` initializes rclpy with
 the command line (``--ros-args`` remapping, ``-p``, ``--params-file`` apply to
 every node; use ``-r <node>:__ns:=...`` style rules to target one), creates the
@@ -18,9 +21,6 @@ odometry -> trajectory latency against the Python ``SingleThreadedExecutor``
 (benchmarks/ros_bench.py measures both). ``SWIMMER_EXECUTOR=single`` selects
 the latter. Both are driven by ``spin_once`` with a timeout: the EventsExecutor's
 ``spin()`` never returned here (rclpy 9.1 wheels), not even on SIGTERM.
-
-``python -m swimmer_ros.nodes.graph [--ros-args ...]`` (console script
-``graph``) runs all four nodes of the swimmer in one process.
 """
 from __future__ import annotations
 
@@ -41,16 +41,6 @@ from rclpy.signals import SignalHandlerOptions
 from swimmer_ros.errors import SwimmerError
 
 NodeFactory = Callable[..., Node]   # called with parameter_overrides=[Parameter, ...]
-
-
-def node_classes() -> dict[str, type[Node]]:
-    """The swimmer's nodes by executable name, in start order."""
-    from swimmer_ros.nodes.gait_generator import GaitGeneratorNode
-    from swimmer_ros.nodes.navigator import NavigatorNode
-    from swimmer_ros.nodes.plant import PlantNode
-    from swimmer_ros.nodes.speed_controller import SpeedControllerNode
-    return {"plant": PlantNode, "gait_generator": GaitGeneratorNode,
-            "speed_controller": SpeedControllerNode, "navigator": NavigatorNode}
 
 
 EXECUTORS = ("events", "single")
@@ -153,11 +143,3 @@ def run_nodes(factories: Sequence[NodeFactory], args: Sequence[str] | None = Non
         stop.restore()
     return status
 
-
-def main(args: Sequence[str] | None = None) -> int:
-    """All four nodes in this process."""
-    return run_nodes(list(node_classes().values()), args)
-
-
-if __name__ == "__main__":
-    sys.exit(main(sys.argv))

@@ -21,7 +21,7 @@ import tempfile
 from collections.abc import Iterable, Mapping
 from pathlib import Path
 
-from swimmer_ros.errors import SwimmerError
+from swimmer_ros.nodes.errors import IsolationError
 from swimmer_ros.resources import config_path
 
 # 0 is everyone's default; above 101 Linux's ephemeral ports (32768+) overlap the mapping.
@@ -33,10 +33,6 @@ DISCOVERY_RANGES = ("LOCALHOST", "SUBNET")
 # graph (``swimmer status``, the other nodes' graph queries) within ~3 s.
 LEASE_PROFILE = "fastdds_lease.xml"
 _PROFILE_VARIABLES = ("FASTDDS_DEFAULT_PROFILES_FILE", "FASTRTPS_DEFAULT_PROFILES_FILE")
-
-
-class IsolationError(SwimmerError, RuntimeError):
-    """No free ROS domain id, or a domain id out of range."""
 
 
 def check_domain_id(domain_id: int) -> int:

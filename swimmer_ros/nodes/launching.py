@@ -36,15 +36,18 @@ from typing import IO, Any
 
 import yaml
 
-from swimmer_ros.errors import SwimmerError, check_range
+from swimmer_ros.errors import check_range
+from swimmer_ros.nodes.errors import LaunchError
 from swimmer_ros.nodes.isolation import graph_environment
 from swimmer_ros.resources import config_path
 
 NODE_NAMES = ("plant", "gait_generator", "speed_controller", "navigator")
+SINGLE_PROCESS = "graph"   # the executable running all of them in one process
 
 
-class LaunchError(SwimmerError, RuntimeError):
-    """A node could not be started, or exited while the graph was running."""
+def node_module(name: str) -> str:
+    """The module an executable (a node name, or ``graph``) runs with ``python -m``."""
+    return f"swimmer_ros.nodes.{'single_process' if name == SINGLE_PROCESS else name}"
 
 
 @dataclass(frozen=True)
@@ -54,7 +57,7 @@ class GraphOptions:
     to the overrides file; nodes to start; namespace ("" = none); log_dir for one
     <node>.log each (None: inherit this process's stdout/stderr); ros_args appended to
     every node's command line; single_process: all nodes in one process on one executor
-    (swimmer_ros.nodes.graph, named "graph"; ``nodes`` is then ignored); respawn a node
+    (swimmer_ros.nodes.single_process, named "graph"; ``nodes`` is then ignored); respawn a node
     that exits, respawn_delay [s] later; domain_id (None: the environment's ROS_DOMAIN_ID);
     network: discover over the network (default: this machine only)."""
 
@@ -95,7 +98,7 @@ class NodeEvent:
 
 def node_command(name: str, files: Sequence[Path], options: GraphOptions) -> list[str]:
     """The command line of one node."""
-    cmd = [sys.executable, "-m", f"swimmer_ros.nodes.{name}", "--ros-args"]
+    cmd = [sys.executable, "-m", node_module(name), "--ros-args"]
     for path in files:
         cmd += ["--params-file", str(path)]
     if options.namespace:
@@ -162,7 +165,7 @@ class GraphProcesses:
         self.environment = graph_environment(self.options.domain_id, self.options.network)
         if self.options.log_dir:
             Path(self.options.log_dir).mkdir(parents=True, exist_ok=True)
-        for name in ["graph"] if self.options.single_process else self.options.nodes:
+        for name in [SINGLE_PROCESS] if self.options.single_process else self.options.nodes:
             try:
                 self._spawn(name)
             except OSError as exc:

@@ -36,12 +36,13 @@ from rclpy.node import Node
 from std_msgs.msg import Float64
 from std_srvs.srv import Trigger
 
-from swimmer_ros.control.filters import ControlInputError
+from swimmer_ros.control.errors import ControlInputError
 from swimmer_ros.control.navigator import TURNING, Mission, Navigator, NavigatorGains
 from swimmer_ros.control.restarts import NavigationLoop
 from swimmer_ros.errors import ParameterError, SwimmerError, check_range
 from swimmer_ros.nodes import conversions as conv
 from swimmer_ros.nodes import qos
+from swimmer_ros.nodes.graph import run_nodes
 from swimmer_ros.nodes.parameters import ParameterBinding, Spec, build_dataclass, dataclass_specs
 from swimmer_ros.nodes.publisher_watch import watch_publishers
 from swimmer_ros.nodes.time_jumps import on_time_going_back
@@ -241,7 +242,6 @@ class NavigatorNode(Node):
 
 
 def main(args: list[str] | None = None) -> int:
-    from swimmer_ros.nodes.graph import run_nodes
     return run_nodes([NavigatorNode], args)
 
 

@@ -40,10 +40,11 @@ from std_srvs.srv import Trigger
 from trajectory_msgs.msg import JointTrajectory
 from visualization_msgs.msg import MarkerArray
 
-from swimmer_ros.control.trajectory import TrajectoryError
+from swimmer_ros.control.errors import TrajectoryError
 from swimmer_ros.errors import ParameterError, check_range
 from swimmer_ros.nodes import conversions as conv
 from swimmer_ros.nodes import qos
+from swimmer_ros.nodes.graph import run_nodes
 from swimmer_ros.nodes.parameters import ParameterBinding, Spec, build_dataclass, dataclass_specs
 from swimmer_ros.nodes.publisher_watch import watch_publishers
 from swimmer_ros.physics.limits import MAX_JOINT_ANGLE, MAX_JOINT_ANGLE_RANGE
@@ -312,7 +313,6 @@ class PlantNode(Node):
 
 
 def main(args: list[str] | None = None) -> int:
-    from swimmer_ros.nodes.graph import run_nodes
     return run_nodes([PlantNode], args)
 
 

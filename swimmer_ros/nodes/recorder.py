@@ -10,110 +10,29 @@ SIGINT and SIGTERM stop :func:`run_recorder`, which then finalizes the bag.
 """
 from __future__ import annotations
 
-import argparse
-import importlib
 import os
-import signal
 import sys
-import threading
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 from typing import Any
 
 import rclpy
-from rclpy.duration import Duration
-from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
+from rclpy.executors import SingleThreadedExecutor
 from rclpy.expand_topic_name import expand_topic_name
 from rclpy.node import Node
-from rclpy.qos import (
-    DurabilityPolicy,
-    HistoryPolicy,
-    LivelinessPolicy,
-    QoSProfile,
-    ReliabilityPolicy,
-)
 from rclpy.signals import SignalHandlerOptions
 from rclpy.subscription import MessageInfo, Subscription
 from rclpy.topic_or_service_is_hidden import topic_or_service_is_hidden
 
-from swimmer_ros.cli import record_cmd
+from swimmer_ros.nodes.bag_nodes import message_class, node_main, stop_on_signals
+from swimmer_ros.nodes.bag_options import RECORD_HELP, RecordOptions, add_record_arguments
+from swimmer_ros.nodes.qos import from_rclpy_qos, to_rclpy_qos
 from swimmer_ros.recording.bag import BagWriter
-from swimmer_ros.recording.errors import RecordingError, RecordingOptionError
+from swimmer_ros.recording.errors import RecordingError
 from swimmer_ros.recording.qos import QosProfile, request_profile
 
 # At most this many queued messages are taken per callback, so timers still run under load.
 _DRAIN_LIMIT = 1000
-_POLICIES = (("history", HistoryPolicy), ("reliability", ReliabilityPolicy),
-             ("durability", DurabilityPolicy), ("liveliness", LivelinessPolicy))
-
-
-def message_class(type_name: str) -> type:
-    """The Python class of ``pkg/msg/Type``; raises ``ImportError`` when it is not installed."""
-    package, _, name = type_name.rpartition("/")
-    package = package.split("/", 1)[0]
-    try:
-        return getattr(importlib.import_module(f"{package}.msg"), name)
-    except AttributeError:
-        raise ImportError(f"{package}.msg has no message {name}") from None
-
-
-def from_rclpy_qos(profile: QoSProfile) -> QosProfile:
-    """The core's copy of an rclpy QoS profile."""
-    return QosProfile(
-        **{field: enum(getattr(profile, field)).name.lower() for field, enum in _POLICIES},
-        depth=profile.depth,
-        deadline_ns=profile.deadline.nanoseconds, lifespan_ns=profile.lifespan.nanoseconds,
-        liveliness_lease_duration_ns=profile.liveliness_lease_duration.nanoseconds,
-        avoid_ros_namespace_conventions=profile.avoid_ros_namespace_conventions)
-
-
-def to_rclpy_qos(profile: QosProfile) -> QoSProfile:
-    """An rclpy QoS profile from the core's; unknown policies become the system default."""
-    def policy(field: str, enum: Any) -> Any:
-        member = enum.__members__.get(getattr(profile, field).upper())
-        return enum.SYSTEM_DEFAULT if member in (None, enum.UNKNOWN) else member
-
-    return QoSProfile(
-        **{field: policy(field, enum) for field, enum in _POLICIES}, depth=profile.depth,
-        deadline=Duration(nanoseconds=profile.deadline_ns),
-        lifespan=Duration(nanoseconds=profile.lifespan_ns),
-        liveliness_lease_duration=Duration(nanoseconds=profile.liveliness_lease_duration_ns),
-        avoid_ros_namespace_conventions=profile.avoid_ros_namespace_conventions)
-
-
-def check_options(topics: Sequence[str], all_topics: bool, queue_depth: int,
-                  polling_interval_s: float, flush_interval_s: float) -> None:
-    """Refuse named topics together with all topics (or neither) and out-of-range settings."""
-    if bool(topics) == all_topics:
-        raise RecordingOptionError("give either topics to record or --all, not both/neither")
-    if queue_depth < 1:
-        raise RecordingOptionError(f"queue_depth={queue_depth} must be at least 1")
-    for name, value in (("polling_interval", polling_interval_s),
-                        ("flush_interval", flush_interval_s)):
-        if not value > 0:
-            raise RecordingOptionError(f"{name}={value} s must be positive")
-
-
-def split_ros_args(argv: Sequence[str]) -> tuple[list[str], list[str]]:
-    """``(options, ros_args)``: what precedes ``--ros-args`` (program name dropped), and the
-    program name plus ``--ros-args ...`` for ``rclpy.init``. Unlike ``remove_ros_args`` this
-    keeps options such as ``--remap /a:=/b`` that look like legacy remapping rules.
-    """
-    argv = list(argv)
-    cut = argv.index("--ros-args") if "--ros-args" in argv else len(argv)
-    return argv[1:cut], argv[:1] + argv[cut:]
-
-
-def stop_on_signals() -> tuple[threading.Event, Callable[[], None]]:
-    """An event that SIGINT and SIGTERM set, and a function restoring the previous handlers."""
-    stop = threading.Event()
-    previous = {sig: signal.signal(sig, lambda *_: stop.set())
-                for sig in (signal.SIGINT, signal.SIGTERM)}
-
-    def restore() -> None:
-        for sig, handler in previous.items():
-            signal.signal(sig, handler)
-    return stop, restore
 
 
 class _TopicSink:
@@ -145,31 +64,23 @@ class RecorderNode(Node):
     """Subscribes to the chosen topics (or all) as raw CDR and writes them to ``writer``.
 
     :param writer: the bag; the caller closes it after destroying the node.
-    :param topics: topic names to record (relative names are expanded).
-    :param all_topics: record every topic, including those appearing later.
-    :param include_hidden: with ``all_topics``, also hidden topics.
-    :param queue_depth: subscription queue per topic [messages].
-    :param polling_interval_s: how often to look for topics [s].
-    :param flush_interval_s: how often to close the open chunk [s].
+    :param options: which topics, queue depth, polling and flush intervals (the writer's
+        options in it are :func:`run_recorder`'s, which made ``writer``).
     """
 
-    def __init__(self, writer: BagWriter, topics: Sequence[str] = (), *,
-                 all_topics: bool = False, include_hidden: bool = False,
-                 queue_depth: int = 1000, polling_interval_s: float = 0.1,
-                 flush_interval_s: float = 1.0, node_name: str = "swimmer_recorder",
-                 **node_kwargs: Any) -> None:
+    def __init__(self, writer: BagWriter, options: RecordOptions, *,
+                 node_name: str = "swimmer_recorder", **node_kwargs: Any) -> None:
         super().__init__(node_name, **node_kwargs)
-        check_options(topics, all_topics, queue_depth, polling_interval_s, flush_interval_s)
         self.writer = writer
         self._wanted = {expand_topic_name(t, self.get_name(), self.get_namespace())
-                        for t in topics}
-        self._all = all_topics
-        self._include_hidden = include_hidden
-        self._depth = queue_depth
+                        for t in options.topics}
+        self._all = options.all_topics
+        self._include_hidden = options.include_hidden
+        self._depth = options.queue_depth
         self._sinks: dict[str, _TopicSink] = {}
         self.unrecorded: dict[str, str] = {}
-        self.create_timer(polling_interval_s, self._discover)
-        self.create_timer(flush_interval_s, self.writer.flush)
+        self.create_timer(options.polling_interval_s, self._discover)
+        self.create_timer(options.flush_interval_s, self.writer.flush)
         self._discover()
 
     @property
@@ -254,23 +165,18 @@ def _default_output() -> str:
     return time.strftime("rosbag2_%Y_%m_%d-%H_%M_%S")
 
 
-def run_recorder(args: argparse.Namespace, ros_args: list[str] | None = None) -> int:
-    """Record as ``args`` say (see :mod:`swimmer_ros.cli.record_cmd`) until SIGINT/SIGTERM."""
-    check_options(args.topics, args.all, args.queue_depth, args.polling_interval / 1000.0,
-                  args.flush_interval)
-    max_duration = None if args.max_bag_duration is None else int(args.max_bag_duration * 1e9)
+def run_recorder(options: RecordOptions, ros_args: Sequence[str] | None = None) -> int:
+    """Record as ``options`` say until SIGINT/SIGTERM, then print what was recorded."""
+    max_duration = (None if options.max_bag_duration_s is None
+                    else int(options.max_bag_duration_s * 1e9))
     stop, restore = stop_on_signals()
     rclpy.init(args=ros_args, signal_handler_options=SignalHandlerOptions.NO)
     try:
-        with BagWriter(args.output or _default_output(), max_file_size=args.max_bag_size,
-                       max_file_duration_ns=max_duration, compression=args.compression,
-                       chunk_size=args.chunk_size,
+        with BagWriter(options.output or _default_output(), max_file_size=options.max_bag_size,
+                       max_file_duration_ns=max_duration, compression=options.compression,
+                       chunk_size=options.chunk_size,
                        ros_distro=os.environ.get("ROS_DISTRO", "")) as writer:
-            node = RecorderNode(writer, args.topics, all_topics=args.all,
-                                include_hidden=args.include_hidden_topics,
-                                queue_depth=args.queue_depth,
-                                polling_interval_s=args.polling_interval / 1000.0,
-                                flush_interval_s=args.flush_interval)
+            node = RecorderNode(writer, options)
             print(f"recording to {writer.directory}", file=sys.stderr, flush=True)
             executor = SingleThreadedExecutor()
             executor.add_node(node)
@@ -296,25 +202,11 @@ def run_recorder(args: argparse.Namespace, ros_args: list[str] | None = None) ->
     return 0
 
 
-def node_main(prog: str, command: Any, runner: Any, args: list[str] | None) -> int:
-    """A bag node's console entry point: the CLI command's options before ``--ros-args``,
-    ROS arguments after; a bad bag or option is one line on stderr and status 2."""
-    own, ros_args = split_ros_args(sys.argv if args is None else args)
-    parser = argparse.ArgumentParser(prog=prog, description=command.HELP)
-    command.add_arguments(parser)
-    options = parser.parse_args(own)
-    try:
-        return runner(options, ros_args=ros_args)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        return 130
-    except RecordingError as exc:
-        print(f"{prog}: error: {exc}", file=sys.stderr)
-        return 2
-
-
 def main(args: list[str] | None = None) -> int:
     """Console entry point (``ros2 run swimmer_ros recorder [options] [--ros-args ...]``)."""
-    return node_main("recorder", record_cmd, run_recorder, args)
+    return node_main("recorder", RECORD_HELP, add_record_arguments,
+                     lambda ns, ros_args: run_recorder(RecordOptions.from_args(ns), ros_args),
+                     args)
 
 
 if __name__ == "__main__":

@@ -9,7 +9,6 @@ runs in its own thread; the file is only read.
 """
 from __future__ import annotations
 
-import argparse
 import sys
 import threading
 import time
@@ -20,23 +19,16 @@ import rclpy
 from rclpy.duration import Duration
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
-from rclpy.qos import QoSProfile
 from rclpy.signals import SignalHandlerOptions
 from rosgraph_msgs.msg import Clock
 
-from swimmer_ros.cli import replay_cmd
-from swimmer_ros.nodes.recorder import (
-    message_class,
-    node_main,
-    stop_on_signals,
-    to_rclpy_qos,
-)
+from swimmer_ros.nodes import qos
+from swimmer_ros.nodes.bag_nodes import message_class, node_main, stop_on_signals
+from swimmer_ros.nodes.bag_options import REPLAY_HELP, ReplayOptions, add_replay_arguments
 from swimmer_ros.recording.errors import RecordingError, RecordingOptionError
 from swimmer_ros.recording.playback import CLOCK_TOPIC, PlaybackOptions, Player
 from swimmer_ros.recording.qos import playback_profile
 from swimmer_ros.recording.reader import RecordedMessage, RecordingReader
-
-CLOCK_QOS = QoSProfile(depth=1)  # reliable: matches reliable and best-effort subscribers
 
 
 class ReplayerNode(Node):
@@ -72,8 +64,8 @@ class ReplayerNode(Node):
             except ImportError as exc:
                 raise RecordingError(f"cannot replay {name}: {exc}") from None
             self._topic_pubs[name] = self.create_publisher(
-                cls, remap.get(name, name), to_rclpy_qos(playback_profile(info.offered_qos)))
-        self._clock_pub = (self.create_publisher(Clock, CLOCK_TOPIC, CLOCK_QOS)
+                cls, remap.get(name, name), qos.to_rclpy_qos(playback_profile(info.offered_qos)))
+        self._clock_pub = (self.create_publisher(Clock, CLOCK_TOPIC, qos.CLOCK)
                            if self.player.clock_source == "generated" else None)
         self._stop = threading.Event()
         self._thread = threading.Thread(target=self._play, name="replay", daemon=True)
@@ -123,20 +115,19 @@ class ReplayerNode(Node):
             pub.wait_for_all_acked(Duration(seconds=timeout_s))
 
 
-def run_replayer(args: argparse.Namespace, ros_args: list[str] | None = None) -> int:
-    """Replay as ``args`` say (see :mod:`swimmer_ros.cli.replay_cmd`)."""
-    options = PlaybackOptions(rate=args.rate, start_offset_s=args.start_offset, loop=args.loop,
-                              clock_hz=args.clock, delay_s=args.delay)
-    remap = replay_cmd.parse_remaps(args.remap)
-    with RecordingReader(args.bag, recover=args.recover) as reader:
+def run_replayer(options: ReplayOptions, ros_args: Sequence[str] | None = None) -> int:
+    """Replay as ``options`` say, until the end (or forever with ``loop``) or SIGINT/SIGTERM."""
+    o = options
+    with RecordingReader(o.bag, recover=o.recover) as reader:
         stop, restore = stop_on_signals()
         rclpy.init(args=ros_args, signal_handler_options=SignalHandlerOptions.NO)
         try:
-            node = ReplayerNode(reader, options, topics=args.topics, remap=remap,
-                                wait_for_subscribers_s=args.wait_for_subscribers)
-            if args.clock and node.player.clock_source == "recorded":
+            node = ReplayerNode(reader, o.playback, topics=o.topics, remap=o.remap,
+                                wait_for_subscribers_s=o.wait_for_subscribers_s)
+            if o.playback.clock_hz and node.player.clock_source == "recorded":
                 print(f"{CLOCK_TOPIC}: replaying the recorded clock (the rate "
-                      f"{args.clock:g} Hz applies to recordings without one)", file=sys.stderr)
+                      f"{o.playback.clock_hz:g} Hz applies to recordings without one)",
+                      file=sys.stderr)
             executor = SingleThreadedExecutor()
             executor.add_node(node)
             node.start()
@@ -144,8 +135,8 @@ def run_replayer(args: argparse.Namespace, ros_args: list[str] | None = None) ->
                 while not stop.is_set() and not node.done:
                     executor.spin_once(timeout_sec=0.05)
                 node.stop()
-                if args.wait_for_all_acked:
-                    node.wait_for_acked(args.wait_for_all_acked / 1000.0)
+                if o.wait_for_all_acked_s is not None:
+                    node.wait_for_acked(o.wait_for_all_acked_s)
             finally:
                 executor.shutdown()
                 node.destroy_node()
@@ -154,13 +145,15 @@ def run_replayer(args: argparse.Namespace, ros_args: list[str] | None = None) ->
             rclpy.try_shutdown()
         if node.error is not None:
             raise node.error
-        print(f"replayed {node.player.published} messages from {args.bag}", file=sys.stderr)
+        print(f"replayed {node.player.published} messages from {o.bag}", file=sys.stderr)
     return 0
 
 
 def main(args: list[str] | None = None) -> int:
     """Console entry point (``ros2 run swimmer_ros replayer FILE [options] [--ros-args ...]``)."""
-    return node_main("replayer", replay_cmd, run_replayer, args)
+    return node_main("replayer", REPLAY_HELP, add_replay_arguments,
+                     lambda ns, ros_args: run_replayer(ReplayOptions.from_args(ns), ros_args),
+                     args)
 
 
 if __name__ == "__main__":

@@ -27,7 +27,7 @@ from nav_msgs.msg import Odometry
 from rclpy.node import Node
 from std_msgs.msg import Float64, Float64MultiArray
 
-from swimmer_ros.control.filters import ControlInputError
+from swimmer_ros.control.errors import ControlInputError
 from swimmer_ros.control.pid import PidGains
 from swimmer_ros.control.restarts import SpeedLoop
 from swimmer_ros.control.speed import CONTROLLERS, FeedforwardParams, SpeedControllerParams
@@ -35,6 +35,7 @@ from swimmer_ros.errors import ParameterError, SwimmerError, check_range
 from swimmer_ros.gaits.table import GaitTable
 from swimmer_ros.nodes import conversions as conv
 from swimmer_ros.nodes import qos
+from swimmer_ros.nodes.graph import run_nodes
 from swimmer_ros.nodes.parameters import (
     ParameterBinding,
     Spec,
@@ -175,7 +176,6 @@ class SpeedControllerNode(Node):
 
 
 def main(args: list[str] | None = None) -> int:
-    from swimmer_ros.nodes.graph import run_nodes
     return run_nodes([SpeedControllerNode], args)
 
 

@@ -13,15 +13,14 @@ from .base import (
     Objective,
     OptimizationResult,
     Optimizer,
-    OptimizerParameterError,
     available_optimizers,
     load_checkpoint,
     make_optimizer,
     run,
     save_checkpoint,
 )
-from .cluster import ClusterError
 from .cmaes import CMAES, CMAESOptions
+from .errors import ClusterError, OptimizerParameterError
 from .executors import DaskExecutor, Executor, ProcessExecutor, SerialExecutor
 from .ga import GAOptions, GeneticAlgorithm
 from .pso import ParticleSwarm, PSOOptions

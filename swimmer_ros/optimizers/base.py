@@ -18,7 +18,8 @@ from typing import TYPE_CHECKING, Any, ClassVar
 
 import numpy as np
 
-from ..errors import ParameterError, check_range
+from ..errors import check_range
+from .errors import OptimizerParameterError
 
 if TYPE_CHECKING:
     from .executors import Executor
@@ -28,10 +29,6 @@ Objective = Callable[[np.ndarray], np.ndarray]
 
 _CHECKPOINT_FORMAT = 1
 _HISTORY_KEYS = ("best_so_far", "iteration_best", "mean", "evaluations")
-
-
-class OptimizerParameterError(ParameterError):
-    """An optimizer was configured, driven or restored with a value it cannot accept."""
 
 
 def check_option(owner: str, name: str, value: Any, low: float, high: float, *,

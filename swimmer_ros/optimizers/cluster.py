@@ -19,17 +19,13 @@ from collections.abc import Iterator, Sequence
 from typing import Any
 from urllib.parse import urlsplit
 
-from ..errors import ClusterError, SwimmerError
+from .errors import AddressError, ClusterError
 
 SCHEMES = ("tcp", "tls")
 DEFAULT_CONNECT_TIMEOUT = 10.0   # [s]
 DEFAULT_TIMEOUT = 60.0           # [s] without any task finishing
 _CLOSE_TIMEOUT = 3.0             # [s] closing a client whose scheduler may be gone
 _POLL = 0.25                     # [s] between checks that the scheduler is still connected
-
-
-class AddressError(SwimmerError, ValueError):
-    """A scheduler address that cannot be an address."""
 
 
 def check_address(address: str) -> str:

@@ -26,7 +26,8 @@ from typing import Any
 import cma
 import numpy as np
 
-from .base import Bounds, Optimizer, OptimizerParameterError, check_option
+from .base import Bounds, Optimizer, check_option
+from .errors import OptimizerParameterError
 
 RESTARTS = ("none", "ipop")
 # cma's "creeping" test (step size grown far beyond sigma0) is not a reason to restart here:

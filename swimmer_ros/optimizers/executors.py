@@ -21,8 +21,9 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from . import cluster
-from .base import Objective, OptimizerParameterError, check_option
-from .cluster import DEFAULT_CONNECT_TIMEOUT, DEFAULT_TIMEOUT, ClusterError
+from .base import Objective, check_option
+from .cluster import DEFAULT_CONNECT_TIMEOUT, DEFAULT_TIMEOUT
+from .errors import ClusterError, OptimizerParameterError
 
 if TYPE_CHECKING:
     from typing import Self  # Python >= 3.11; only read by type checkers here

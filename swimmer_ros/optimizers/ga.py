@@ -21,7 +21,8 @@ from typing import Any
 
 import numpy as np
 
-from .base import Bounds, Optimizer, OptimizerParameterError, check_option
+from .base import Bounds, Optimizer, check_option
+from .errors import OptimizerParameterError
 
 
 @dataclasses.dataclass(frozen=True)

@@ -23,6 +23,8 @@ import math
 import numpy as np
 from numba import njit, prange
 
+from swimmer_ros.gaits.kernel import gait_joints_sincos as _gait_joints
+
 # Layout of SwimmerParams.as_kernel_array().
 P_L, P_M, P_I, P_MA, P_RHO, P_D, P_CD, P_CA, P_CF, P_CM, P_APERP, P_LAT = range(12)
 
@@ -35,47 +37,6 @@ R_T, R_X, R_Y, R_TH, R_VX, R_VY, R_OM = range(7)        # time and head state
 R_COMX, R_COMY, R_COMVX, R_COMVY, R_COMAX, R_COMAY = range(7, 13)
 R_TAILX, R_TAILY, R_PJ, R_PFL, R_DKE, R_KE, R_RESF, R_REST = range(13, 21)
 N_REC = 21
-
-
-@njit(cache=True)
-def ramp(t: float, t_ramp: float) -> tuple:
-    """Quintic start ramp R(t) of eq. 5.2 and its first two derivatives."""
-    if t >= t_ramp:
-        return 1.0, 0.0, 0.0
-    if t <= 0.0:
-        return 0.0, 0.0, 0.0
-    s = t / t_ramp
-    r = s * s * s * (10.0 - 15.0 * s + 6.0 * s * s)
-    dr = 30.0 * s * s * (1.0 - s) * (1.0 - s) / t_ramp
-    ddr = 60.0 * s * (1.0 - s) * (1.0 - 2.0 * s) / (t_ramp * t_ramp)
-    return r, dr, ddr
-
-
-@njit(cache=True)
-def _gait_joints(amp, sin_phase, cos_phase, offset, omega, t_ramp, t, q):
-    """gait_joints with sin/cos of the phases precomputed (one sin/cos per instant)."""
-    r, dr, ddr = ramp(t, t_ramp)
-    sw = math.sin(omega * t)
-    cw = math.cos(omega * t)
-    for j in range(amp.size):
-        s = sw * cos_phase[j] + cw * sin_phase[j]     # sin(omega t + phase_j)
-        c = cw * cos_phase[j] - sw * sin_phase[j]
-        g = amp[j] * s + offset[j]
-        dg = amp[j] * omega * c
-        ddg = -amp[j] * omega * omega * s
-        q[0, j] = r * g
-        q[1, j] = dr * g + r * dg
-        q[2, j] = ddr * g + 2.0 * dr * dg + r * ddg
-
-
-@njit(cache=True)
-def gait_joints(amp, phase, offset, omega, t_ramp, t, q):
-    """Joint angles of phi_j = R(t) (amp_j sin(omega t + phase_j) + offset_j).
-
-    Writes q[0] = phi, q[1] = phi_dot, q[2] = phi_ddot, each (n-1,) [rad, rad/s, rad/s^2].
-    Every gait family of the thesis reduces to these coefficients.
-    """
-    _gait_joints(amp, np.sin(phase), np.cos(phase), offset, omega, t_ramp, t, q)
 
 
 @njit(cache=True)

@@ -22,7 +22,8 @@ from dataclasses import dataclass, fields
 
 import numpy as np
 
-from swimmer_ros.errors import GeometryParameterError, check_range
+from swimmer_ros.errors import check_range
+from swimmer_ros.physics.errors import GeometryParameterError
 
 ACCEL_PERP_MODES = ("projected", "link_frame")
 LATERAL_DRAG_MODES = ("center", "strip")

@@ -17,9 +17,9 @@ import math
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from swimmer_ros.errors import SimulationError
 from swimmer_ros.gaits.coefficients import GaitCoefficients
 from swimmer_ros.physics import _kernel
+from swimmer_ros.physics.errors import SimulationError
 from swimmer_ros.physics.params import SwimmerParams
 
 

@@ -10,8 +10,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from swimmer_ros.errors import SimulationError, check_range
+from swimmer_ros.errors import check_range
 from swimmer_ros.physics import _kernel
+from swimmer_ros.physics.errors import SimulationError
 from swimmer_ros.physics.params import SwimmerParams
 
 JointMotion = Callable[[float | np.ndarray], np.ndarray]

@@ -16,8 +16,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from swimmer_ros.control.trajectory import Trajectory, TrajectoryError, TrajectoryFollower
-from swimmer_ros.errors import SimulationError
+from swimmer_ros.control.errors import TrajectoryError
+from swimmer_ros.control.trajectory import Trajectory, TrajectoryFollower
+from swimmer_ros.physics.errors import SimulationError
 from swimmer_ros.physics.params import SwimmerParams
 from swimmer_ros.physics.simulator import Swimmer, SwimmerSample
 
