@@ -1,31 +1,38 @@
 """``swimmer report``: a recording made from an in-process run gives back that run's metrics."""
 import json
-import math
+from types import SimpleNamespace
 
 import pytest
-from diagnostic_msgs.msg import DiagnosticStatus, KeyValue
-from geometry_msgs.msg import PoseStamped
-from nav_msgs.msg import Odometry, Path
 from rclpy.serialization import serialize_message
-from std_msgs.msg import Float64, Float64MultiArray
+from std_msgs.msg import Float64
 
 from swimmer_ros.cli.main import main
 from swimmer_ros.control.closed_loop import ClosedLoop
 from swimmer_ros.control.mission_file import load_mission
+from swimmer_ros.control.navigator import NavigatorOutput
 from swimmer_ros.gaits.table import GaitTable
+from swimmer_ros.nodes import conversions as conv
 from swimmer_ros.recording.bag import BagWriter
 from swimmer_ros.resources import config_path
 from swimmer_ros.scenarios.bag_report import report
 from swimmer_ros.scenarios.runner import mission, speed_schedule
 
 
-def _stamp(msg, t):
-    msg.header.stamp.sec = int(t)
-    msg.header.stamp.nanosec = int(round((t - int(t)) * 1e9))
+def _progress(record, k, n_waypoints):
+    """What the navigator node publishes for row ``k`` (the fields the record has)."""
+    if record["waypoint"][k] < 0:
+        return conv.to_progress(None, n_waypoints, "no mission")
+    out = NavigatorOutput(
+        desired_speed=float(record["desired_speed"][k]), gamma=float(record["offset"][k]),
+        desired_heading=0.0, heading_error=0.0, gamma_saturated=False,
+        virtual_position=(0.0, 0.0), lead=0.0, segment=0,
+        waypoint_index=int(record["waypoint"][k]), distance_to_go=0.0,
+        cross_track_error=float(record["cross_track"][k]), complete=bool(record["complete"][k]))
+    return conv.to_progress(out, n_waypoints, "navigating")
 
 
 def _write_bag(directory, record, plan):
-    """The run as the ROS graph would publish it (see swimmer_ros/nodes/conversions.py)."""
+    """The run as the ROS graph publishes it, through the nodes' own conversions."""
     with BagWriter(directory) as bag:
         types = {"odom": "nav_msgs/msg/Odometry", "speed_goal": "std_msgs/msg/Float64",
                  "gait/set_point": "std_msgs/msg/Float64", "gait/frequency": "std_msgs/msg/Float64",
@@ -34,34 +41,25 @@ def _write_bag(directory, record, plan):
                  "mission": "nav_msgs/msg/Path"}
         for name, type_name in types.items():
             bag.add_topic("/" + name, type_name)
-        path = Path()
-        for (x, y), v in zip(plan.waypoints if plan else (), plan.speeds if plan else ()):
-            pose = PoseStamped()
-            pose.pose.position.x, pose.pose.position.y, pose.pose.position.z = float(x), float(y), float(v)
-            path.poses.append(pose)
+        n_waypoints = len(plan.waypoints) if plan else 0
         if plan:
-            bag.write("/mission", serialize_message(path), 1)
+            rows = [(x, y, v) for (x, y), v in zip(plan.waypoints, plan.speeds)]
+            bag.write("/mission", serialize_message(conv.to_path(rows)), 1)
         for k, t in enumerate(record["t"]):
             ns = int(round(t * 1e9)) + 2
-            odom = Odometry()
-            _stamp(odom, t)
-            odom.pose.pose.position.x, odom.pose.pose.position.y = record["x"][k], record["y"][k]
-            yaw = record["head_angle"][k]
-            odom.pose.pose.orientation.z, odom.pose.pose.orientation.w = math.sin(yaw / 2), math.cos(yaw / 2)
-            c, s = math.cos(yaw), math.sin(yaw)
-            odom.twist.twist.linear.x = c * record["vx"][k] + s * record["vy"][k]
-            odom.twist.twist.linear.y = -s * record["vx"][k] + c * record["vy"][k]
+            # the plant's sample, as far as odometry reads it (head[5]: the head's yaw rate)
+            sample = SimpleNamespace(com=(record["x"][k], record["y"][k]),
+                                     heading=record["head_angle"][k],
+                                     com_velocity=(record["vx"][k], record["vy"][k]),
+                                     head=[0.0] * 6)
+            odom = conv.to_odometry(sample, conv.to_stamp(t), "odom", "base_link")
             bag.write("/odom", serialize_message(odom), ns)
             for topic, key in (("speed_goal", "desired_speed"), ("gait/set_point", "set_point"),
                                ("gait/frequency", "frequency"), ("gait/offset", "offset")):
-                bag.write("/" + topic, serialize_message(Float64(data=float(record[key][k]))), ns)
-            bag.write("/power", serialize_message(Float64MultiArray(
-                data=[record["power_net"][k], record["power_abs"][k], 0.0])), ns)
-            status = DiagnosticStatus(values=[
-                KeyValue(key="cross_track_error", value=repr(float(record["cross_track"][k]))),
-                KeyValue(key="waypoint_index", value=str(int(record["waypoint"][k]))),
-                KeyValue(key="complete", value=str(bool(record["complete"][k])).lower())])
-            bag.write("/navigator/progress", serialize_message(status), ns)
+                bag.write("/" + topic, serialize_message(conv.to_float64(record[key][k])), ns)
+            power = dict(zip(conv.POWER_FIELDS, (record["power_net"][k], record["power_abs"][k], 0.0)))
+            bag.write("/power", serialize_message(conv.to_labelled(power)), ns)
+            bag.write("/navigator/progress", serialize_message(_progress(record, k, n_waypoints)), ns)
 
 
 def test_report_reproduces_in_process_mission_metrics(tmp_path, capsys):
@@ -74,8 +72,10 @@ def test_report_reproduces_in_process_mission_metrics(tmp_path, capsys):
     metrics = json.loads((tmp_path / "report" / "metrics.json").read_text())
     assert metrics["kind"] == "mission" and metrics["completed"]
     assert metrics["time_to_complete"] == pytest.approx(expected["time_to_complete"], abs=0.06)
-    for key in ("cross_track_max", "path_length", "energy_per_metre"):
+    for key in ("path_length", "energy_per_metre"):
         assert metrics[key] == pytest.approx(expected[key], rel=1e-6), key
+    # navigator/progress carries the cross-track error to 0.1 mm (conversions.to_progress)
+    assert metrics["cross_track_max"] == pytest.approx(expected["cross_track_max"], abs=5.1e-5)
     # The recorded speed is re-averaged from odometry: the same filter, the same answer.
     assert metrics["speed_rms_error"] == pytest.approx(expected["speed_rms_error"], rel=1e-3)
     for png in ("path.png", "signals.png"):
