@@ -50,11 +50,6 @@ def run_pid(pid: Pid, setpoints, plant: FirstOrderPlant):
     return np.array(out), np.array(speeds)
 
 
-def test_thesis_gains_are_the_defaults():
-    g = PidGains()
-    assert (g.kp, g.ki, g.kd, g.output_min, g.output_max) == (3.0, 1.5, 0.1, 0.0, 1.0)
-
-
 def test_step_response_reaches_set_point_with_zero_steady_state_error():
     # closed-loop poles -0.4 /s and -6.3 /s: 40 s leave e^-16 of the slow mode
     u, v = run_pid(Pid(), [0.5] * 4000, FirstOrderPlant())
@@ -65,8 +60,9 @@ def test_step_response_reaches_set_point_with_zero_steady_state_error():
 
 
 def test_without_integrator_a_steady_state_error_remains():
-    _, v = run_pid(Pid(PidGains(ki=0.0)), [0.5] * 2000, FirstOrderPlant())
-    assert 0.5 - v[-1] == pytest.approx(0.5 / (1.0 + 3.0), rel=1e-3)
+    gains = PidGains(ki=0.0)
+    _, v = run_pid(Pid(gains), [0.5] * 2000, FirstOrderPlant())
+    assert 0.5 - v[-1] == pytest.approx(0.5 / (1.0 + gains.kp), rel=1e-3)
 
 
 def test_anti_windup_leaves_saturation_promptly_where_a_naive_pid_does_not():

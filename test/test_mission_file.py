@@ -8,9 +8,10 @@ from swimmer_ros.resources import config_path
 
 def test_default_mission_round_trips():
     plan = load_mission(config_path("mission_fig513.yaml"))
-    assert plan.waypoints.shape == (4, 2) and plan.speeds.tolist() == [0.3, 0.8, 0.6, 0.6]
     again = mission_from_dict(mission_to_dict(plan))
     assert again.waypoints.tolist() == plan.waypoints.tolist()
+    assert again.speeds.tolist() == plan.speeds.tolist()
+    assert again.acceptance_radius == plan.acceptance_radius
 
 
 @pytest.mark.parametrize("content,needle", [

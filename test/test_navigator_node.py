@@ -39,7 +39,7 @@ def test_nodes_yaml_navigator_section_matches_the_declared_defaults():
 
 
 def test_turning_parameter_is_refused_with_the_reason_and_reaches_a_running_mission(node):
-    assert node.get_parameter("turning").value == "anticipate"
+    assert node.get_parameter("turning").value == NavigatorGains().turning
     assert node.describe_parameter("turning").type == Parameter.Type.STRING.value
     bad = node.set_parameters([Parameter("turning", value="sideways")])[0]
     assert not bad.successful

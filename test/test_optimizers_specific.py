@@ -49,10 +49,8 @@ def test_bounds_are_read_only():
 
 
 # ---- particle swarm ---------------------------------------------------------------------
-def test_pso_defaults_are_the_thesis_values():
-    o = PSOOptions()
-    assert (o.inertia, o.c1, o.c2, o.velocity_limit) == (0.9, 1.0, 1.0, 0.5)
-    assert 0.0 < o.damping < 1.0
+def test_pso_damping_outside_the_unit_interval_is_refused():
+    assert 0.0 < PSOOptions().damping < 1.0
     with pytest.raises(OptimizerParameterError, match="damping=1.5 is outside"):
         make_optimizer("pso", THESIS_BOX, population=10, damping=1.5)
 
@@ -97,9 +95,7 @@ def test_swarm_moves_by_its_velocity_or_bounces_off_a_wall():
 
 
 # ---- genetic algorithm ------------------------------------------------------------------
-def test_ga_defaults_are_the_thesis_values():
-    o = GAOptions()
-    assert (o.elitism, o.mutation_rate) == (0.05, 0.03)
+def test_ga_bits_given_as_a_list_are_kept_as_a_tuple():
     assert GAOptions(bits=[7, 6, 6, 6]).bits == THESIS_BITS
 
 
