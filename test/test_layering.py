@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import ast
 import json
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -163,3 +164,43 @@ def test_no_import_cycles():
 ])
 def test_the_cycle_finder(graph, expected):
     assert _cycles(graph) == expected
+
+
+def _documented_layout() -> tuple[set[str], dict[str, dict[str, set[str] | None]]]:
+    """From the README's layout table: the shared top-level modules, and per package the
+    packages it may import (None: all of it; else only those modules)."""
+    shared: set[str] = set()
+    allowed: dict[str, dict[str, set[str] | None]] = {}
+    for line in (PACKAGE.parent / "README.md").read_text(encoding="utf-8").splitlines():
+        cells = [c.strip() for c in line.strip().strip("|").split("|")]
+        if not cells[0].startswith("`swimmer_ros/"):
+            continue
+        names = re.findall(r"`(?:swimmer_ros/)?([\w.]+)/?`", cells[0])
+        if names[0].endswith(".py"):
+            shared.update(n.removesuffix(".py") for n in names)
+            continue
+        may: dict[str, set[str] | None] = {}
+        for name, modules in re.findall(r"([a-z_]+)(?: \(([^)]*)\))?", cells[2]):
+            may[name] = set(re.findall(r"`(\w+)`", modules)) or None
+        allowed[names[0]] = may
+    return shared, allowed
+
+
+def test_packages_import_only_what_the_readme_layout_allows():
+    shared, allowed = _documented_layout()
+    packages = {m.split(".")[1] for m in MODULES if (PACKAGE / m.split(".")[-1]).is_dir()}
+    assert packages == set(allowed), "every package has one row in the README's layout table"
+    assert shared == {m.split(".")[1] for m in MODULES if m.count(".") == 1} - packages
+    offenders = []
+    for m in MODULES:
+        own = m.split(".")[1] if m.count(".") else ""
+        for name, line, _ in imports(m):
+            parts = name.split(".")
+            if parts[0] != "swimmer_ros" or len(parts) < 2 or parts[1] in (own, *shared):
+                continue
+            may = allowed.get(own, {})
+            if "every" in may:
+                continue
+            if parts[1] not in may or (may[parts[1]] and parts[2:3][0] not in may[parts[1]]):
+                offenders.append(f"{m}:{line} imports {name}")
+    assert offenders == []

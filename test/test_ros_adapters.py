@@ -19,10 +19,12 @@ from swimmer_ros.control.errors import TrajectoryError  # noqa: E402
 from swimmer_ros.control.trajectory import Trajectory  # noqa: E402
 from swimmer_ros.errors import ParameterError, check_range  # noqa: E402
 from swimmer_ros.nodes import conversions as conv  # noqa: E402
+from swimmer_ros.nodes import qos  # noqa: E402
 from swimmer_ros.nodes.launching import node_module  # noqa: E402
 from swimmer_ros.nodes.parameters import ParameterBinding, Spec, build_dataclass  # noqa: E402
 from swimmer_ros.physics.params import SwimmerParams  # noqa: E402
 from swimmer_ros.physics.simulator import Swimmer  # noqa: E402
+from swimmer_ros.recording.qos import QosProfile  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -162,3 +164,17 @@ def test_every_node_has_a_console_script_and_a_main():
         assert callable(getattr(importlib.import_module(module), func))
     assert (ROOT / "launch" / "swimmer.launch.py").is_file()
     assert (ROOT / "config" / "nodes.yaml").is_file()
+
+
+@pytest.mark.parametrize("profile", [
+    QosProfile(),
+    QosProfile(history="keep_all", depth=3, reliability="best_effort", durability="transient_local",
+               deadline_ns=1_500_000_000, lifespan_ns=7, liveliness="manual_by_topic",
+               liveliness_lease_duration_ns=2_000_000_000, avoid_ros_namespace_conventions=True),
+])
+def test_qos_profiles_round_trip_through_rclpy(profile):
+    assert qos.from_rclpy_qos(qos.to_rclpy_qos(profile)) == profile
+
+
+def test_unknown_qos_policies_become_the_system_default():
+    assert qos.to_rclpy_qos(QosProfile(reliability="unknown")).reliability.name == "SYSTEM_DEFAULT"
