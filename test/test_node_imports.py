@@ -27,3 +27,9 @@ def test_controller_nodes_load_no_compiler_and_no_scipy(node):
                                     "swimmer_ros.control.restarts", "swimmer_ros.gaits.table"])
 def test_node_logic_imports_no_rclpy(module):
     assert _loaded(module, ("rclpy",)) == []
+
+
+@pytest.mark.parametrize("node", ["plant", "speed_controller", "navigator", "gait_generator"])
+def test_the_graph_nodes_load_no_recording_code(node):
+    """nodes/qos.py converts recorded QoS too; only the recorder and replayer load mcap."""
+    assert _loaded(f"swimmer_ros.nodes.{node}", ("swimmer_ros.recording", "mcap", "rosbags")) == []

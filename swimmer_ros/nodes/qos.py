@@ -17,7 +17,7 @@ topics (``speed_goal``, ``mission`` subscriptions) keep the warnings.
 """
 from __future__ import annotations
 
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from rclpy.duration import Duration
 from rclpy.event_handler import PublisherEventCallbacks, SubscriptionEventCallbacks
@@ -30,7 +30,8 @@ from rclpy.qos import (
     qos_profile_sensor_data,
 )
 
-from swimmer_ros.recording.qos import QosProfile
+if TYPE_CHECKING:   # imported where converted: the graph's nodes need not load the recording
+    from swimmer_ros.recording.qos import QosProfile
 
 SENSOR = qos_profile_sensor_data
 COMMAND = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
@@ -54,6 +55,8 @@ def quiet_sub() -> dict:
 
 def from_rclpy_qos(profile: QoSProfile) -> QosProfile:
     """The recording core's copy of an rclpy QoS profile."""
+    from swimmer_ros.recording.qos import QosProfile
+
     return QosProfile(
         **{field: enum(getattr(profile, field)).name.lower() for field, enum in _POLICIES},
         depth=profile.depth,
