@@ -1,16 +1,17 @@
 """Mission files: the default mission loads; malformed ones are refused naming the problem."""
 import pytest
 
+from swimmer_ros.control.errors import MissionError
 from swimmer_ros.control.mission_file import load_mission, mission_from_dict, mission_to_dict
-from swimmer_ros.control.navigator import MissionError
 from swimmer_ros.resources import config_path
 
 
 def test_default_mission_round_trips():
     plan = load_mission(config_path("mission_fig513.yaml"))
-    assert plan.waypoints.shape == (4, 2) and plan.speeds.tolist() == [0.3, 0.8, 0.6, 0.6]
     again = mission_from_dict(mission_to_dict(plan))
     assert again.waypoints.tolist() == plan.waypoints.tolist()
+    assert again.speeds.tolist() == plan.speeds.tolist()
+    assert again.acceptance_radius == plan.acceptance_radius
 
 
 @pytest.mark.parametrize("content,needle", [

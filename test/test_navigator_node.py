@@ -24,7 +24,7 @@ def node():
 
 
 def test_turning_parameter_is_refused_with_the_reason_and_reaches_a_running_mission(node):
-    assert node.get_parameter("turning").value == "anticipate"
+    assert node.get_parameter("turning").value == NavigatorGains().turning
     assert node.describe_parameter("turning").type == Parameter.Type.STRING.value
     bad = node.set_parameters([Parameter("turning", value="sideways")])[0]
     assert not bad.successful

@@ -52,12 +52,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from swimmer_ros.control.angles import angle_difference
-from swimmer_ros.control.filters import (
-    ControlParameterError,
-    StepClock,
-    finite_array,
-    require_finite,
-)
+from swimmer_ros.control.errors import ControlParameterError, MissionError
+from swimmer_ros.control.filters import StepClock, finite_array, require_finite
 from swimmer_ros.control.gait_generator import TURNING_OFFSET_LIMIT
 from swimmer_ros.errors import check_range
 from swimmer_ros.params_spec import Param, check_params, param
@@ -73,10 +69,6 @@ ACCEPTANCE_RADIUS = Param(0.5, "distance to the last waypoint that completes a m
                           "a body length)", "m", low=0.0, high=math.inf, low_open=True,
                           high_open=True)
 """One default for Mission and the navigator node (a nav_msgs/Path cannot carry it)."""
-
-
-class MissionError(ControlParameterError):
-    """A mission's waypoints, speeds or tolerance are malformed."""
 
 
 @dataclass(frozen=True, eq=False)

@@ -38,6 +38,7 @@ from swimmer_ros.errors import ParameterError, SwimmerError
 from swimmer_ros.gaits.table import GaitTable
 from swimmer_ros.nodes import conversions as conv
 from swimmer_ros.nodes import qos
+from swimmer_ros.nodes.graph import run_nodes
 from swimmer_ros.nodes.parameters import (
     JOINT_PREFIX,
     ParameterBinding,
@@ -180,7 +181,6 @@ class GaitGeneratorNode(Node):
 
 
 def main(args: list[str] | None = None) -> int:
-    from swimmer_ros.nodes.graph import run_nodes
     return run_nodes([GaitGeneratorNode], args)
 
 

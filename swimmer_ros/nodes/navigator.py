@@ -36,14 +36,15 @@ from rclpy.node import Node
 from std_msgs.msg import Float64
 from std_srvs.srv import Trigger
 
+from swimmer_ros.control.errors import ControlInputError
 from swimmer_ros.control.feedback import FEEDBACK_MAX_PERIOD
-from swimmer_ros.control.filters import ControlInputError
 from swimmer_ros.control.navigator import ACCEPTANCE_RADIUS, Mission, Navigator, NavigatorGains
 from swimmer_ros.control.restarts import NavigationLoop
 from swimmer_ros.control.speed import MAX_SPEED
 from swimmer_ros.errors import ParameterError, SwimmerError, check_range
 from swimmer_ros.nodes import conversions as conv
 from swimmer_ros.nodes import qos
+from swimmer_ros.nodes.graph import run_nodes
 from swimmer_ros.nodes.parameters import (
     ODOM_FRAME,
     ParameterBinding,
@@ -225,7 +226,6 @@ class NavigatorNode(Node):
 
 
 def main(args: list[str] | None = None) -> int:
-    from swimmer_ros.nodes.graph import run_nodes
     return run_nodes([NavigatorNode], args)
 
 

@@ -40,10 +40,11 @@ from std_srvs.srv import Trigger
 from trajectory_msgs.msg import JointTrajectory
 from visualization_msgs.msg import MarkerArray
 
-from swimmer_ros.control.trajectory import TrajectoryError
+from swimmer_ros.control.errors import TrajectoryError
 from swimmer_ros.errors import ParameterError
 from swimmer_ros.nodes import conversions as conv
 from swimmer_ros.nodes import qos
+from swimmer_ros.nodes.graph import run_nodes
 from swimmer_ros.nodes.parameters import (
     JOINT_PREFIX,
     ODOM_FRAME,
@@ -282,7 +283,6 @@ class PlantNode(Node):
 
 
 def main(args: list[str] | None = None) -> int:
-    from swimmer_ros.nodes.graph import run_nodes
     return run_nodes([PlantNode], args)
 
 

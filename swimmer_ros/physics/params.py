@@ -22,8 +22,8 @@ from dataclasses import dataclass, fields
 
 import numpy as np
 
-from swimmer_ros.errors import GeometryParameterError
 from swimmer_ros.params_spec import check_params, param
+from swimmer_ros.physics.errors import GeometryParameterError
 
 ACCEL_PERP_MODES = ("projected", "link_frame")
 LATERAL_DRAG_MODES = ("center", "strip")
