@@ -33,6 +33,7 @@ def data_files(root: Path | None = None) -> list[tuple[str, list[str]]]:
     return [("share/ament_index/resource_index/packages", [f"resource/{PACKAGE}"]),
             (f"share/{PACKAGE}", ["package.xml"]),
             (f"share/{PACKAGE}/config", files("config/*.yaml") + files("config/*.xml")),
+            (f"share/{PACKAGE}/config/robots", files("config/robots/*.yaml")),
             (f"share/{PACKAGE}/launch", files("launch/*.launch.py"))]
 
 

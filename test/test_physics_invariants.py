@@ -23,22 +23,30 @@ def _negated(c: GaitCoefficients) -> GaitCoefficients:
     return GaitCoefficients(-c.amplitude, c.phase, -c.offset, c.omega, c.ramp_time)
 
 
+# A body whose links all differ: lengths, both diameters and densities (#13).
+NON_UNIFORM = SwimmerParams(n_links=6, link_length=(0.16, 0.12, 0.1, 0.09, 0.08, 0.06),
+                            major_diameter=(0.12, 0.1, 0.09, 0.08, 0.06, 0.05),
+                            minor_diameter=(0.06, 0.05, 0.05, 0.04, 0.03, 0.02),
+                            body_density=(900.0, 1000.0, 1100.0, 1000.0, 1200.0, 800.0))
+
+
 def _momenta(s, params):
     """Total linear momentum (2,) and angular momentum about the center of mass."""
-    m, inertia = params.link_mass, params.link_inertia
+    m, inertia = params.link_masses, params.link_inertias
     v = s.link_velocities[:, :2]
     r = s.links[:, :2] - s.com
-    linear = m * v.sum(axis=0)
-    angular = inertia * s.link_velocities[:, 2].sum() + m * np.sum(r[:, 0] * v[:, 1] - r[:, 1] * v[:, 0])
+    linear = (m[:, None] * v).sum(axis=0)
+    angular = (inertia * s.link_velocities[:, 2]).sum() + np.sum(m * (r[:, 0] * v[:, 1] - r[:, 1] * v[:, 0]))
     return linear, angular
 
 
-@pytest.mark.parametrize("seed", [0, 1])
-def test_no_self_propulsion_in_vacuum(seed):
+@pytest.mark.parametrize("seed,body", [(0, PARAMS), (1, PARAMS), (2, NON_UNIFORM)])
+def test_no_self_propulsion_in_vacuum(seed, body):
     """Momenta are conserved exactly by the equations, and by RK4 to its truncation error,
     which shrinks as dt^4: the drift must be tiny against the links' own momenta and fall
-    ~16x when dt halves."""
-    params = PARAMS.without_fluid()
+    ~16x when dt halves. For a body of unlike links this holds only with every link's own
+    length in the kinematics and the center of mass weighed by link mass."""
+    params = body.without_fluid()
     coef = _random_fourier(seed, params).coefficients(params)
     drift = {}
     for dt in (0.01, 0.005):
@@ -49,7 +57,7 @@ def test_no_self_propulsion_in_vacuum(seed):
             s = swimmer.step(dt, coef.joints)
             linear, angular = _momenta(s, params)
             worst = max(worst, np.abs(linear).max(), abs(angular))
-            scale = max(scale, params.link_mass * np.abs(s.link_velocities[:, :2]).sum())
+            scale = max(scale, (params.link_masses * np.abs(s.link_velocities[:, :2]).sum(axis=1)).sum())
             turned = max(turned, abs(s.heading))
         drift[dt] = (worst / scale, np.abs(s.com - com0).max())
         # The body does move relative to its center of mass: the test is not vacuous.
@@ -59,11 +67,12 @@ def test_no_self_propulsion_in_vacuum(seed):
     assert drift[0.005][0] < drift[0.01][0] / 10     # fourth order: ~16x
 
 
-def test_power_balance_every_instant_and_per_cycle():
-    traj = simulate([_random_fourier(3)], 6.0, steps_per_cycle=256)[0]
+@pytest.mark.parametrize("body", [PARAMS, NON_UNIFORM], ids=["thesis", "non_uniform"])
+def test_power_balance_every_instant_and_per_cycle(body):
+    traj = simulate([_random_fourier(3, body)], 6.0, body, steps_per_cycle=256)[0]
     balance = traj.power_joints + traj.power_fluid - traj.dke_dt
     scale = np.abs(traj.power_joints).max()
-    assert scale > 0.1
+    assert scale > 0.01
     assert np.abs(balance).max() < 1e-10 * scale
     # dKE/dt from the solved accelerations integrates (Simpson) to the integrated KE's change.
     dt = traj.t[1] - traj.t[0]
@@ -191,3 +200,30 @@ def test_advance_refuses_motion_of_the_wrong_shape():
     from swimmer_ros.errors import SimulationError
     with pytest.raises(SimulationError, match="expected"):
         Swimmer(PARAMS).advance(0.01, 3, lambda t: np.zeros((3, PARAMS.n_joints)))
+
+
+def test_uniform_body_given_per_link_equals_the_scalar_one():
+    per_link = SwimmerParams(link_length=(0.1,) * 10, major_diameter=[0.1] * 10,
+                             minor_diameter=np.full(10, 0.05), body_density=(1000.0,) * 10)
+    np.testing.assert_array_equal(per_link.as_kernel_array(), PARAMS.as_kernel_array())
+    gaits = [FIG26, SplineA(wavelength=1.3), _random_fourier(7)]
+    np.testing.assert_array_equal(steady_state(gaits, per_link), steady_state(gaits, PARAMS))
+
+
+def test_per_link_geometry_changes_the_answer():
+    """Each per-link property reaches the kernel: changing one link's changes the steady state."""
+    base = steady_state([SplineA(wavelength=0.8)], NON_UNIFORM)[0]
+    for name in ("link_length", "major_diameter", "minor_diameter", "body_density"):
+        values = list(getattr(NON_UNIFORM, name))
+        values[2] *= 1.3
+        other = steady_state([SplineA(wavelength=0.8)], NON_UNIFORM.replace(**{name: values}))[0]
+        assert abs(other[1] - base[1]) > 1e-4 * base[1], name
+
+
+def test_per_link_fields_refused_with_their_index():
+    with pytest.raises(ValueError, match=r"link_length has 3 values but n_links=10"):
+        SwimmerParams(link_length=(0.1, 0.1, 0.1))
+    with pytest.raises(ValueError, match=r"major_diameter\[4\]=-0.1 m is outside \(0, 10\] m"):
+        SwimmerParams(n_links=5, major_diameter=(0.1, 0.1, 0.1, 0.1, -0.1))
+    with pytest.raises(ValueError, match=r"body_density='heavy' must be a number"):
+        SwimmerParams(body_density="heavy")

@@ -42,6 +42,29 @@ def test_reduced_solve_equals_full_system(n_links, accel_perp, lateral, inertia)
         assert rec[_kernel.R_RESF] < 1e-10 and abs(rec[_kernel.R_REST]) < 1e-10
 
 
+@pytest.mark.parametrize("accel_perp,lateral,inertia", MODES)
+def test_reduced_solve_equals_full_system_for_unlike_links(accel_perp, lateral, inertia):
+    """Per-link lengths, diameters and densities: the kernel and the literal system still agree."""
+    rng = np.random.default_rng(11)
+    params = SwimmerParams(n_links=5, link_length=tuple(rng.uniform(0.05, 0.2, 5)),
+                           major_diameter=tuple(rng.uniform(0.03, 0.12, 5)),
+                           minor_diameter=tuple(rng.uniform(0.02, 0.06, 5)),
+                           body_density=tuple(rng.uniform(800.0, 1300.0, 5)),
+                           accel_perp=accel_perp, lateral_drag=lateral, inertia=inertia)
+    for _ in range(5):
+        state = rng.normal(size=6)
+        q = rng.normal(size=(3, 4))
+        u, torque, rec = _kernel_solution(state, q, params)
+        full = reference.full_system(state, q, params)
+        np.testing.assert_allclose(u[:2], full["acc"][0], rtol=1e-9, atol=1e-11)
+        assert u[2] == pytest.approx(full["thdd"][0], rel=1e-9, abs=1e-11)
+        np.testing.assert_allclose(torque, full["torque"], rtol=1e-9, atol=1e-11)
+        assert rec[_kernel.R_RESF] < 1e-10 and abs(rec[_kernel.R_REST]) < 1e-10
+        com = reference._center_of_mass(state, q, params)
+        np.testing.assert_allclose(rec[[_kernel.R_COMX, _kernel.R_COMY]], com, rtol=1e-12,
+                                   atol=1e-12)
+
+
 def test_model_options_change_the_answer():
     """Each documented alternative is a real alternative (else the option is dead)."""
     state = np.array([0.0, 0.0, 0.2, 0.4, 0.1, 0.5])

@@ -76,8 +76,12 @@ def _check_spline_amplitude(gait: Gait) -> None:
 
 
 def joint_positions(params: SwimmerParams) -> np.ndarray:
-    """Body coordinate s_j = j L of joints j = 1..n-1 [m], (n-1,)."""
-    return params.link_length * np.arange(1, params.n_links)
+    """Body coordinate s_j = L_0 + ... + L_{j-1} of joints j = 1..n-1 [m], (n-1,); j L where
+    all links are alike (computed so there: a running sum rounds differently)."""
+    lengths = params.link_lengths
+    if np.all(lengths == lengths[0]):
+        return lengths[0] * np.arange(1, params.n_links)
+    return np.cumsum(lengths)[:-1]
 
 
 def spline_profile(nodes: tuple[float, ...], params: SwimmerParams, bc: str) -> np.ndarray:

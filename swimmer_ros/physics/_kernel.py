@@ -4,7 +4,7 @@ Conventions (docs/physics.md has the derivation):
 
 - links 0..n-1 run head to tail; link i has center of mass c_i, angle theta_i and
   unit vectors e_i = (cos, sin) pointing towards the head, n_i = (-sin, cos);
-- joint j joins links j and j+1 at c_j - (L/2) e_j; its angle is
+- joint j joins links j and j+1 at c_j - (L_j/2) e_j (L_j link j's own length); its angle is
   phi_j = theta_{j+1} - theta_j (prescribed, with exact rates);
 - the state is the head link's (x, y, theta, vx, vy, omega).
 
@@ -23,8 +23,12 @@ import math
 import numpy as np
 from numba import njit, prange
 
-# Layout of SwimmerParams.as_kernel_array().
-P_L, P_M, P_I, P_MA, P_RHO, P_D, P_CD, P_CA, P_CF, P_CM, P_APERP, P_LAT = range(12)
+# Layout of SwimmerParams.as_kernel_array(): these scalars (P_L is the mean link length, a
+# length scale), then one block of n values per link property, head first.
+P_L, P_RHO, P_CD, P_CA, P_CF, P_CM, P_APERP, P_LAT = range(8)
+N_SCALARS = 8
+LINK_L, LINK_M, LINK_I, LINK_MA, LINK_D = range(5)   # length, mass, inertia, added mass, D
+N_LINK_ARRAYS = 5
 
 # Work-array columns, one row per link.
 _TH, _W, _AL0, _EX, _EY, _RX, _RY, _VX, _VY, _DX, _DY, _BX, _BY, _FX, _FY, _TD = range(16)
@@ -109,6 +113,16 @@ N_FRAME = 5
 
 
 @njit(cache=True)
+def link_arrays(p, n):
+    """Views (n,) of the per-link blocks of p: length, mass, inertia, added mass, major
+    diameter."""
+    b = N_SCALARS
+    return (p[b + LINK_L * n:b + (LINK_L + 1) * n], p[b + LINK_M * n:b + (LINK_M + 1) * n],
+            p[b + LINK_I * n:b + (LINK_I + 1) * n], p[b + LINK_MA * n:b + (LINK_MA + 1) * n],
+            p[b + LINK_D * n:b + (LINK_D + 1) * n])
+
+
+@njit(cache=True)
 def joint_frames(q, F):
     """Each link's orientation relative to the head from joint motion q (3, n-1).
 
@@ -131,15 +145,16 @@ def _kinematics_and_fluid(state, F, p, W):
     """Fill W with every link's kinematics (affine in u) and velocity-dependent fluid loads,
     for head state and joint frames F (see joint_frames)."""
     n = W.shape[0]
-    h = 0.5 * p[P_L]
-    lat = 0.5 * p[P_CD] * p[P_RHO] * p[P_D]          # lateral drag per unit length / v^2
-    fric = 0.5 * p[P_RHO] * p[P_D] * p[P_L] * p[P_CF]  # eq. 2.21
-    ca_ma = p[P_CA] * p[P_MA]
+    length, _, _, added, diameter = link_arrays(p, n)
     link_frame = p[P_APERP] == 1.0
     strip = p[P_LAT] == 1.0
     c0 = math.cos(state[2])
     s0 = math.sin(state[2])
     for i in range(n):
+        h = 0.5 * length[i]
+        lat = 0.5 * p[P_CD] * p[P_RHO] * diameter[i]          # lateral drag per unit length / v^2
+        fric = 0.5 * p[P_RHO] * diameter[i] * length[i] * p[P_CF]  # eq. 2.21
+        ca_ma = p[P_CA] * added[i]
         W[i, _TH] = state[2] + F[i, 0]
         W[i, _W] = state[5] + F[i, 3]
         W[i, _AL0] = F[i, 4]
@@ -159,16 +174,17 @@ def _kinematics_and_fluid(state, F, p, W):
             k = i - 1
             pex, pey, pw, pal = W[k, _EX], W[k, _EY], W[k, _W], W[k, _AL0]
             al = W[i, _AL0]
-            # c_i = c_k - h (e_k + e_i); d/dt e = w n, n = (-ey, ex).
-            W[i, _RX] = W[k, _RX] - h * (pex + ex)
-            W[i, _RY] = W[k, _RY] - h * (pey + ey)
-            W[i, _VX] = W[k, _VX] + h * (pw * pey + wi * ey)
-            W[i, _VY] = W[k, _VY] - h * (pw * pex + wi * ex)
+            hk = 0.5 * length[k]
+            # c_i = c_k - h_k e_k - h_i e_i; d/dt e = w n, n = (-ey, ex).
+            W[i, _RX] = W[k, _RX] - (hk * pex + h * ex)
+            W[i, _RY] = W[k, _RY] - (hk * pey + h * ey)
+            W[i, _VX] = W[k, _VX] + (hk * pw * pey + h * wi * ey)
+            W[i, _VY] = W[k, _VY] - (hk * pw * pex + h * wi * ex)
             # d^2/dt^2 e = theta_dd n - w^2 e with theta_dd = u2 + al: the u2 part goes to D.
-            W[i, _DX] = W[k, _DX] + h * (pey + ey)
-            W[i, _DY] = W[k, _DY] - h * (pex + ex)
-            W[i, _BX] = W[k, _BX] - h * (-pal * pey - pw * pw * pex - al * ey - wi * wi * ex)
-            W[i, _BY] = W[k, _BY] - h * (pal * pex - pw * pw * pey + al * ex - wi * wi * ey)
+            W[i, _DX] = W[k, _DX] + (hk * pey + h * ey)
+            W[i, _DY] = W[k, _DY] - (hk * pex + h * ex)
+            W[i, _BX] = W[k, _BX] - (hk * (-pal * pey - pw * pw * pex) + h * (-al * ey - wi * wi * ex))
+            W[i, _BY] = W[k, _BY] - (hk * (pal * pex - pw * pw * pey) + h * (al * ex - wi * wi * ey))
         vx, vy = W[i, _VX], W[i, _VY]
         nx, ny = -ey, ex
         vperp = vx * nx + vy * ny
@@ -202,12 +218,13 @@ def head_accelerations(state, F, p, W):
     """
     _kinematics_and_fluid(state, F, p, W)
     n = W.shape[0]
-    m = p[P_M]
-    ca_ma = p[P_CA] * p[P_MA]
-    J = p[P_I] + p[P_CM] * p[P_MA] * p[P_L] ** 2 / 12.0
+    length, mass, inertia, added, _ = link_arrays(p, n)
     h00 = h01 = h11 = h02 = h12 = h20 = h21 = h22 = 0.0
     b0 = b1 = b2 = 0.0
     for i in range(n):
+        m = mass[i]
+        ca_ma = p[P_CA] * added[i]
+        J = inertia[i] + p[P_CM] * added[i] * length[i] ** 2 / 12.0
         nx, ny = -W[i, _EY], W[i, _EX]
         rx, ry = W[i, _RX], W[i, _RY]
         dx, dy = W[i, _DX], W[i, _DY]
@@ -244,19 +261,20 @@ def loads(state, q, p, W, u, torque, rec, row):
     tail-tip, power and residual columns of rec[row].
     """
     n = W.shape[0]
-    h = 0.5 * p[P_L]
-    m = p[P_M]
-    inertia = p[P_I]
-    ca_ma = p[P_CA] * p[P_MA]
-    jm = p[P_CM] * p[P_MA] * p[P_L] ** 2 / 12.0
+    length, mass, inertias, added, _ = link_arrays(p, n)
     fx_next = 0.0  # force on link i from link i+1 (zero beyond the tail)
     fy_next = 0.0
     t_next = 0.0
     p_fluid = 0.0
     dke = 0.0
     ke = 0.0
-    comx = comy = comvx = comvy = comax = comay = 0.0
+    comx = comy = comvx = comvy = comax = comay = total = 0.0
     for i in range(n - 1, -1, -1):
+        h = 0.5 * length[i]
+        m = mass[i]
+        inertia = inertias[i]
+        ca_ma = p[P_CA] * added[i]
+        jm = p[P_CM] * added[i] * length[i] ** 2 / 12.0
         ex, ey = W[i, _EX], W[i, _EY]
         nx, ny = -ey, ex
         ax = u[0] + u[2] * W[i, _DX] + W[i, _BX]
@@ -280,12 +298,14 @@ def loads(state, q, p, W, u, torque, rec, row):
         p_fluid += ffx * vx + ffy * vy + tf * wi
         dke += m * (vx * ax + vy * ay) + inertia * wi * thdd
         ke += 0.5 * m * (vx * vx + vy * vy) + 0.5 * inertia * wi * wi
-        comx += W[i, _RX]
-        comy += W[i, _RY]
-        comvx += vx
-        comvy += vy
-        comax += ax
-        comay += ay
+        # The center of mass weighs each link by its mass.
+        total += m
+        comx += m * W[i, _RX]
+        comy += m * W[i, _RY]
+        comvx += m * vx
+        comvy += m * vy
+        comax += m * ax
+        comay += m * ay
         fx_next, fy_next, t_next = fx_prev, fy_prev, t_prev
     pj = 0.0
     for j in range(n - 1):
@@ -296,12 +316,13 @@ def loads(state, q, p, W, u, torque, rec, row):
     rec[row, R_VX] = state[3]
     rec[row, R_VY] = state[4]
     rec[row, R_OM] = state[5]
-    rec[row, R_COMX] = state[0] + comx / n
-    rec[row, R_COMY] = state[1] + comy / n
-    rec[row, R_COMVX] = comvx / n
-    rec[row, R_COMVY] = comvy / n
-    rec[row, R_COMAX] = comax / n
-    rec[row, R_COMAY] = comay / n
+    rec[row, R_COMX] = state[0] + comx / total
+    rec[row, R_COMY] = state[1] + comy / total
+    rec[row, R_COMVX] = comvx / total
+    rec[row, R_COMVY] = comvy / total
+    rec[row, R_COMAX] = comax / total
+    rec[row, R_COMAY] = comay / total
+    h = 0.5 * length[n - 1]
     rec[row, R_TAILX] = state[0] + W[n - 1, _RX] - h * W[n - 1, _EX]
     rec[row, R_TAILY] = state[1] + W[n - 1, _RY] - h * W[n - 1, _EY]
     rec[row, R_PJ] = pj

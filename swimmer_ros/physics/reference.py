@@ -40,10 +40,10 @@ def full_system(state: np.ndarray, q: np.ndarray, params: SwimmerParams) -> dict
     e = W[:, [_kernel._EX, _kernel._EY]]
     nrm = np.column_stack([-e[:, 1], e[:, 0]])
     omega = W[:, _kernel._W]
-    h = 0.5 * params.link_length
-    m, inertia = params.link_mass, params.link_inertia
-    ca_ma = params.added_mass_coefficient * params.added_mass
-    jm = params.moment_coefficient * params.added_mass * params.link_length ** 2 / 12.0
+    h = 0.5 * params.link_lengths                       # (n,) every per-link property
+    m, inertia = params.link_masses, params.link_inertias
+    ca_ma = params.added_mass_coefficient * params.added_masses
+    jm = params.moment_coefficient * params.added_masses * params.link_lengths ** 2 / 12.0
 
     nF, nT = 2 * (n - 1), n - 1
     iF = lambda j, c: 2 * j + c                     # noqa: E731  force on link j from j+1
@@ -57,9 +57,9 @@ def full_system(state: np.ndarray, q: np.ndarray, params: SwimmerParams) -> dict
     for i in range(n):
         # m a_i + C_A m_a n (n . a_i) - F_i + F_{i-1} = velocity-dependent fluid force
         for c in range(2):
-            A[row, ia(i, c)] += m
+            A[row, ia(i, c)] += m[i]
             for d in range(2):
-                A[row, ia(i, d)] += ca_ma * nrm[i, c] * nrm[i, d]
+                A[row, ia(i, d)] += ca_ma[i] * nrm[i, c] * nrm[i, d]
             if i < n - 1:
                 A[row, iF(i, c)] -= 1.0
             if i > 0:
@@ -68,12 +68,12 @@ def full_system(state: np.ndarray, q: np.ndarray, params: SwimmerParams) -> dict
             row += 1
         # (I + C_M m_a L^2/12) thdd_i - T_i + T_{i-1} - (-h e_i) x F_i + (h e_i) x F_{i-1} = T_D;
         # both cross products are h (ex Fy - ey Fx).
-        A[row, ith(i)] = inertia + jm
+        A[row, ith(i)] = inertia[i] + jm[i]
         for j, sign in ((i, -1.0), (i - 1, 1.0)):
             if 0 <= j < n - 1:
                 A[row, iT(j)] = sign
-                A[row, iF(j, 0)] = -h * e[i, 1]
-                A[row, iF(j, 1)] = h * e[i, 0]
+                A[row, iF(j, 0)] = -h[i] * e[i, 1]
+                A[row, iF(j, 1)] = h[i] * e[i, 0]
         b[row] = W[i, _kernel._TD]
         row += 1
     for i in range(1, n):
@@ -83,13 +83,13 @@ def full_system(state: np.ndarray, q: np.ndarray, params: SwimmerParams) -> dict
         A[row, ith(k)] = -1.0
         b[row] = q[2, k]
         row += 1
-        # a_i = a_k - h (thdd_k n_k - w_k^2 e_k) - h (thdd_i n_i - w_i^2 e_i)   (eq. 2.13)
+        # a_i = a_k - h_k (thdd_k n_k - w_k^2 e_k) - h_i (thdd_i n_i - w_i^2 e_i)   (eq. 2.13)
         for c in range(2):
             A[row, ia(i, c)] = 1.0
             A[row, ia(k, c)] = -1.0
-            A[row, ith(k)] = h * nrm[k, c]
-            A[row, ith(i)] = h * nrm[i, c]
-            b[row] = h * (omega[k] ** 2 * e[k, c] + omega[i] ** 2 * e[i, c])
+            A[row, ith(k)] = h[k] * nrm[k, c]
+            A[row, ith(i)] = h[i] * nrm[i, c]
+            b[row] = h[k] * omega[k] ** 2 * e[k, c] + h[i] * omega[i] ** 2 * e[i, c]
             row += 1
     x = np.linalg.solve(A, b)
     acc = x[nF + nT:nF + nT + 2 * n].reshape(n, 2)
@@ -98,7 +98,7 @@ def full_system(state: np.ndarray, q: np.ndarray, params: SwimmerParams) -> dict
     vel = W[:, [_kernel._VX, _kernel._VY]]
     return {
         "acc": acc, "thdd": thdd, "force": x[:nF].reshape(n - 1, 2), "torque": x[nF:nF + nT],
-        "fluid_force": W[:, [_kernel._FX, _kernel._FY]] - ca_ma * na[:, None] * nrm,
+        "fluid_force": W[:, [_kernel._FX, _kernel._FY]] - (ca_ma * na)[:, None] * nrm,
         "fluid_torque": W[:, _kernel._TD] - jm * thdd, "vel": vel, "omega": omega,
     }
 
@@ -174,7 +174,7 @@ def limit_cycle_reference(coef: GaitCoefficients, params: SwimmerParams = Swimme
     nfev = [0]
     rhs = _rhs(steady, params, nfev)
     z = np.zeros(3) if start is None else np.asarray(start, dtype=float).copy()
-    link = params.link_length
+    link = params.mean_link_length
     for cycle in range(max_cycles):
         y0 = np.array([0.0, 0.0, 0.0, *z])
         res = solve_ivp(rhs, (0.0, period), y0, method="RK45", rtol=rtol, atol=atol,
@@ -195,10 +195,11 @@ def limit_cycle_reference(coef: GaitCoefficients, params: SwimmerParams = Swimme
 
 
 def _center_of_mass(state: np.ndarray, q: np.ndarray, params: SwimmerParams) -> np.ndarray:
-    """Center of mass [m] (2,) of the body for head state and joint angles."""
+    """Center of mass [m] (2,) of the body for head state and joint angles: each link's center
+    weighed by its mass."""
     theta = state[2] + np.concatenate([[0.0], np.cumsum(q[0])])
     e = np.column_stack([np.cos(theta), np.sin(theta)])
-    h = 0.5 * params.link_length
-    steps = -h * (e[:-1] + e[1:])
+    h = 0.5 * params.link_lengths[:, None]
+    steps = -(h[:-1] * e[:-1] + h[1:] * e[1:])
     rel = np.vstack([[0.0, 0.0], np.cumsum(steps, axis=0)])
-    return state[:2] + rel.mean(axis=0)
+    return state[:2] + np.average(rel, axis=0, weights=params.link_masses)

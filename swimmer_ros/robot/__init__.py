@@ -1,0 +1,1 @@
+"""Robot descriptions: the one file that says which swimmer every tool and node works on."""

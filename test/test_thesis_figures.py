@@ -1,0 +1,66 @@
+"""The thesis robot's figures are unchanged by per-link geometry (#13).
+
+``test/data/thesis_figures_before_13.json`` was written by ``python test/test_thesis_figures.py
+FILE`` on the code before link properties became per-link arrays; the kernel now reads every
+link's own length, mass, inertia, added mass and diameter, and weighs the center of mass by
+link mass. On the thesis body those agree to rounding: within 1e-12 (relative, or absolute for
+the near-zero turn rate and solver residual).
+"""
+import json
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from swimmer_ros.gaits.families import Acceleration, Braking, Serpenoid, SplineA, SplineAP
+from swimmer_ros.physics import reference
+from swimmer_ros.physics.evaluate import SimSettings, maneuver_metrics, simulate, steady_state
+from swimmer_ros.physics.params import SwimmerParams
+from swimmer_ros.robot.description import default_robot
+
+BASELINE = Path(__file__).parent / "data" / "thesis_figures_before_13.json"
+GAITS = [Serpenoid(period=1.0, wavelength=1.0, amplitude=0.3),
+         SplineA(period=1.2, wavelength=0.8, nodes=(0.05, 0.1, 0.2, 0.35, 0.5)),
+         SplineAP(period=1.5),
+         Braking(period=1.0, wavenumber=-1.0)]
+
+
+def figures(params: SwimmerParams) -> dict:
+    out = {}
+    for mode in ("periodic", "thesis"):
+        out[f"steady_{mode}"] = steady_state(GAITS, params, SimSettings(steady=mode)).tolist()
+    other = params.replace(accel_perp="link_frame", lateral_drag="strip", inertia="rod")
+    out["steady_link_frame_strip_rod"] = steady_state(GAITS[:2], other).tolist()
+    traj = simulate([Acceleration(ramp_time=0.5, wavelength=0.9)], 2.0, params)[0]
+    out["accel_maneuver"] = maneuver_metrics(traj, 1.0)
+    out["accel_final_head"] = traj.head[-1].tolist()
+    out["accel_final_com"] = traj.com[-1].tolist()
+    out["accel_final_tail"] = traj.tail[-1].tolist()
+    out["accel_joint_power_last"] = traj.joint_power[-1].tolist()
+    out["coefficients_spline_amp"] = GAITS[1].coefficients(params).amplitude.tolist()
+    q = GAITS[0].coefficients(params).joints(0.37)
+    sol = reference.full_system(np.array([0.1, -0.2, 0.3, 0.05, -0.02, 0.1]), q, params)
+    out["reference_torque"] = sol["torque"].tolist()
+    out["reference_acc"] = sol["acc"].tolist()
+    return out
+
+
+def _flat(x) -> np.ndarray:
+    if isinstance(x, dict):
+        return np.concatenate([_flat(x[k]) for k in sorted(x)])
+    return np.asarray(x, dtype=float).ravel()
+
+
+def test_thesis_robot_figures_unchanged():
+    before = json.loads(BASELINE.read_text())
+    now = figures(default_robot().params)
+    assert default_robot().params == SwimmerParams()
+    for key, values in before.items():
+        np.testing.assert_allclose(_flat(now[key]), _flat(values), rtol=1e-12, atol=1e-12,
+                                   err_msg=key)
+    # The baseline is not vacuous: the gaits swim.
+    assert min(row[0] for row in before["steady_thesis"]) > 0.05
+
+
+if __name__ == "__main__":
+    Path(sys.argv[1]).write_text(json.dumps(figures(SwimmerParams()), indent=1))
