@@ -5,9 +5,10 @@ import argparse
 import json
 import math
 import sys
-from dataclasses import fields
+from dataclasses import fields, replace
 
 from swimmer_ros.cli import exit_codes
+from swimmer_ros.cli._robot_option import add_robot_argument, robot_from
 from swimmer_ros.errors import SwimmerError, check_range
 from swimmer_ros.gaits.families import GAIT_FAMILIES, Gait, gait_from_dict
 from swimmer_ros.physics.evaluate import (
@@ -17,8 +18,8 @@ from swimmer_ros.physics.evaluate import (
     simulate,
     steady_state_dicts,
 )
-from swimmer_ros.physics.limits import MAX_JOINT_ANGLE, JointLimits
-from swimmer_ros.physics.params import ACCEL_PERP_MODES, INERTIA_MODES, LATERAL_DRAG_MODES, SwimmerParams
+from swimmer_ros.physics.limits import MAX_JOINT_ANGLE
+from swimmer_ros.physics.params import ACCEL_PERP_MODES, INERTIA_MODES, LATERAL_DRAG_MODES
 from swimmer_ros.yaml_io import load_yaml
 
 NAME = "evaluate"
@@ -51,20 +52,21 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
             g.add_argument(opt, type=_float_list, metavar="A,B,...")
         else:
             g.add_argument(opt, type=kind)
-    m = p.add_argument_group("model (docs/physics.md)")
-    m.add_argument("--links", type=int, default=SwimmerParams.n_links)
-    m.add_argument("--a-perp", choices=ACCEL_PERP_MODES, default=SwimmerParams.accel_perp)
-    m.add_argument("--lateral-drag", choices=LATERAL_DRAG_MODES, default=SwimmerParams.lateral_drag)
-    m.add_argument("--inertia", choices=INERTIA_MODES, default=SwimmerParams.inertia)
+    m = p.add_argument_group("model (docs/physics.md; each option overrides --robot's value)")
+    add_robot_argument(m)
+    m.add_argument("--links", type=int, help="link count (a robot of like links only)")
+    m.add_argument("--a-perp", choices=ACCEL_PERP_MODES)
+    m.add_argument("--lateral-drag", choices=LATERAL_DRAG_MODES)
+    m.add_argument("--inertia", choices=INERTIA_MODES)
     s = p.add_argument_group("integration")
     s.add_argument("--steps-per-cycle", type=int, default=SimSettings.steps_per_cycle)
     s.add_argument("--tol", type=float, default=SimSettings.tol,
                    help="relative cycle-to-cycle speed change that counts as steady (default 0.01)")
     s.add_argument("--max-cycles", type=int, default=SimSettings.max_cycles)
-    m.add_argument("--max-joint-angle", type=float, default=MAX_JOINT_ANGLE, metavar="RAD",
+    m.add_argument("--max-joint-angle", type=float, metavar="RAD",
                    help="gaits asking for a larger |joint angle| are refused before simulating "
-                        f"(the plant node's limit; default {MAX_JOINT_ANGLE:g} rad; inf: none, "
-                        "as in the thesis)")
+                        f"(the plant node's limit; default the robot's, {MAX_JOINT_ANGLE:g} rad "
+                        "for the thesis robot; inf: none, as in the thesis)")
     s.add_argument("--steady", choices=STEADY_MODES, default=SimSettings.steady,
                    help="the periodic orbit itself (default; closed to --orbit-tol) or the "
                         "thesis's rule (--tol, from rest)")
@@ -136,12 +138,16 @@ def _jsonable(row: dict) -> dict:
 
 
 def run(args: argparse.Namespace) -> int:
-    params = SwimmerParams(n_links=args.links, accel_perp=args.a_perp,
-                           lateral_drag=args.lateral_drag, inertia=args.inertia)
+    robot = robot_from(args)
+    overrides = {name: value for name, value in (
+        ("n_links", args.links), ("accel_perp", args.a_perp), ("lateral_drag", args.lateral_drag),
+        ("inertia", args.inertia)) if value is not None}
+    params = robot.params.replace(**overrides)
     settings = SimSettings(steps_per_cycle=args.steps_per_cycle, tol=args.tol,
                            max_cycles=args.max_cycles, steady=args.steady,
                            orbit_tol=args.orbit_tol)
-    limits = JointLimits(args.max_joint_angle)
+    limits = (robot.limits if args.max_joint_angle is None
+              else replace(robot.limits, max_joint_angle=args.max_joint_angle))
     given = [name for name in _GAIT_OPTIONS if getattr(args, name) is not None]
     if args.batch and args.gait_file:
         raise SwimmerError("--batch and --gait-file exclude each other")

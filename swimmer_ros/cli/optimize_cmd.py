@@ -5,6 +5,7 @@ import argparse
 import sys
 
 from swimmer_ros.cli import exit_codes
+from swimmer_ros.cli._robot_option import add_robot_argument, robot_from
 from swimmer_ros.cli._run_options import (
     add_execution_arguments,
     add_steady_argument,
@@ -44,6 +45,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    help="continue the run checkpointed in --out (bit-identical to an "
                         "uninterrupted run); a larger --iterations extends it")
     add_steady_argument(p)
+    add_robot_argument(p)
     add_execution_arguments(p)
 
 
@@ -56,7 +58,8 @@ def _spec(args: argparse.Namespace) -> RunSpec:
         raise SwimmerError("--speed does not apply to --objective acceleration (T is fixed at 1 s)")
     try:
         return RunSpec(args.objective, parameterization, args.algorithm, args.speed, args.work,
-                       args.population, args.iterations, args.seed, args.steady)
+                       args.population, args.iterations, args.seed, args.steady,
+                       robot_from(args))
     except ParameterError as exc:
         raise SwimmerError(str(exc).replace("RunSpec: ", "option ")) from None
 

@@ -7,6 +7,7 @@ import time
 from pathlib import Path
 
 from swimmer_ros.cli import exit_codes
+from swimmer_ros.cli._robot_option import add_robot_argument, robot_from
 from swimmer_ros.cli._run_options import (
     add_execution_arguments,
     add_steady_argument,
@@ -46,6 +47,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    help="efficiency study: which work mode(s) (default both)")
     p.add_argument("--seed", type=int, default=1, help="seed of a study's first run (k-th: +k)")
     add_steady_argument(p)
+    add_robot_argument(p)
     add_execution_arguments(p)
     p.add_argument("--distribute", choices=("runs", "populations"),
                    help="with --scheduler: send whole runs to the cluster, 10 iterations a "
@@ -101,6 +103,7 @@ def run(args: argparse.Namespace) -> int:
     if args.seed < 0:
         raise SwimmerError(f"--seed={args.seed} must be >= 0")
     out = out_directory(args.out)
+    args.robot = robot_from(args)
     check_execution(args)
     if args.distribute and not args.scheduler:
         raise SwimmerError(f"--distribute {args.distribute} needs --scheduler (local --workers "
@@ -138,7 +141,8 @@ def _here(args: argparse.Namespace, order: list, budgets: dict[str, Budget], out
         try:
             for study, study_works in order:
                 run_study(study, out, budgets[study], seed=args.seed, works=study_works,
-                          steady=args.steady, command=command, executor=executor,
+                          steady=args.steady, command=command, robot=args.robot,
+                          executor=executor,
                           progress=_bars(study, budgets[study], show, closers),
                           report=_reporter(study, problems))
         finally:
@@ -155,7 +159,8 @@ def _on_cluster(args: argparse.Namespace, order: list, budgets: dict[str, Budget
         reporters[study] = _reporter(study, problems)
         for name, spec, directory, finished in study_runs(study, out, budgets[study],
                                                           seed=args.seed, works=study_works,
-                                                          steady=args.steady):
+                                                          steady=args.steady,
+                                                          robot=args.robot):
             if finished:
                 reporters[study](name, None)
             else:

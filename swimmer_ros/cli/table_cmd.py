@@ -4,6 +4,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from swimmer_ros.cli._robot_option import add_robot_argument, robot_from
 from swimmer_ros.cli._run_options import command_line
 from swimmer_ros.errors import SwimmerError
 from swimmer_ros.gait_optimization.table_builder import build_table, study_docs
@@ -18,16 +19,20 @@ HELP = ("Build config/gait_table.yaml (ROS 2 parameter file) from the efficiency
 def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--studies", required=True, metavar="DIR", help="the --out of swimmer study")
     p.add_argument("--out", default="config/gait_table.yaml", metavar="FILE")
+    add_robot_argument(p)
 
 
 def run(args: argparse.Namespace) -> int:
+    robot = robot_from(args)
     if not Path(args.studies).is_dir():
         raise SwimmerError(f"--studies {args.studies}: no such directory")
     efficiency = study_docs(args.studies, "efficiency")
     acceleration = study_docs(args.studies, "acceleration")
     braking = study_docs(args.studies, "braking")
-    table = build_table(efficiency, acceleration, command=command_line(), braking=braking)
-    header = (f"Gait table built by `{command_line()}` from {len(efficiency)} efficiency, "
+    table = build_table(efficiency, acceleration, command=command_line(), robot=robot,
+                        braking=braking)
+    header = (f"Gait table for robot {robot.label} built by `{command_line()}` from "
+              f"{len(efficiency)} efficiency, "
               f"{len(acceleration)} acceleration and {len(braking)} braking runs.\nGenerated: do "
               "not edit by hand; provenance of every anchor is in gait_table.provenance_*.")
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)

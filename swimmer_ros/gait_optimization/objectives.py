@@ -205,15 +205,16 @@ MANEUVERS = ("acceleration", "braking")
 
 def make_objective(objective: str, parameterization: str, *, desired_speed: float | None = None,
                    work: str = "absolute", params: SwimmerParams = SwimmerParams(),
-                   settings: SimSettings = SimSettings()):
+                   settings: SimSettings = SimSettings(), limits: JointLimits = JointLimits()):
     """Build an objective by name; efficiency needs ``desired_speed``, braking takes it as the
     speed it brakes from."""
     if objective == "efficiency":
         if desired_speed is None:
             raise ParameterError("the efficiency objective needs a desired speed")
-        return EfficiencyObjective(parameterization, float(desired_speed), work, params, settings)
+        return EfficiencyObjective(parameterization, float(desired_speed), work, params, settings,
+                                   limits)
     if objective == "acceleration":
-        return AccelerationObjective(params, settings.steps_per_cycle, parameterization)
+        return AccelerationObjective(params, settings.steps_per_cycle, parameterization, limits)
     if objective == "braking":
         from swimmer_ros.gait_optimization.braking import BrakingObjective  # it imports this module
         if desired_speed is None:

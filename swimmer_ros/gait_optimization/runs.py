@@ -23,7 +23,7 @@ import math
 import os
 import time
 from collections.abc import Callable
-from dataclasses import asdict, dataclass, fields
+from dataclasses import dataclass, field, fields
 from pathlib import Path
 
 import numpy as np
@@ -56,6 +56,7 @@ from swimmer_ros.optimizers import (
     save_checkpoint,
 )
 from swimmer_ros.physics.evaluate import STEADY_MODES, SimSettings, steady_state_dicts
+from swimmer_ros.robot.description import RobotDescription, default_robot
 
 CHECKPOINT_EVERY = 10   # iterations between checkpoints
 # The penalty (eq. 3.2) leaves an optimum a hair below V_d (1e-5 m/s short costs 1 in
@@ -76,7 +77,9 @@ class RunSpec:
     speed it brakes from; acceleration: None);
     work: "absolute" | "net" (efficiency); population and iterations: the budget; seed;
     steady: how the steady state is found, a STEADY_MODES name ("thesis" for a spec.json
-    written before the periodic solver, which has no such key)."""
+    written before the periodic solver, which has no such key); robot: the robot optimized
+    for (the thesis's for a spec.json written before robot descriptions), whose body and
+    joint limits the objective uses; spec.json records it (``RobotDescription.record``)."""
 
     objective: str
     parameterization: str
@@ -87,6 +90,7 @@ class RunSpec:
     iterations: int
     seed: int
     steady: str = "periodic"
+    robot: RobotDescription = field(default_factory=default_robot)
 
     def __post_init__(self) -> None:
         for name, allowed in (("objective", OBJECTIVES), ("parameterization", PARAMETERIZATIONS),
@@ -114,19 +118,27 @@ class RunSpec:
                 raise ParameterError(f"RunSpec: {name}={value!r} must be an integer")
             check_range("RunSpec", name, value, low, 1e9)
 
+    def to_dict(self) -> dict:
+        """What spec.json holds: the fields, the robot as its record."""
+        return {f.name: getattr(self, f.name) for f in fields(self) if f.name != "robot"} | {
+            "robot": self.robot.record()}
+
     @classmethod
     def from_dict(cls, data: dict, where: str = "run spec") -> RunSpec:
         names = {f.name for f in fields(cls)}
-        if isinstance(data, dict) and "steady" not in data:
-            data = {**data, "steady": "thesis"}
+        if isinstance(data, dict):
+            data = {"steady": "thesis", "robot": None, **data}
         if not isinstance(data, dict) or set(data) != names:
             raise RunError(f"{where}: expected the keys {', '.join(sorted(names))}")
-        return cls(**data)
+        robot = (default_robot() if data["robot"] is None
+                 else RobotDescription.from_record(data["robot"], where))
+        return cls(**{**data, "robot": robot})
 
     def objective_fn(self) -> EfficiencyObjective | AccelerationObjective:
         return make_objective(self.objective, self.parameterization,
                               desired_speed=self.desired_speed, work=self.work,
-                              settings=SimSettings(steady=self.steady))
+                              params=self.robot.params, settings=SimSettings(steady=self.steady),
+                              limits=self.robot.limits)
 
     def optimizer(self) -> Optimizer:
         space = self.objective_fn().space
@@ -136,7 +148,7 @@ class RunSpec:
 
     def same_run(self, other: RunSpec) -> bool:
         """Equal apart from the iteration budget (which a resume may extend)."""
-        return asdict(self) | {"iterations": 0} == asdict(other) | {"iterations": 0}
+        return self.to_dict() | {"iterations": 0} == other.to_dict() | {"iterations": 0}
 
 
 def _write_text(path: Path, text: str) -> None:
@@ -166,10 +178,15 @@ def _prepare(spec: RunSpec, directory: Path, resume: bool) -> Optimizer:
         if not resume:
             raise RunError(f"{directory} already holds a run; pass --resume to continue it or "
                            "choose another --out")
+        if old.robot != spec.robot:
+            raise RunError(f"{directory} holds a run for robot {old.robot.label}, not for robot "
+                           f"{spec.robot.label}; resume it with --robot {old.robot.name}'s file "
+                           "or choose another --out")
         if not old.same_run(spec):
-            raise RunError(f"{directory} holds a different run ({json.dumps(asdict(old))}); "
+            plain = {k: v for k, v in old.to_dict().items() if k != "robot"}
+            raise RunError(f"{directory} holds a different run ({json.dumps(plain)}); "
                            "resume it with the same settings or choose another --out")
-    _write_text(spec_path, json.dumps(asdict(spec), indent=1))
+    _write_text(spec_path, json.dumps(spec.to_dict(), indent=1))
     if resume and ckpt.is_file():
         return load_checkpoint(ckpt)
     return spec.optimizer()
@@ -182,7 +199,8 @@ def gait_metrics(spec: RunSpec, best_x: np.ndarray) -> dict:
     if spec.objective == "braking":
         return {"maneuver": objective.details(best_x[None, :])[0]}
     gait = objective.space.gait(best_x)
-    steady = steady_state_dicts([gait], settings=SimSettings(steady=spec.steady))[0]
+    steady = steady_state_dicts([gait], spec.robot.params, SimSettings(steady=spec.steady),
+                                spec.robot.limits)[0]
     steady["frequency"] = 1.0 / gait.period
     if isinstance(objective, AccelerationObjective):
         return {"maneuver": objective.details(best_x[None, :])[0], "steady": steady}
@@ -223,7 +241,7 @@ def write_outputs(spec: RunSpec, result: OptimizationResult, directory: Path, co
                   "compute_seconds": round(elapsed, 2)}
     history = result.history.as_dict()
     history["infeasible"] = infeasible or {}
-    doc = {"spec": asdict(spec), "provenance": provenance,
+    doc = {"spec": spec.to_dict(), "provenance": provenance,
            "parameter_names": list(objective.space.names), "best_x": result.best_x.tolist(),
            "best_fitness": result.best_fitness, "gait": gait.to_dict(), "metrics": metrics,
            "problem": problem, "history": history}

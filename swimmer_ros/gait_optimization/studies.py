@@ -24,6 +24,7 @@ from swimmer_ros.errors import ParameterError, check_range
 from swimmer_ros.gait_optimization.objectives import WORK_MODES
 from swimmer_ros.gait_optimization.runs import GAIT, SPEC, RunSpec, optimize
 from swimmer_ros.optimizers import Executor, Optimizer
+from swimmer_ros.robot.description import RobotDescription, default_robot
 
 EFFICIENCY_SPEEDS = tuple(round(0.1 * k, 1) for k in range(1, 11))   # [m/s]
 ALGORITHM_SPEEDS = (0.3, 0.7)
@@ -76,14 +77,16 @@ def _speed_tag(v: float) -> str:
 
 
 def plan(study: str, budget: Budget, seed: int = 1, works: tuple[str, ...] = WORK_MODES,
-         steady: str = "periodic") -> list[tuple[str, RunSpec]]:
-    """(run name, spec) of every run of ``study``, in execution order. The r-th repeat of the
-    g-th group (one algorithm/parameterization/work mode at one speed) gets the seed
-    ``seed + 1000 g + r``, so a run's seed does not change with ``runs`` or ``works``."""
+         steady: str = "periodic",
+         robot: RobotDescription | None = None) -> list[tuple[str, RunSpec]]:
+    """(run name, spec) of every run of ``study`` for ``robot`` (default the thesis's), in
+    execution order. The r-th repeat of the g-th group (one algorithm/parameterization/work
+    mode at one speed) gets the seed ``seed + 1000 g + r``, so a run's seed does not change
+    with ``runs`` or ``works``."""
     if study not in DEFAULT_BUDGETS:
         raise ParameterError(f"study={study!r} is not one of {', '.join(STUDIES)}")
     base = RunSpec("efficiency", "spline-a", "pso", 0.5, "absolute", budget.population,
-                   budget.iterations, seed, steady)
+                   budget.iterations, seed, steady, robot or default_robot())
     if study == "efficiency":
         groups = [(f"{work}_{_speed_tag(v)}", dict(desired_speed=v, work=work))
                   for work in WORK_MODES for v in EFFICIENCY_SPEEDS]
@@ -120,24 +123,24 @@ def run_finished(directory: Path, spec: RunSpec) -> bool:
 
 
 def study_runs(study: str, out: str | Path, budget: Budget, *, seed: int = 1,
-               works: tuple[str, ...] = WORK_MODES,
-               steady: str = "periodic") -> list[tuple[str, RunSpec, Path, bool]]:
+               works: tuple[str, ...] = WORK_MODES, steady: str = "periodic",
+               robot: RobotDescription | None = None) -> list[tuple[str, RunSpec, Path, bool]]:
     """(name, spec, directory, finished) of every run of ``study`` under ``out/study``."""
     root = Path(out) / study
     return [(name, spec, root / name, run_finished(root / name, spec))
-            for name, spec in plan(study, budget, seed, works, steady)]
+            for name, spec in plan(study, budget, seed, works, steady, robot)]
 
 
 def run_study(study: str, out: str | Path, budget: Budget, *, seed: int = 1,
               works: tuple[str, ...] = WORK_MODES, steady: str = "periodic", command: str,
-              executor: Executor | None = None,
+              robot: RobotDescription | None = None, executor: Executor | None = None,
               progress: Callable[[str], Callable[[Optimizer], None] | None] | None = None,
               report: Callable[[str, dict | None], None] | None = None) -> None:
     """Run every unfinished run of ``study`` under ``out/study``. ``progress(name)`` gives a
     per-iteration callback for that run; ``report(name, doc)`` is told each outcome (doc
     None: skipped as already finished)."""
     for name, spec, directory, finished in study_runs(study, out, budget, seed=seed, works=works,
-                                                       steady=steady):
+                                                       steady=steady, robot=robot):
         if finished:
             if report is not None:
                 report(name, None)

@@ -42,6 +42,7 @@ from swimmer_ros.gait_optimization.runs import HISTORY, read_history
 from swimmer_ros.gaits.families import JOINT_AMPLITUDE_RANGE, gait_from_dict
 from swimmer_ros.gaits.table import GaitTable, GaitTableError
 from swimmer_ros.physics.params import SwimmerParams
+from swimmer_ros.robot.description import RobotDescription, default_robot
 
 FREQUENCY_LIMIT = 1.0      # [Hz], T >= 1 s (3.3)
 HIGH_SPEEDS = (0.5, 0.6, 0.7, 0.8, 0.9, 1.0)   # [m/s] Ch. 5.4.1
@@ -88,6 +89,17 @@ def _profile(doc: dict, params: SwimmerParams) -> tuple[np.ndarray, int]:
     return clipped, int(np.count_nonzero(clipped != amp))
 
 
+def _check_run_robot(name: str, doc: dict, robot: RobotDescription) -> None:
+    """A run optimized for another robot cannot go into this robot's table (a run document
+    without a robot predates robot descriptions: the thesis robot's)."""
+    record = doc["spec"].get("robot")
+    made_for = (RobotDescription.from_record(record, f"run {name}") if record is not None
+                else default_robot())
+    if made_for != robot:
+        raise GaitTableError(f"gait table: run {name} was optimized for robot {made_for.label}, "
+                             f"not for robot {robot.label}")
+
+
 def _provenance(name: str, doc: dict) -> str:
     p = doc["provenance"]
     keep = ("command", "seed", "algorithm", "budget", "fitness", "swimmer_ros_version")
@@ -95,12 +107,18 @@ def _provenance(name: str, doc: dict) -> str:
 
 
 def build_table(efficiency: dict[str, dict], acceleration: dict[str, dict], *,
-                command: str, params: SwimmerParams = SwimmerParams(),
+                command: str, robot: RobotDescription | None = None,
                 high_speeds: Sequence[float] = HIGH_SPEEDS,
                 braking: dict[str, dict] | None = None) -> GaitTable:
-    """The gait table from run documents (``study_docs`` of the efficiency and acceleration
-    studies, and optionally of the braking study); refuses, naming what is missing, when the
-    inputs cannot make a table."""
+    """The gait table for ``robot`` (default the thesis's) from run documents (``study_docs``
+    of the efficiency and acceleration studies, and optionally of the braking study); refuses,
+    naming what is missing, when the inputs cannot make a table, and names any run that was
+    optimized for another robot."""
+    robot = robot or default_robot()
+    params = robot.params
+    for docs in (efficiency, acceleration, braking or {}):
+        for name, doc in docs.items():
+            _check_run_robot(name, doc, robot)
     finished = best_per_speed(efficiency, "absolute")
     runs = [(n, d) for n, d in finished if d["best_fitness"] >= 0]   # reached V_d
     if not runs:
@@ -147,6 +165,7 @@ def build_table(efficiency: dict[str, dict], acceleration: dict[str, dict], *,
         "runs_left_out_below_desired_speed": ", ".join(n for n, d in finished
                                                        if d["best_fitness"] < 0) or "none",
         "feedforward_raised_points": str(int(np.count_nonzero(frequencies != np.array(raw)))),
+        **robot.table_provenance(),
         "anchor_rule": "0: fastest absolute-work run below the frequency limit; middle: "
                        "absolute-work runs at 0.5-1.0 m/s at set point v/v_accel; 1: best "
                        "acceleration run at its steady speed"})

@@ -10,6 +10,11 @@ gait frequency, up to the frequency limit. Optionally the table also holds a bra
 gait (``brake_profile``, ``brake_wavenumber`` [1/m] -- negative for a wave running from
 tail to head -- and ``brake_frequency``), which the gait generator blends in on command.
 
+The provenance names the robot the table was optimized for (``robot_name``, ``robot_digest``
+and the canonical ``robot_description``, see swimmer_ros/robot); ``check_robot`` refuses a
+table made for another robot. A table that names no robot (made before tables carried one)
+is taken for any robot with its joint count.
+
 On disk the table is a ROS 2 parameter file (``/**: ros__parameters:``, so every
 node picks the entries it declares); parameters must be scalars or flat arrays,
 so the profiles are one ``float64[]`` of ``len(set_points) * n_joints`` values.
@@ -36,6 +41,7 @@ class GaitTableError(ParameterError):
 
 
 PREFIX = "gait_table."
+ROBOT_NAME, ROBOT_DIGEST, ROBOT_DESCRIPTION = "robot_name", "robot_digest", "robot_description"
 _ARRAYS = ("set_points", "profiles", "wavelengths", "anchor_speeds", "feedforward_speeds",
            "feedforward_frequencies")
 _BRAKE = ("brake_profile", "brake_wavenumber", "brake_frequency")
@@ -150,6 +156,24 @@ class GaitTable:
         (4, m); what the gait generator's compiled motion evaluates (PCHIP is C1; its second
         derivative is piecewise continuous)."""
         return np.array(self.set_points), self._amp.copy(), self._wl.copy()
+
+    @property
+    def robot(self) -> str | None:
+        """``name (digest)`` of the robot the table was made for; None if it names none."""
+        if ROBOT_DIGEST not in self.provenance:
+            return None
+        return f"{self.provenance.get(ROBOT_NAME, '?')} ({self.provenance[ROBOT_DIGEST]})"
+
+    def check_robot(self, name: str, digest: str, n_joints: int, where: str = "gait table") -> None:
+        """Refuse, naming both robots, a table made for another robot or with another joint
+        count than the robot ``name`` (``digest``) with ``n_joints`` joints."""
+        robot = f"{name} ({digest})"
+        if self.robot is not None and self.provenance[ROBOT_DIGEST] != digest:
+            raise GaitTableError(f"{where} was made for robot {self.robot}, not for robot {robot}; "
+                                 "build a table for this robot with swimmer table --robot")
+        if self.n_joints != n_joints:
+            raise GaitTableError(f"{where} has {self.n_joints} joints but robot {robot} has "
+                                 f"{n_joints}")
 
     @property
     def has_brake(self) -> bool:

@@ -36,6 +36,7 @@ from pathlib import Path
 import yaml
 
 from swimmer_ros.errors import ParameterError, number
+from swimmer_ros.gaits.table import ROBOT_DESCRIPTION, ROBOT_DIGEST, ROBOT_NAME, GaitTable
 from swimmer_ros.physics.limits import JointLimits
 from swimmer_ros.physics.params import SwimmerParams
 from swimmer_ros.resources import config_path
@@ -239,6 +240,15 @@ class RobotDescription:
     def record(self) -> dict:
         """What a run or a table stores of its robot: name, digest and the description."""
         return {"name": self.name, "digest": self.digest, "description": self.document}
+
+    def table_provenance(self) -> dict[str, str]:
+        """The provenance entries that make a gait table name this robot."""
+        return {ROBOT_NAME: self.name, ROBOT_DIGEST: self.digest,
+                ROBOT_DESCRIPTION: json.dumps(self.document, separators=(",", ":"))}
+
+    def check_table(self, table: GaitTable, where: str = "gait table") -> None:
+        """Refuse a table made for another robot (GaitTable.check_robot), naming both."""
+        table.check_robot(self.name, self.digest, self.params.n_joints, where)
 
     @classmethod
     def from_record(cls, record: object, where: str) -> RobotDescription:

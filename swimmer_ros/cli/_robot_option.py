@@ -1,0 +1,23 @@
+"""``--robot FILE``, the one option every tool that simulates, optimizes or controls takes."""
+from __future__ import annotations
+
+import argparse
+
+from swimmer_ros.resources import config_path
+from swimmer_ros.robot.description import DEFAULT_ROBOT, RobotDescription, default_robot, load_robot
+
+
+def add_robot_argument(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--robot", metavar="FILE",
+                   help="robot description YAML (docs/own_robot.md; default the thesis swimmer, "
+                        f"config/{DEFAULT_ROBOT})")
+
+
+def robot_from(args: argparse.Namespace) -> RobotDescription:
+    """The robot ``--robot`` names, validated (an error names the file and the field)."""
+    return load_robot(args.robot) if args.robot else default_robot()
+
+
+def default_robot_path() -> str:
+    """The thesis robot's file, for commands that hand a path on (launch, run)."""
+    return str(config_path(DEFAULT_ROBOT))
