@@ -4,6 +4,7 @@
 /**:
   ros__parameters:
     use_sim_time: true            # the plant publishes /clock
+    robot: ""                     # robot description file (docs/own_robot.md); "": config/robots/thesis.yaml
 
 plant:
   ros__parameters:
@@ -21,15 +22,12 @@ plant:
     joint_prefix: joint_
     frame_id: odom
     child_frame_id: base_link     # center of mass, head-link yaw
-    swimmer.n_links: 10
-    swimmer.link_length: 0.1
 
 gait_generator:
   ros__parameters:
     publish_rate: 10.0            # refresh when no set point arrives [Hz of sim time]
     horizon: 0.6                  # [s] (also the slack for late deliveries)
     point_interval: 0.05          # [s] (quintic between points: the 0.1 s command followers need < 0.1 s)
-    link_length: 0.1              # must match the plant's swimmer.link_length [m]
     joint_prefix: joint_
     compiled_motion: false        # true: numba (~0.1 ms a trajectory, +64 MiB), false: ~1 ms
     set_point_time_constant: 0.1  # [s]

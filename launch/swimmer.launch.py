@@ -1,5 +1,5 @@
 """ros2 launch swimmer_ros swimmer.launch.py [real_time_factor:=5.0] [gait_table:=/path.yaml]
-[network:=true]
+[robot:=/path/robot.yaml] [network:=true]
 
 The swimmer's four nodes, each in its own process, on simulated time from the
 plant's /clock. (Without the ros2 CLI: ``swimmer launch``, the same graph.)
@@ -31,7 +31,8 @@ def _nodes(context):
     except ValueError:
         raise ValueError(f"real_time_factor:={value!r} is not a number") from None
     options = GraphOptions(real_time_factor=rtf,
-                           gait_table=LaunchConfiguration("gait_table").perform(context))
+                           gait_table=LaunchConfiguration("gait_table").perform(context),
+                           robot=LaunchConfiguration("robot").perform(context))
     files = [str(f) for f in parameter_files(options, Path(tempfile.mkdtemp(prefix="swimmer_")))]
     network = LaunchConfiguration("network").perform(context).lower() in ("true", "1")
     env = graph_environment(network=network)
@@ -45,6 +46,8 @@ def generate_launch_description():
                               description="simulated seconds per wall second"),
         DeclareLaunchArgument("gait_table", default_value=str(config_path("gait_table.yaml")),
                               description="gait table parameter file (the optimizer's output)"),
+        DeclareLaunchArgument("robot", default_value=str(config_path("robots/thesis.yaml")),
+                              description="robot description file (docs/own_robot.md)"),
         DeclareLaunchArgument("network", default_value="false",
                               description="let hosts on the network discover the nodes"),
         OpaqueFunction(function=_nodes),

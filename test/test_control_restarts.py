@@ -95,7 +95,7 @@ def test_navigation_restart_on_the_callback_reports_progress_at_once():
 
 
 def _gait_loop() -> GaitLoop:
-    return GaitLoop(lambda: GaitGenerator(TABLE, GaitGeneratorParams(), 0.1))
+    return GaitLoop(lambda: GaitGenerator(TABLE, GaitGeneratorParams()))
 
 
 def test_gait_loop_restarts_from_rest_when_time_goes_back():
@@ -105,7 +105,7 @@ def test_gait_loop_restarts_from_rest_when_time_goes_back():
     loop.published(10.0)
     assert loop.refresh_due(0.2, 0.1)             # before the last trajectory: refresh now
     loop.command(0.2, set_point=0.5, frequency=1.0, offset=0.0)
-    fresh = GaitGenerator(TABLE, GaitGeneratorParams(), 0.1)
+    fresh = GaitGenerator(TABLE, GaitGeneratorParams())
     fresh.command(0.2, set_point=0.5, frequency=1.0, offset=0.0)
     assert loop.restarts == 1
     times = np.linspace(0.2, 1.0, 9)

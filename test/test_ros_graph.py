@@ -195,7 +195,7 @@ def test_bad_parameters_are_refused_with_a_reason_while_good_ones_apply(graph, c
     assert not results[0].successful and "gamma_sign=0" in results[0].reason
     results = _set(client, "navigator", [Parameter("default_speed", value=2.0)])
     assert not results[0].successful and "default_speed=2.0" in results[0].reason
-    results = _set(client, "plant", [Parameter("swimmer.n_links", value=5)])
+    results = _set(client, "plant", [Parameter("robot", value="config/robots/eel12.yaml")])
     assert not results[0].successful   # read-only: the swimmer cannot change mid-run
     results = _set(client, "plant", [Parameter("real_time_factor", value=-2.0)])
     assert not results[0].successful

@@ -20,8 +20,10 @@ import sys
 import time
 from pathlib import Path
 
+from swimmer_ros.cli._robot_option import add_robot_argument, robot_from
 from swimmer_ros.control.mission_file import load_mission
 from swimmer_ros.errors import SwimmerError
+from swimmer_ros.gaits.table import GaitTable
 from swimmer_ros.resources import config_path
 from swimmer_ros.scenarios.bag_report import report
 
@@ -34,6 +36,7 @@ HELP = ("The main job: launch the node graph, fly the default mission (thesis Fi
 def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--mission", help="mission YAML (default config/mission_fig513.yaml)")
     p.add_argument("--gait-table", help="gait table YAML (default config/gait_table.yaml)")
+    add_robot_argument(p)
     p.add_argument("--real-time-factor", "-r", type=float, default=4.0,
                    help="simulated seconds per wall second (default 4)")
     p.add_argument("--timeout", type=float, default=120.0,
@@ -57,6 +60,10 @@ def _run(args: argparse.Namespace, domain_id: int) -> int:
 
     mission_file = args.mission or config_path("mission_fig513.yaml")
     plan = load_mission(mission_file)
+    robot = robot_from(args)
+    table_path = args.gait_table or config_path("gait_table.yaml")
+    # Refused here, in one line, rather than by every node at start-up.
+    robot.check_table(GaitTable.read_yaml(table_path), f"gait table {table_path}")
     out = Path(args.out)
     stamp = time.strftime("run_%Y%m%d-%H%M%S")
     for run_dir in (out / stamp, *(out / f"{stamp}.{n}" for n in range(2, 100))):
@@ -70,12 +77,14 @@ def _run(args: argparse.Namespace, domain_id: int) -> int:
     # Lockstep: the plant waits for the answer to each odometry message, so the run is the
     # same whatever the machine's load (and matches the in-process closed loop).
     options = GraphOptions(real_time_factor=args.real_time_factor, gait_table=args.gait_table,
+                           robot=args.robot,
                            log_dir=logs, parameters={"plant": {"lockstep": True}},
                            domain_id=domain_id)
     # this process's client and the recorder join the graph's domain (read at rclpy.init)
     env = graph_environment(domain_id)
     os.environ.update(env)
-    print(f"swimmer demo: mission {mission_file}, real-time factor {args.real_time_factor:g}, "
+    print(f"swimmer demo: robot {robot.label}, mission {mission_file}, real-time factor "
+          f"{args.real_time_factor:g}, "
           f"output {run_dir}/", flush=True)
     print(f"swimmer demo: {describe(env)}", flush=True)
     with open(logs / "recorder.log", "w", encoding="utf-8") as rec_log, GraphProcesses(options):

@@ -8,6 +8,7 @@ import signal
 import sys
 import time
 
+from swimmer_ros.cli._robot_option import add_robot_argument, robot_from
 from swimmer_ros.nodes.isolation import claim_free_domain, describe
 from swimmer_ros.nodes.launching import NODE_NAMES, GraphOptions, GraphProcesses
 
@@ -21,6 +22,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    help="simulated seconds per wall second (default 1)")
     p.add_argument("--gait-table", metavar="FILE", help="gait table parameter file "
                    "(default config/gait_table.yaml)")
+    add_robot_argument(p)
     p.add_argument("--params-file", action="append", default=[], metavar="FILE",
                    help="extra ROS 2 parameter file, after config/nodes.yaml (repeatable)")
     p.add_argument("--namespace", default="", help="ROS namespace of every node")
@@ -46,9 +48,11 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    robot_from(args)   # a bad robot file is refused here, in one line, before any node starts
     with contextlib.ExitStack() as stack:
         domain = stack.enter_context(claim_free_domain()).domain_id if args.isolated else None
         options = GraphOptions(real_time_factor=args.real_time_factor, gait_table=args.gait_table,
+                               robot=args.robot,
                                params_files=args.params_file, nodes=args.nodes,
                                namespace=args.namespace, log_dir=args.log_dir,
                                single_process=args.single_process, respawn=args.respawn,

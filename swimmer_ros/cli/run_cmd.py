@@ -3,7 +3,9 @@ from __future__ import annotations
 
 import argparse
 import importlib
+from pathlib import Path
 
+from swimmer_ros.cli._robot_option import add_robot_argument, robot_from
 from swimmer_ros.nodes.launching import NODE_NAMES
 
 NAME = "run"
@@ -11,6 +13,7 @@ HELP = "Run one node (plant, gait_generator, speed_controller, navigator; graph 
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
+    add_robot_argument(p)
     p.add_argument("node", choices=[*NODE_NAMES, "graph"])
     p.add_argument("ros_args", nargs=argparse.REMAINDER,
                    help="--ros-args ... as for ros2 run (e.g. --ros-args --params-file "
@@ -18,5 +21,9 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    ros_args = list(args.ros_args)
+    if args.robot:
+        robot_from(args)   # refused here, in one line, before the node starts
+        ros_args += ["--ros-args", "-p", f"robot:={Path(args.robot).resolve()}"]
     module = importlib.import_module(f"swimmer_ros.nodes.{args.node}")
-    return module.main([f"swimmer_{args.node}", *args.ros_args])
+    return module.main([f"swimmer_{args.node}", *ros_args])

@@ -19,8 +19,8 @@ from swimmer_ros.control.navigator import Mission, Navigator, NavigatorGains
 from swimmer_ros.control.speed import SpeedControllerParams, make_speed_controller
 from swimmer_ros.errors import check_range
 from swimmer_ros.gaits.table import GaitTable
-from swimmer_ros.physics.params import SwimmerParams
 from swimmer_ros.physics.simulator import Swimmer
+from swimmer_ros.robot.description import RobotDescription, default_robot
 
 
 @dataclass(frozen=True)
@@ -37,9 +37,10 @@ class LoopSettings:
 
 @dataclass(frozen=True)
 class LoopConfig:
-    """Everything that defines a closed loop besides the gait table."""
+    """Everything that defines a closed loop besides the gait table; robot: the swimmer
+    simulated, whose table it must be."""
 
-    swimmer: SwimmerParams = field(default_factory=SwimmerParams)
+    robot: RobotDescription = field(default_factory=default_robot)
     generator: GaitGeneratorParams = field(default_factory=GaitGeneratorParams)
     speed: SpeedControllerParams = field(default_factory=SpeedControllerParams)
     navigator: NavigatorGains = field(default_factory=NavigatorGains)
@@ -72,6 +73,7 @@ class ClosedLoop:
     """``ClosedLoop(table, config).run(duration, speed_goal=..., mission=...) -> LoopRecord``."""
 
     def __init__(self, table: GaitTable, config: LoopConfig = LoopConfig()) -> None:
+        config.robot.check_table(table)
         self.table = table
         self.config = config
 
@@ -87,8 +89,8 @@ class ClosedLoop:
         if (speed_goal is None) == (mission is None):
             raise ValueError("ClosedLoop.run needs exactly one of speed_goal or mission")
         cfg, table = self.config, self.table
-        swimmer = Swimmer(cfg.swimmer)
-        generator = GaitGenerator(table, cfg.generator, cfg.swimmer.link_length)
+        swimmer = Swimmer(cfg.robot.params)
+        generator = GaitGenerator(table, cfg.generator, cfg.robot.params)
         controller = make_speed_controller(table, cfg.speed)
         navigator = Navigator(mission, cfg.navigator) if mission is not None else None
         feedback = SwimmerFeedback()

@@ -24,7 +24,9 @@ import numpy as np
 
 from swimmer_ros.control import _gait_kernel as K
 from swimmer_ros.errors import ParameterError, check_range
+from swimmer_ros.gaits.families import joint_positions
 from swimmer_ros.gaits.table import GaitTable
+from swimmer_ros.physics.params import SwimmerParams
 
 
 @dataclass(frozen=True)
@@ -83,16 +85,19 @@ class GaitGenerator:
     """Turns (set point, frequency, offset) commands into exact joint motion."""
 
     def __init__(self, table: GaitTable, params: GaitGeneratorParams = GaitGeneratorParams(),
-                 link_length: float = 0.1, compiled: bool = True) -> None:
-        """compiled: evaluate the motion with numba (microseconds a call, for the in-process
-        loop's every RK4 stage) or in plain Python (a millisecond a trajectory; numba unloaded)."""
-        check_range("GaitGenerator", "link_length", link_length, 0.0, 10.0, "m", low_open=True)
+                 swimmer: SwimmerParams = SwimmerParams(), compiled: bool = True) -> None:
+        """swimmer: the body, whose joint positions place the travelling wave; compiled:
+        evaluate the motion with numba (microseconds a call, for the in-process loop's every
+        RK4 stage) or in plain Python (a millisecond a trajectory; numba unloaded)."""
+        if swimmer.n_joints != table.n_joints:
+            raise ParameterError(f"GaitGenerator: the table has {table.n_joints} joints but the "
+                                 f"swimmer {swimmer.n_joints}")
         self.table = table
         self._compiled = compiled
         self._k = K.compiled() if compiled else K
         self.params = params
-        self.link_length = float(link_length)
-        self._s = link_length * np.arange(1, table.n_joints + 1)   # joint body coordinates [m]
+        self.swimmer = swimmer
+        self._s = joint_positions(swimmer)   # joint body coordinates [m]
         self._pieces = table.profile_pieces()
         if table.has_brake:
             self._brake = (np.array(table.brake_profile), float(table.brake_wavenumber))
@@ -119,7 +124,7 @@ class GaitGenerator:
         if table.n_joints != self.n_joints:
             raise ParameterError(f"GaitGenerator.with_table: the table has {table.n_joints} joints, "
                                  f"this generator {self.n_joints}")
-        other = GaitGenerator(table, self.params, self.link_length, self._compiled)
+        other = GaitGenerator(table, self.params, self.swimmer, self._compiled)
         other._filters = self._filters.copy()
         other._t0, other._phase0, other.command_value = self._t0, self._phase0, self.command_value
         return other

@@ -72,7 +72,7 @@ def _body_angle(sample) -> float:
 @functools.lru_cache(maxsize=4)
 def _start(table_path: str, start_speed: float, params: SwimmerParams) -> _Start:
     table = GaitTable.read_yaml(table_path)
-    generator = GaitGenerator(table, GaitGeneratorParams(), params.link_length)
+    generator = GaitGenerator(table, GaitGeneratorParams(), params)
     frequency = table.feedforward(start_speed)
     generator.command(0.0, table.efficient_set_point(start_speed), frequency, 0.0)
     swimmer = Swimmer(params)

@@ -158,10 +158,11 @@ def to_power(sample: SwimmerSample) -> Float64MultiArray:
 
 def to_markers(sample: SwimmerSample, params: SwimmerParams, stamp: Time,
                frame_id: str) -> MarkerArray:
-    """One ellipsoid per link (length L, width = minor diameter, height = major diameter),
+    """One ellipsoid per link (its length, width = minor diameter, height = major diameter),
     head first and colored apart, in ``frame_id``."""
     out = MarkerArray()
-    for i, (x, y, theta) in enumerate(sample.links):
+    sizes = zip(params.link_lengths, params.minor_diameters, params.major_diameters)
+    for i, ((x, y, theta), (length, minor, major)) in enumerate(zip(sample.links, sizes)):
         m = Marker()
         m.header.stamp = stamp
         m.header.frame_id = frame_id
@@ -172,9 +173,7 @@ def to_markers(sample: SwimmerSample, params: SwimmerParams, stamp: Time,
         m.pose.position.x, m.pose.position.y = float(x), float(y)
         q = m.pose.orientation
         q.x, q.y, q.z, q.w = yaw_quaternion(float(theta))
-        m.scale.x = params.link_length
-        m.scale.y = params.minor_diameter
-        m.scale.z = params.major_diameter
+        m.scale.x, m.scale.y, m.scale.z = float(length), float(minor), float(major)
         m.color.r, m.color.g, m.color.b, m.color.a = (0.9, 0.4, 0.1, 1.0) if i == 0 else (
             0.1, 0.45, 0.8, 1.0)
         out.markers.append(m)

@@ -47,7 +47,9 @@ from swimmer_ros.nodes.parameters import (
     gait_table_specs,
 )
 from swimmer_ros.nodes.publisher_watch import watch_publishers
+from swimmer_ros.nodes.robot_parameter import robot_of, robot_spec
 from swimmer_ros.nodes.time_jumps import on_time_going_back
+from swimmer_ros.physics.params import SwimmerParams
 
 _GENERATOR_DOCS = {
     "set_point_time_constant": ("set point smoothing time constant [s]", 0.0, 10.0),
@@ -86,7 +88,7 @@ class GaitGeneratorConfig:
     table: GaitTable
     generator: GaitGeneratorParams
     trajectory: TrajectorySettings
-    link_length: float
+    swimmer: SwimmerParams   # the robot's body, from the ``robot`` parameter
     joint_prefix: str
     compiled_motion: bool
 
@@ -101,8 +103,7 @@ _TRAJECTORY_DOCS = {
 def _specs() -> list[Spec]:
     return (dataclass_specs(GaitGeneratorParams, "", _GENERATOR_DOCS, read_only=True)
             + dataclass_specs(TrajectorySettings, "", _TRAJECTORY_DOCS)
-            + [Spec("link_length", 0.1, "link length L of the swimmer [m]", 1e-3, 10.0,
-                    read_only=True),
+            + [robot_spec(),
                Spec("joint_prefix", "joint_", "joint names are <prefix>1 .. <prefix>n-1",
                     read_only=True),
                Spec("compiled_motion", False, "evaluate the joint motion compiled (numba: "
@@ -112,11 +113,14 @@ def _specs() -> list[Spec]:
 
 
 def gait_generator_config(values: Mapping[str, Any]) -> GaitGeneratorConfig:
-    """The ROS parameters -> the core's GaitTable and GaitGeneratorParams."""
-    return GaitGeneratorConfig(GaitTable.from_parameters(values),
-                               build_dataclass(GaitGeneratorParams, values),
+    """The ROS parameters -> the core's GaitTable (refused if made for another robot) and
+    GaitGeneratorParams."""
+    robot = robot_of(values)
+    table = GaitTable.from_parameters(values)
+    robot.check_table(table)
+    return GaitGeneratorConfig(table, build_dataclass(GaitGeneratorParams, values),
                                build_dataclass(TrajectorySettings, values),
-                               values["link_length"], values["joint_prefix"],
+                               robot.params, values["joint_prefix"],
                                values["compiled_motion"])
 
 
@@ -148,7 +152,7 @@ class GaitGeneratorNode(Node):
 
     def _new_generator(self) -> GaitGenerator:
         cfg = self._params.config
-        return GaitGenerator(cfg.table, cfg.generator, cfg.link_length, cfg.compiled_motion)
+        return GaitGenerator(cfg.table, cfg.generator, cfg.swimmer, cfg.compiled_motion)
 
     def _reconfigure(self, cfg: GaitGeneratorConfig) -> None:
         if self._timer is not None:

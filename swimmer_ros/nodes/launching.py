@@ -49,7 +49,9 @@ class LaunchError(SwimmerError, RuntimeError):
 
 @dataclass(frozen=True)
 class GraphOptions:
-    """real_time_factor of the plant; gait_table file (default config/gait_table.yaml);
+    """real_time_factor of the plant; gait_table file (default config/gait_table.yaml); robot
+    description file given to every node as its ``robot`` parameter (default: nodes.yaml's,
+    the thesis swimmer);
     params_files added after config/nodes.yaml; parameters {node: {name: value}} written
     to the overrides file; nodes to start; namespace ("" = none); log_dir for one
     <node>.log each (None: inherit this process's stdout/stderr); ros_args appended to
@@ -60,6 +62,7 @@ class GraphOptions:
 
     real_time_factor: float = 1.0
     gait_table: str | Path | None = None
+    robot: str | Path | None = None
     params_files: Sequence[str | Path] = ()
     parameters: Mapping[str, Mapping[str, Any]] = field(default_factory=dict)
     nodes: Sequence[str] = NODE_NAMES
@@ -113,7 +116,13 @@ def parameter_files(options: GraphOptions, directory: Path) -> list[Path]:
     for path in files:
         if not path.is_file():
             raise LaunchError(f"parameter file {path} does not exist")
-    overrides: dict[str, Any] = {"/**": {"ros__parameters": {"use_sim_time": True}},
+    shared: dict[str, Any] = {"use_sim_time": True}
+    if o.robot is not None:
+        robot = Path(o.robot)
+        if not robot.is_file():
+            raise LaunchError(f"robot description file {robot} does not exist")
+        shared["robot"] = str(robot.resolve())   # the nodes may run in another directory
+    overrides: dict[str, Any] = {"/**": {"ros__parameters": shared},
                                  "/**/plant": {"ros__parameters": {
                                      "real_time_factor": float(o.real_time_factor)}}}
     for node, values in o.parameters.items():

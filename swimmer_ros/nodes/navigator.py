@@ -44,6 +44,7 @@ from swimmer_ros.nodes import conversions as conv
 from swimmer_ros.nodes import qos
 from swimmer_ros.nodes.parameters import ParameterBinding, Spec, build_dataclass, dataclass_specs
 from swimmer_ros.nodes.publisher_watch import watch_publishers
+from swimmer_ros.nodes.robot_parameter import robot_of, robot_spec
 from swimmer_ros.nodes.time_jumps import on_time_going_back
 
 _GAIN_DOCS = {
@@ -105,11 +106,14 @@ def _specs() -> list[Spec]:
             + dataclass_specs(NavigatorNodeSettings, "", _SETTINGS_DOCS)
             + [Spec("frame_id", "odom", "frame of missions and odometry", read_only=True),
                Spec("feedback_max_period", 5.0, "longest averaging window (at 0 Hz) [s]", 0.1,
-                    60.0, read_only=True)])
+                    60.0, read_only=True), robot_spec()])
 
 
 def navigator_config(values: Mapping[str, Any]) -> NavigatorConfig:
-    """The ROS parameters -> the core's NavigatorGains and the node's settings."""
+    """The ROS parameters -> the core's NavigatorGains and the node's settings. The navigator
+    steers the center of mass and needs no body, but like every node of the graph it refuses
+    a robot file that does not validate."""
+    robot_of(values)
     return NavigatorConfig(build_dataclass(NavigatorGains, values),
                            build_dataclass(NavigatorNodeSettings, values),
                            values["frame_id"], values["feedback_max_period"])

@@ -44,8 +44,15 @@ from swimmer_ros.control.trajectory import TrajectoryError
 from swimmer_ros.errors import ParameterError, check_range
 from swimmer_ros.nodes import conversions as conv
 from swimmer_ros.nodes import qos
-from swimmer_ros.nodes.parameters import ParameterBinding, Spec, build_dataclass, dataclass_specs
+from swimmer_ros.nodes.parameters import (
+    ParameterBinding,
+    Spec,
+    build_dataclass,
+    dataclass_specs,
+    gait_table_specs,
+)
 from swimmer_ros.nodes.publisher_watch import watch_publishers
+from swimmer_ros.nodes.robot_parameter import checked_table, robot_of, robot_spec
 from swimmer_ros.physics.limits import MAX_JOINT_ANGLE, MAX_JOINT_ANGLE_RANGE
 from swimmer_ros.physics.params import SwimmerParams
 from swimmer_ros.sim.pacing import Pacer
@@ -106,21 +113,6 @@ class PlantConfig:
     child_frame_id: str
 
 
-_SWIMMER_DOCS = {
-    "n_links": ("number of links [-]", 2, 200),
-    "link_length": ("link length L [m]", 0.0, 10.0),
-    "major_diameter": ("major diameter D, parallel to the joint axes [m]", 0.0, 10.0),
-    "minor_diameter": ("minor diameter, in-plane width [m]", 0.0, 10.0),
-    "fluid_density": ("fluid density [kg/m^3]", 0.0, 2.0e4),
-    "body_density": ("body density [kg/m^3]", 0.0, 2.0e4),
-    "drag_coefficient": ("lateral drag coefficient C_D [-]", 0.0, 100.0),
-    "added_mass_coefficient": ("lateral added-mass coefficient C_A [-]", 0.0, 100.0),
-    "friction_coefficient": ("axial skin-friction coefficient C_f [-]", 0.0, 100.0),
-    "moment_coefficient": ("added-mass moment coefficient C_M [-]", 0.0, 100.0),
-    "accel_perp": ("lateral acceleration model: projected | link_frame", None, None),
-    "lateral_drag": ("lateral drag model: center | strip", None, None),
-    "inertia": ("link inertia model: cylinder | rod", None, None),
-}
 _SETTINGS_DOCS = {
     "real_time_factor": ("simulated seconds per wall second (1 = real time) [-]", 0.001, 1000.0),
     "step_size": ("physics RK4 step [s]", 1e-5, 0.05),
@@ -140,7 +132,7 @@ _DYNAMIC = {"real_time_factor", "max_joint_angle", "max_lead", "lockstep", "lock
 
 
 def _specs() -> list[Spec]:
-    specs = dataclass_specs(SwimmerParams, "swimmer.", _SWIMMER_DOCS, read_only=True)
+    specs = [robot_spec()]
     for spec in dataclass_specs(PlantSettings, "", _SETTINGS_DOCS):
         specs.append(Spec(spec.name, spec.default, spec.description, spec.low, spec.high,
                           read_only=spec.name not in _DYNAMIC))
@@ -149,12 +141,16 @@ def _specs() -> list[Spec]:
               Spec("frame_id", "odom", "odometry frame", read_only=True),
               Spec("child_frame_id", "base_link", "body frame (center of mass, head-link yaw)",
                    read_only=True)]
-    return specs
+    return specs + gait_table_specs()   # optional here: only to refuse another robot's table
 
 
 def plant_config(values: Mapping[str, Any]) -> PlantConfig:
-    """The ROS parameters -> the core's SwimmerParams and the node's PlantSettings."""
-    return PlantConfig(build_dataclass(SwimmerParams, values, "swimmer."),
+    """The ROS parameters -> the robot's SwimmerParams and the node's PlantSettings; a gait
+    table given to the graph (the launch gives every node its parameters) made for another
+    robot is refused."""
+    robot = robot_of(values)
+    checked_table(values, robot)
+    return PlantConfig(robot.params,
                        build_dataclass(PlantSettings, values),
                        values["joint_prefix"], values["frame_id"], values["child_frame_id"])
 

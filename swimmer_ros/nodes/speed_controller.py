@@ -43,6 +43,7 @@ from swimmer_ros.nodes.parameters import (
     gait_table_specs,
 )
 from swimmer_ros.nodes.publisher_watch import watch_publishers
+from swimmer_ros.nodes.robot_parameter import robot_of, robot_spec
 from swimmer_ros.nodes.time_jumps import on_time_going_back
 
 _PID_DOCS = {
@@ -95,12 +96,14 @@ def _specs() -> list[Spec]:
     specs.append(Spec("feedback_max_period", 5.0,
                       "longest speed-averaging window (used at 0 Hz) [s]", 0.1, 60.0,
                       read_only=True))
-    return specs + gait_table_specs()
+    return specs + [robot_spec()] + gait_table_specs()
 
 
 def speed_controller_config(values: Mapping[str, Any]) -> SpeedControllerConfig:
-    """The ROS parameters -> the core's SpeedControllerParams and FrequencyMap."""
+    """The ROS parameters -> the core's SpeedControllerParams and FrequencyMap; the table is
+    refused if it was made for another robot than the ``robot`` parameter's."""
     table = GaitTable.from_parameters(values)
+    robot_of(values).check_table(table)
     feedforward = build_dataclass(
         FeedforwardParams, values, "feedforward.",
         pid=build_dataclass(PidGains, values, "feedforward.pid."))

@@ -1,0 +1,127 @@
+"""Bring your own swimmer (#13): a 6-link robot through study, table and closed loop, and a
+table made for one robot refused for another (core, CLI and a real node process)."""
+import json
+import subprocess
+import sys
+from dataclasses import replace
+
+import pytest
+import yaml
+
+from swimmer_ros.control.closed_loop import ClosedLoop, LoopConfig
+from swimmer_ros.gait_optimization import studies
+from swimmer_ros.gait_optimization.runs import RunError, RunSpec, optimize
+from swimmer_ros.gait_optimization.studies import Budget, run_study
+from swimmer_ros.gait_optimization.table_builder import build_table, study_docs
+from swimmer_ros.gaits.table import GaitTable, GaitTableError
+from swimmer_ros.robot.description import RobotDescription, default_robot, load_robot
+from swimmer_ros.scenarios.runner import speed_step
+
+SIX = {"name": "six", "body": {"n_links": 6, "link_length": 0.12, "major_diameter": 0.09,
+                               "minor_diameter": 0.045, "density": 1000.0},
+       "joint_limits": {"max_joint_angle": 2.0}}
+# Same joint count, another body: only the digest tells the two apart.
+SIX_SLIM = {**SIX, "name": "six_slim", "body": {**SIX["body"], "minor_diameter": 0.03}}
+SPEEDS = (0.1, 0.2, 0.3)
+
+
+@pytest.fixture(scope="module")
+def six_studies(tmp_path_factory):
+    """A tiny efficiency (absolute work, three speeds) and acceleration study of the 6-link
+    robot, and the table built from them."""
+    out = tmp_path_factory.mktemp("six")
+    robot = RobotDescription.from_document(SIX)
+    with pytest.MonkeyPatch.context() as patch:
+        patch.setattr(studies, "EFFICIENCY_SPEEDS", SPEEDS)   # three speeds make a table
+        run_study("efficiency", out, Budget(16, 8), works=("absolute",), command="test",
+                  robot=robot)
+        run_study("acceleration", out, Budget(16, 6, 1), command="test", robot=robot)
+    table = build_table(study_docs(out, "efficiency"), study_docs(out, "acceleration"),
+                        command="test", robot=robot)
+    return out, robot, table
+
+
+def test_six_link_chain_study_table_and_closed_loop_reach_the_speed_goal(six_studies, tmp_path):
+    out, robot, table = six_studies
+    spec = json.loads((out / "efficiency" / "absolute_v0.20" / "spec.json").read_text())
+    assert RobotDescription.from_record(spec["robot"], "spec.json") == robot
+    assert table.n_joints == 5
+    assert table.robot == robot.label
+    path = tmp_path / "six_table.yaml"
+    table.write_yaml(path)
+    again = GaitTable.read_yaml(path)
+    robot.check_table(again)
+    record, metrics = speed_step(ClosedLoop(again, LoopConfig(robot=robot)), 0.2, 30.0)
+    assert record["speed"][-1] == pytest.approx(0.2, rel=0.1), metrics
+
+
+def test_a_table_for_one_robot_is_refused_for_another(six_studies):
+    _, robot, table = six_studies
+    slim = RobotDescription.from_document(SIX_SLIM)
+    with pytest.raises(GaitTableError, match=rf"made for robot six \({robot.digest}\), not for "
+                                             rf"robot six_slim \({slim.digest}\)"):
+        slim.check_table(table)
+    with pytest.raises(GaitTableError, match="made for robot six"):
+        ClosedLoop(table, LoopConfig(robot=slim))
+    with pytest.raises(GaitTableError, match="has 5 joints but robot thesis"):
+        default_robot().check_table(replace(table, provenance={}))   # names no robot
+
+
+def test_runs_of_one_robot_do_not_go_into_another_robots_table(six_studies):
+    out, _, _ = six_studies
+    slim = RobotDescription.from_document(SIX_SLIM)
+    with pytest.raises(GaitTableError, match=r"run absolute_v0.10 was optimized for robot six "):
+        build_table(study_docs(out, "efficiency"), study_docs(out, "acceleration"),
+                    command="test", robot=slim)
+
+
+def test_resume_refuses_another_robot(tmp_path):
+    six, slim = (RobotDescription.from_document(d) for d in (SIX, SIX_SLIM))
+    spec = RunSpec("efficiency", "spline-a", "pso", 0.2, "absolute", 4, 1, 1, robot=six)
+    optimize(spec, tmp_path, command="test")
+    with pytest.raises(RunError, match=r"holds a run for robot six \(.*\), not for robot six_slim"):
+        optimize(replace(spec, robot=slim), tmp_path, command="test", resume=True)
+    old = json.loads((tmp_path / "spec.json").read_text())
+    old.pop("robot")   # written before robot descriptions: the thesis robot's
+    assert RunSpec.from_dict(old).robot == default_robot()
+
+
+def _cli(*argv: str) -> subprocess.CompletedProcess:
+    code = ("import sys; from swimmer_ros.cli import main as m; "
+            f"m._SUBCOMMANDS = ('swimmer_ros.cli.{argv[0]}_cmd',); sys.exit(m.main(sys.argv[1:]))")
+    return subprocess.run([sys.executable, "-c", code, *argv], capture_output=True, text=True,
+                          timeout=120)
+
+
+def test_cli_refuses_a_bad_robot_file_and_another_robots_table(tmp_path, six_studies):
+    _, _, table = six_studies
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(yaml.safe_dump({**SIX, "body": {**SIX["body"], "link_length": -1.0}}))
+    done = _cli("evaluate", "--robot", str(bad))
+    assert done.returncode == 2
+    assert done.stderr.strip().splitlines() == [
+        f"swimmer evaluate: error: {bad}: body.link_length=-1.0 m is outside (0, 10] m"]
+    slim = tmp_path / "slim.yaml"
+    slim.write_text(yaml.safe_dump(SIX_SLIM))
+    table_path = tmp_path / "six.yaml"
+    table.write_yaml(table_path)
+    done = _cli("scenario", "steps", "--robot", str(slim), "--table", str(table_path),
+                "--out", str(tmp_path / "scen"))
+    assert done.returncode == 2
+    assert "made for robot six (" in done.stderr and "not for robot six_slim (" in done.stderr
+    assert load_robot(slim).name == "six_slim"
+
+
+@pytest.mark.timeout(120)
+def test_a_node_process_refuses_another_robots_table(tmp_path, six_studies):
+    pytest.importorskip("rclpy")
+    _, _, table = six_studies
+    table_path = tmp_path / "six.yaml"
+    table.write_yaml(table_path)
+    slim = tmp_path / "slim.yaml"
+    slim.write_text(yaml.safe_dump(SIX_SLIM))
+    done = subprocess.run([sys.executable, "-m", "swimmer_ros.nodes.gait_generator", "--ros-args",
+                           "--params-file", str(table_path), "-p", f"robot:={slim}"],
+                          capture_output=True, text=True, timeout=100)
+    assert done.returncode == 2, done.stderr
+    assert "made for robot six (" in done.stderr and "not for robot six_slim (" in done.stderr
