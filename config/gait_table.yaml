@@ -200,6 +200,7 @@
     - thesis
     - 340b7c9d11d7
     - '{"name":"thesis","body":{"n_links":10,"link_length":0.1,"major_diameter":0.1,"minor_diameter":0.05,"density":1000.0},"fluid":{"density":1000.0,"drag_coefficient":2.0,"added_mass_coefficient":1.0,"friction_coefficient":0.03,"moment_coefficient":1.0},"model":{"accel_perp":"projected","lateral_drag":"center","inertia":"cylinder"},"joint_limits":{"max_joint_angle":2.0}}'
-    - '0: fastest absolute-work run below the frequency limit; middle: absolute-work runs at 0.5-1.0 m/s
-      at set point v/v_accel; 1: best acceleration run at its steady speed'
+    - '0: fastest absolute-work run below the frequency limit and slower than the acceleration gait; middle:
+      absolute-work runs at 0.5-1.0 m/s at set point v/v_accel; 1: best acceleration run at its steady
+      speed'
     - '{"run":"run03","command":"swimmer study braking --out studies --no-progress  # run braking/run03","seed":3,"algorithm":"pso","budget":{"population":100,"iterations":100,"evaluations":10000},"fitness":0.797166437772426,"swimmer_ros_version":"0.1.0"}'

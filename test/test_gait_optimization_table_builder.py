@@ -108,3 +108,14 @@ def test_missing_inputs_are_refused():
         build_table(eff, {}, command="x")
     with pytest.raises(GaitTableError, match="absolute-work"):
         build_table({"net_v0.30": eff["net_v0.30"]}, acc, command="x")
+
+
+def test_low_anchor_is_slower_than_the_acceleration_gait():
+    """A fast run whose optimal frequency stays below the limit (a local optimum, or a body
+    that beats slower at high amplitude) does not become the low-speed anchor: it would sit
+    above the acceleration anchor and no table could be built (#13, the 12-link example)."""
+    eff, acc = runs()
+    eff["absolute_v0.70"] = efficiency_run(0.7, 0.85)   # faster than v_accel = 0.66, below 1 Hz
+    table = build_table(eff, acc, command="swimmer table")
+    assert table.anchor_speeds.tolist()[0] == 0.3
+    assert table.anchor_speeds.tolist()[-1] == 0.66

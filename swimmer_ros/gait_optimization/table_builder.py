@@ -2,9 +2,13 @@
 
 Anchors, in the order of ``GaitTable.set_points``:
 
-- 0: the low-speed efficient profile (absolute work): the fastest efficiency run whose
-  optimal frequency is still below the frequency limit (the thesis: its amplitude curves
-  are all alike up to there), or the slowest run if every run is at the limit;
+- 0: the low-speed efficient profile (absolute work): the fastest efficiency run slower than
+  the acceleration gait whose optimal frequency is still below the frequency limit (the
+  thesis: its amplitude curves are all alike up to there), or the slowest run if every such
+  run is at the limit. "Slower than the acceleration gait" changes nothing for the thesis
+  robot, whose optimal frequency reaches the limit at 0.4 m/s; a robot whose fast gaits stay
+  below the limit (a slimmer body beats slower at high amplitude) would otherwise get a low
+  anchor above the acceleration anchor, and no table;
 - in between: the absolute-work efficiency runs at ``HIGH_SPEEDS`` (0.5-1.0 m/s) that are
   faster than anchor 0 and slower than the acceleration gait, at set point v / v_accel;
 - 1: the best acceleration run, whose anchor speed is its steady speed v_accel.
@@ -129,7 +133,8 @@ def build_table(efficiency: dict[str, dict], acceleration: dict[str, dict], *,
     accel_name, accel = max(acceleration.items(), key=lambda item: item[1]["best_fitness"])
     v_accel = accel["metrics"]["steady"]["speed"]
     below = [(n, d) for n, d in runs
-             if d["metrics"]["steady"]["frequency"] < _AT_LIMIT * FREQUENCY_LIMIT]
+             if d["metrics"]["steady"]["frequency"] < _AT_LIMIT * FREQUENCY_LIMIT
+             and d["spec"]["desired_speed"] < v_accel]
     low_name, low = below[-1] if below else runs[0]
     v_low = low["spec"]["desired_speed"]
     if v_accel <= v_low:
@@ -166,7 +171,8 @@ def build_table(efficiency: dict[str, dict], acceleration: dict[str, dict], *,
                                                        if d["best_fitness"] < 0) or "none",
         "feedforward_raised_points": str(int(np.count_nonzero(frequencies != np.array(raw)))),
         **robot.table_provenance(),
-        "anchor_rule": "0: fastest absolute-work run below the frequency limit; middle: "
+        "anchor_rule": "0: fastest absolute-work run below the frequency limit and slower "
+                       "than the acceleration gait; middle: "
                        "absolute-work runs at 0.5-1.0 m/s at set point v/v_accel; 1: best "
                        "acceleration run at its steady speed"})
     table = GaitTable(
