@@ -125,3 +125,24 @@ def test_a_node_process_refuses_another_robots_table(tmp_path, six_studies):
                           capture_output=True, text=True, timeout=100)
     assert done.returncode == 2, done.stderr
     assert "made for robot six (" in done.stderr and "not for robot six_slim (" in done.stderr
+
+
+def _node_values(specs, **given) -> dict:
+    from rclpy.parameter import Parameter
+    return {s.name: s.default for s in specs if not isinstance(s.default, Parameter.Type)} | given
+
+
+def test_node_configs_take_their_body_from_the_robot_file(tmp_path, six_studies):
+    pytest.importorskip("rclpy")
+    from swimmer_ros.nodes import gait_generator, plant
+    _, robot, table = six_studies
+    path = tmp_path / "six.yaml"
+    path.write_text(robot.to_yaml())
+    values = _node_values(gait_generator._specs(), robot=str(path), **table.to_parameters())
+    assert gait_generator.gait_generator_config(values).swimmer == robot.params
+    values = _node_values(plant._specs(), robot=str(path))   # the plant needs no table
+    assert plant.plant_config(values).swimmer == robot.params
+    slim = tmp_path / "slim.yaml"
+    slim.write_text(yaml.safe_dump(SIX_SLIM))
+    with pytest.raises(GaitTableError, match="made for robot six "):
+        plant.plant_config(values | {"robot": str(slim)} | table.to_parameters())
