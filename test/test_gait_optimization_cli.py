@@ -10,6 +10,8 @@ from swimmer_ros.cli.main import main
 from swimmer_ros.gait_optimization.objectives import FAILED_FITNESS, EfficiencyObjective
 from swimmer_ros.gait_optimization.runs import RunSpec, result_problem
 from swimmer_ros.gaits.families import SplineA, gait_from_dict
+from swimmer_ros.gaits.table import GaitTable
+from swimmer_ros.robot.description import default_robot
 
 TINY = ["--speed", "0.3", "--population", "8", "--iterations", "6", "--seed", "5",
         "--no-progress"]
@@ -99,10 +101,12 @@ def test_study_skips_finished_runs_and_builds_a_table(tmp_path, capsys):
     assert "no result: no gait reached the desired speed" in first
     assert main(args) == 0
     assert capsys.readouterr().out.count("already finished") == 30
-    # 6 x 2 runs are far from converged: their acceleration gait is slower than the efficient
-    # low-speed anchor, which no speed table can use
-    assert main(["table", "--studies", str(tmp_path), "--out", str(tmp_path / "t.yaml")]) == 2
-    assert "not faster than the low-speed anchor" in capsys.readouterr().err
+    # 6 x 2 runs are far from converged: their acceleration gait is slower than some efficient
+    # runs below the frequency limit, which the low-speed anchor therefore passes over
+    assert main(["table", "--studies", str(tmp_path), "--out", str(tmp_path / "t.yaml")]) == 0
+    table = GaitTable.read_yaml(tmp_path / "t.yaml")
+    assert table.robot == default_robot().label
+    assert table.anchor_speeds[0] < table.anchor_speeds[-1]
     report = tmp_path / "docs" / "reproduction.md"
     assert main(["reproduce", "--studies", str(tmp_path), "--out", str(report),
                  "--figures", str(tmp_path / "docs" / "figures"), "--benchmark", "none.json"]) == 0

@@ -119,3 +119,10 @@ def test_low_anchor_is_slower_than_the_acceleration_gait():
     table = build_table(eff, acc, command="swimmer table")
     assert table.anchor_speeds.tolist()[0] == 0.3
     assert table.anchor_speeds.tolist()[-1] == 0.66
+
+
+def test_no_table_when_every_efficient_run_is_faster_than_the_acceleration_gait():
+    eff, acc = runs()
+    acc = {"run01": acceleration_run(0.7, 0.05)}   # slower than the slowest run, 0.1 m/s
+    with pytest.raises(GaitTableError, match="not faster than the low-speed anchor"):
+        build_table(eff, acc, command="swimmer table")
