@@ -84,6 +84,8 @@ def test_per_link_values_reach_params():
     (_doc(name="my robot"), r"name='my robot' must be 1-64 letters"),
     ({"name": "x"}, r"body\.n_links is missing"),
     ({**THESIS, "extra": 1}, r"unknown field extra"),
+    ([1, 2], r"the description must be a mapping, got \[1, 2\]"),
+    (_doc(fluid=[1.0]), r"fluid must be a mapping"),
 ])
 def test_bad_fields_refused_in_one_line_naming_the_field(tmp_path, doc, message):
     path = tmp_path / "t.yaml"

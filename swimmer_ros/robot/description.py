@@ -73,7 +73,8 @@ def _mapping(where: str, name: str, value: object, allowed: tuple[str, ...]) -> 
     if value is None:
         return {}
     if not isinstance(value, dict):
-        raise RobotDescriptionError(f"{where}: {name} must be a mapping, got {value!r}")
+        raise RobotDescriptionError(f"{where}: {name or 'the description'} must be a mapping, "
+                                    f"got {value!r}")
     unknown = sorted(str(k) for k in value if k not in allowed)
     if unknown:
         prefix = f"{name}." if name else ""
