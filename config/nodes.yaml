@@ -9,19 +9,7 @@
 
 plant:
   ros__parameters:
-    swimmer.n_links: 10  # number of links; in [2, 200] (start-up)
-    swimmer.link_length: 0.1  # link length L [m]; in (0, 10] (start-up)
-    swimmer.major_diameter: 0.1  # major diameter D, parallel to the joint axes [m]; in (0, 10] (start-up)
-    swimmer.minor_diameter: 0.05  # minor diameter, the in-plane width [m]; in (0, 10] (start-up)
-    swimmer.fluid_density: 1000.0  # fluid density rho [kg/m^3]; in (0, 20000] (start-up)
-    swimmer.body_density: 1000.0  # body density [kg/m^3]; in (0, 20000] (start-up)
-    swimmer.drag_coefficient: 2.0  # lateral pressure drag coefficient C_D; in [0, 100] (start-up)
-    swimmer.added_mass_coefficient: 1.0  # lateral added-mass coefficient C_A; in [0, 100] (start-up)
-    swimmer.friction_coefficient: 0.03  # axial skin-friction coefficient C_f; in [0, 100] (start-up)
-    swimmer.moment_coefficient: 1.0  # added-mass moment coefficient C_M; in [0, 100] (start-up)
-    swimmer.accel_perp: projected  # lateral acceleration model; one of projected, link_frame (start-up)
-    swimmer.lateral_drag: center  # lateral drag model; one of center, strip (start-up)
-    swimmer.inertia: cylinder  # link inertia model; one of cylinder, rod (start-up)
+    robot: ''  # robot description file; empty: config/robots/thesis.yaml (start-up)
     real_time_factor: 1.0  # simulated seconds per wall second (1 = real time); in (0, 1000]
     step_size: 0.005  # physics RK4 step [s]; in (0, 0.05] (start-up)
     publish_rate: 20.0  # clock, odometry, joint-state and power rate, in simulated time [Hz]; in [0.1, 1000] (start-up)
@@ -52,7 +40,7 @@ gait_generator:
     publish_rate: 10.0  # refresh rate when no command arrives, in simulated time [Hz]; in [0.1, 1000]
     horizon: 0.6  # time covered by each trajectory (also the slack for late deliveries) [s]; in (0, 10]
     point_interval: 0.05  # time between trajectory points (quintic between them) [s]; in [0.001, horizon]
-    link_length: 0.1  # link length L [m]; in (0, 10] (start-up)
+    robot: ''  # robot description file; empty: config/robots/thesis.yaml (start-up)
     joint_prefix: joint_  # joint names are <prefix>1 .. <prefix>n-1 (start-up)
     compiled_motion: false  # evaluate the joint motion compiled (numba: ~0.1 ms a trajectory, +64 MiB) instead of in plain Python (~1 ms) (start-up)
 
@@ -81,6 +69,7 @@ speed_controller:
     feedforward.slope_time_constant: 0.1  # low-pass time constant of the cycle-mean acceleration estimate [s]; in [0, 5]
     max_speed: 1.5  # largest speed goal accepted (the speed controller's goals, the navigator's waypoint speeds) [m/s]; in (0, 10]
     feedback_max_period: 5.0  # longest speed/heading averaging window (used at 0 Hz) [s]; in [0.1, 60] (start-up)
+    robot: ''  # robot description file; empty: config/robots/thesis.yaml (start-up)
 
 navigator:
   ros__parameters:
@@ -98,3 +87,4 @@ navigator:
     max_coordinate: 10000.0  # missions with a waypoint's |x| or |y| beyond this are refused [m]; in (0, 1e+07]
     frame_id: odom  # frame of the odometry (and of missions) (start-up)
     feedback_max_period: 5.0  # longest speed/heading averaging window (used at 0 Hz) [s]; in [0.1, 60] (start-up)
+    robot: ''  # robot description file; empty: config/robots/thesis.yaml (start-up)

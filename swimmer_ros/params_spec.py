@@ -33,8 +33,9 @@ class Param:
     """One parameter: default, description, unit ("" for none), allowed range [low, high]
     (``low_open`` / ``high_open``: the end itself excluded; +-inf for an open end), or
     ``choices`` for a string; ``unlimited``: inf is accepted too, meaning no limit (a ROS
-    descriptor then carries no range, since it must let inf through). An integer default
-    makes it an integer parameter."""
+    descriptor then carries no range, since it must let inf through); ``elementwise``: a
+    tuple of values is accepted too, each checked (a per-link body property). An integer
+    default makes it an integer parameter."""
 
     default: Any
     doc: str
@@ -45,6 +46,7 @@ class Param:
     high_open: bool = False
     choices: tuple[str, ...] = ()
     unlimited: bool = False
+    elementwise: bool = False
 
     def field(self) -> Any:
         """A dataclass field with this default, carrying this Param."""
@@ -75,6 +77,10 @@ class Param:
               error: type[ParameterError] = ParameterError) -> None:
         """Raise ``error`` naming owner, field, value, unit and the allowed range or choices;
         ``bounds`` gives the values of the fields a moving bound names."""
+        if self.elementwise and isinstance(value, tuple):
+            for k, item in enumerate(value):
+                self.check(owner, f"{name}[{k}]", item, bounds, error)
+            return
         if self.choices:
             if value not in self.choices:
                 raise error(f"{owner}: {name}={value!r} is not one of {', '.join(self.choices)}")
@@ -96,9 +102,10 @@ class Param:
 
 def param(default: Any, doc: str, unit: str = "", *, low: Bound = None, high: Bound = None,
           low_open: bool = False, high_open: bool = False, choices: tuple[str, ...] = (),
-          unlimited: bool = False) -> Any:
+          unlimited: bool = False, elementwise: bool = False) -> Any:
     """``dataclasses.field`` with ``default``, carrying a :class:`Param` of the rest."""
-    return Param(default, doc, unit, low, high, low_open, high_open, choices, unlimited).field()
+    return Param(default, doc, unit, low, high, low_open, high_open, choices, unlimited,
+                 elementwise).field()
 
 
 @functools.cache

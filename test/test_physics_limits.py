@@ -33,7 +33,9 @@ def test_the_peak_joint_angle_is_the_largest_sampled_angle(gait):
 
 def test_the_plant_and_evaluation_read_one_limit():
     plant = pytest.importorskip("swimmer_ros.nodes.plant")
-    defaults = {spec.name: spec.default for spec in plant.parameter_specs()}
+    from rclpy.parameter import Parameter
+    defaults = {spec.name: spec.default for spec in plant.parameter_specs()
+                if not isinstance(spec.default, Parameter.Type)}   # those a file must give
     assert defaults["max_joint_angle"] == JointLimits().max_joint_angle == MAX_JOINT_ANGLE
     with pytest.raises(ParameterError, match="max_joint_angle=4.0 rad is outside"):
         plant.plant_config({**defaults, "max_joint_angle": 4.0})

@@ -41,7 +41,7 @@ def _core(limits: JointLimits = JointLimits()) -> PlantCore:
 
 def _gait(set_point: float, frequency: float, brake: float = 0.0, duration: float = 12.0):
     """The table's gait as the gait generator makes it, and as one trajectory from rest."""
-    generator = GaitGenerator(TABLE, link_length=PARAMS.link_length)
+    generator = GaitGenerator(TABLE, swimmer=PARAMS)
     generator.command(0.0, set_point, frequency, 0.0, brake)
     return generator, Trajectory.from_motion(generator.joints_at, 0.0, duration, PERIOD)
 

@@ -2,9 +2,13 @@
 
 Anchors, in the order of ``GaitTable.set_points``:
 
-- 0: the low-speed efficient profile (absolute work): the fastest efficiency run whose
-  optimal frequency is still below the frequency limit (the thesis: its amplitude curves
-  are all alike up to there), or the slowest run if every run is at the limit;
+- 0: the low-speed efficient profile (absolute work): the fastest efficiency run slower than
+  the acceleration gait whose optimal frequency is still below the frequency limit (the
+  thesis: its amplitude curves are all alike up to there), or the slowest run if every such
+  run is at the limit. "Slower than the acceleration gait" changes nothing for the thesis
+  robot, whose optimal frequency reaches the limit at 0.4 m/s; a robot whose fast gaits stay
+  below the limit (a slimmer body beats slower at high amplitude) would otherwise get a low
+  anchor above the acceleration anchor, and no table;
 - in between: the absolute-work efficiency runs at ``HIGH_SPEEDS`` (0.5-1.0 m/s) that are
   faster than anchor 0 and slower than the acceleration gait, at set point v / v_accel;
 - 1: the best acceleration run, whose anchor speed is its steady speed v_accel.
@@ -43,6 +47,7 @@ from swimmer_ros.gaits.errors import GaitTableError
 from swimmer_ros.gaits.families import JOINT_AMPLITUDE_RANGE, gait_from_dict
 from swimmer_ros.gaits.table import GaitTable
 from swimmer_ros.physics.params import SwimmerParams
+from swimmer_ros.robot.description import RobotDescription, default_robot
 
 FREQUENCY_LIMIT = 1.0      # [Hz], T >= 1 s (3.3)
 HIGH_SPEEDS = (0.5, 0.6, 0.7, 0.8, 0.9, 1.0)   # [m/s] Ch. 5.4.1
@@ -89,6 +94,17 @@ def _profile(doc: dict, params: SwimmerParams) -> tuple[np.ndarray, int]:
     return clipped, int(np.count_nonzero(clipped != amp))
 
 
+def _check_run_robot(name: str, doc: dict, robot: RobotDescription) -> None:
+    """A run optimized for another robot cannot go into this robot's table (a run document
+    without a robot predates robot descriptions: the thesis robot's)."""
+    record = doc["spec"].get("robot")
+    made_for = (RobotDescription.from_record(record, f"run {name}") if record is not None
+                else default_robot())
+    if made_for != robot:
+        raise GaitTableError(f"gait table: run {name} was optimized for robot {made_for.label}, "
+                             f"not for robot {robot.label}")
+
+
 def _provenance(name: str, doc: dict) -> str:
     p = doc["provenance"]
     keep = ("command", "seed", "algorithm", "budget", "fitness", "swimmer_ros_version")
@@ -96,12 +112,18 @@ def _provenance(name: str, doc: dict) -> str:
 
 
 def build_table(efficiency: dict[str, dict], acceleration: dict[str, dict], *,
-                command: str, params: SwimmerParams = SwimmerParams(),
+                command: str, robot: RobotDescription | None = None,
                 high_speeds: Sequence[float] = HIGH_SPEEDS,
                 braking: dict[str, dict] | None = None) -> GaitTable:
-    """The gait table from run documents (``study_docs`` of the efficiency and acceleration
-    studies, and optionally of the braking study); refuses, naming what is missing, when the
-    inputs cannot make a table."""
+    """The gait table for ``robot`` (default the thesis's) from run documents (``study_docs``
+    of the efficiency and acceleration studies, and optionally of the braking study); refuses,
+    naming what is missing, when the inputs cannot make a table, and names any run that was
+    optimized for another robot."""
+    robot = robot or default_robot()
+    params = robot.params
+    for docs in (efficiency, acceleration, braking or {}):
+        for name, doc in docs.items():
+            _check_run_robot(name, doc, robot)
     finished = best_per_speed(efficiency, "absolute")
     runs = [(n, d) for n, d in finished if d["best_fitness"] >= 0]   # reached V_d
     if not runs:
@@ -112,7 +134,8 @@ def build_table(efficiency: dict[str, dict], acceleration: dict[str, dict], *,
     accel_name, accel = max(acceleration.items(), key=lambda item: item[1]["best_fitness"])
     v_accel = accel["metrics"]["steady"]["speed"]
     below = [(n, d) for n, d in runs
-             if d["metrics"]["steady"]["frequency"] < _AT_LIMIT * FREQUENCY_LIMIT]
+             if d["metrics"]["steady"]["frequency"] < _AT_LIMIT * FREQUENCY_LIMIT
+             and d["spec"]["desired_speed"] < v_accel]
     low_name, low = below[-1] if below else runs[0]
     v_low = low["spec"]["desired_speed"]
     if v_accel <= v_low:
@@ -148,7 +171,9 @@ def build_table(efficiency: dict[str, dict], acceleration: dict[str, dict], *,
         "runs_left_out_below_desired_speed": ", ".join(n for n, d in finished
                                                        if d["best_fitness"] < 0) or "none",
         "feedforward_raised_points": str(int(np.count_nonzero(frequencies != np.array(raw)))),
-        "anchor_rule": "0: fastest absolute-work run below the frequency limit; middle: "
+        **robot.table_provenance(),
+        "anchor_rule": "0: fastest absolute-work run below the frequency limit and slower "
+                       "than the acceleration gait; middle: "
                        "absolute-work runs at 0.5-1.0 m/s at set point v/v_accel; 1: best "
                        "acceleration run at its steady speed"})
     table = GaitTable(

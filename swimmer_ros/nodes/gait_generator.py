@@ -48,8 +48,9 @@ from swimmer_ros.nodes.parameters import (
     gait_table_specs,
 )
 from swimmer_ros.nodes.publisher_watch import watch_publishers
+from swimmer_ros.nodes.robot_parameter import robot_of, robot_spec
 from swimmer_ros.nodes.time_jumps import on_time_going_back
-from swimmer_ros.params_spec import check_params, param, params_of
+from swimmer_ros.params_spec import check_params, param
 from swimmer_ros.physics.params import SwimmerParams
 
 SPEED_COMMAND_FIELDS = ("set_point", "frequency", "brake")
@@ -78,8 +79,7 @@ class GaitGeneratorConfig:
     table: GaitTable
     generator: GaitGeneratorParams
     trajectory: TrajectorySettings
-    # the plant's swimmer.link_length, declared alike (the two must match)
-    link_length: float = params_of(SwimmerParams)["link_length"].field()
+    swimmer: SwimmerParams   # the robot's body, from the ``robot`` parameter
     joint_prefix: str = JOINT_PREFIX.field()
     compiled_motion: bool = param(False, "evaluate the joint motion compiled (numba: ~0.1 ms a "
                                   "trajectory, +64 MiB) instead of in plain Python (~1 ms)")
@@ -88,15 +88,21 @@ class GaitGeneratorConfig:
 def parameter_specs() -> list[Spec]:
     return (dataclass_specs(GaitGeneratorParams, read_only=True)
             + dataclass_specs(TrajectorySettings)
+            + [robot_spec()]
             + dataclass_specs(GaitGeneratorConfig, read_only=True)
             + gait_table_specs())
 
 
 def gait_generator_config(values: Mapping[str, Any]) -> GaitGeneratorConfig:
-    """The ROS parameters -> the core's GaitTable and GaitGeneratorParams."""
-    return build_dataclass(GaitGeneratorConfig, values, table=GaitTable.from_parameters(values),
+    """The ROS parameters -> the core's GaitTable (refused if made for another robot) and
+    GaitGeneratorParams."""
+    robot = robot_of(values)
+    table = GaitTable.from_parameters(values)
+    robot.check_table(table)
+    return build_dataclass(GaitGeneratorConfig, values, table=table,
                            generator=build_dataclass(GaitGeneratorParams, values),
-                           trajectory=build_dataclass(TrajectorySettings, values))
+                           trajectory=build_dataclass(TrajectorySettings, values),
+                           swimmer=robot.params)
 
 
 class GaitGeneratorNode(Node):
@@ -127,7 +133,7 @@ class GaitGeneratorNode(Node):
 
     def _new_generator(self) -> GaitGenerator:
         cfg = self._params.config
-        return GaitGenerator(cfg.table, cfg.generator, cfg.link_length, cfg.compiled_motion)
+        return GaitGenerator(cfg.table, cfg.generator, cfg.swimmer, cfg.compiled_motion)
 
     def _reconfigure(self, cfg: GaitGeneratorConfig) -> None:
         if self._timer is not None:

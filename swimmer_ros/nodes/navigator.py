@@ -53,6 +53,7 @@ from swimmer_ros.nodes.parameters import (
     dataclass_specs,
 )
 from swimmer_ros.nodes.publisher_watch import watch_publishers
+from swimmer_ros.nodes.robot_parameter import robot_of, robot_spec
 from swimmer_ros.nodes.time_jumps import on_time_going_back
 from swimmer_ros.params_spec import check_params, param
 
@@ -91,11 +92,15 @@ class NavigatorConfig:
 def parameter_specs() -> list[Spec]:
     return (dataclass_specs(NavigatorGains)
             + dataclass_specs(NavigatorNodeSettings)
-            + dataclass_specs(NavigatorConfig, read_only=True))
+            + dataclass_specs(NavigatorConfig, read_only=True)
+            + [robot_spec()])
 
 
 def navigator_config(values: Mapping[str, Any]) -> NavigatorConfig:
-    """The ROS parameters -> the core's NavigatorGains and the node's settings."""
+    """The ROS parameters -> the core's NavigatorGains and the node's settings. The navigator
+    steers the center of mass and needs no body, but like every node of the graph it refuses
+    a robot file that does not validate."""
+    robot_of(values)
     return build_dataclass(NavigatorConfig, values, gains=build_dataclass(NavigatorGains, values),
                            settings=build_dataclass(NavigatorNodeSettings, values))
 

@@ -52,8 +52,10 @@ from swimmer_ros.nodes.parameters import (
     Spec,
     build_dataclass,
     dataclass_specs,
+    gait_table_specs,
 )
 from swimmer_ros.nodes.publisher_watch import watch_publishers
+from swimmer_ros.nodes.robot_parameter import checked_table, robot_of, robot_spec
 from swimmer_ros.params_spec import check_params, param
 from swimmer_ros.physics.limits import JointLimits
 from swimmer_ros.physics.params import SwimmerParams
@@ -110,16 +112,20 @@ _DYNAMIC = ("real_time_factor", "max_lead", "lockstep", "lockstep_timeout")
 
 
 def parameter_specs() -> list[Spec]:
-    return (dataclass_specs(SwimmerParams, "swimmer.", read_only=True)
+    return ([robot_spec()]
             + dataclass_specs(PlantSettings, read_only=True, dynamic=_DYNAMIC)
             + dataclass_specs(JointLimits)   # all dynamic
-            + dataclass_specs(PlantConfig, read_only=True))
+            + dataclass_specs(PlantConfig, read_only=True)
+            + gait_table_specs())   # optional here: only to refuse another robot's table
 
 
 def plant_config(values: Mapping[str, Any]) -> PlantConfig:
-    """The ROS parameters -> the core's SwimmerParams and the node's PlantSettings."""
-    return build_dataclass(PlantConfig, values,
-                           swimmer=build_dataclass(SwimmerParams, values, "swimmer."),
+    """The ROS parameters -> the robot's SwimmerParams, the node's PlantSettings and
+    JointLimits; a gait table given to the graph (the launch gives every node its parameters)
+    made for another robot is refused."""
+    robot = robot_of(values)
+    checked_table(values, robot)
+    return build_dataclass(PlantConfig, values, swimmer=robot.params,
                            settings=build_dataclass(PlantSettings, values),
                            joint_limits=build_dataclass(JointLimits, values))
 

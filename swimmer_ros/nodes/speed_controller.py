@@ -45,6 +45,7 @@ from swimmer_ros.nodes.parameters import (
     gait_table_specs,
 )
 from swimmer_ros.nodes.publisher_watch import watch_publishers
+from swimmer_ros.nodes.robot_parameter import robot_of, robot_spec
 from swimmer_ros.nodes.time_jumps import on_time_going_back
 from swimmer_ros.params_spec import check_params
 
@@ -73,19 +74,22 @@ def parameter_specs() -> list[Spec]:
             + dataclass_specs(feedforward.pid, "feedforward.pid.")
             + dataclass_specs(feedforward, "feedforward.")
             + dataclass_specs(SpeedControllerConfig, read_only=True, dynamic=("max_speed",))
+            + [robot_spec()]
             + gait_table_specs())
 
 
 def speed_controller_config(values: Mapping[str, Any]) -> SpeedControllerConfig:
-    """The ROS parameters -> the core's SpeedControllerParams and FrequencyMap."""
+    """The ROS parameters -> the core's SpeedControllerParams and FrequencyMap; the table is
+    refused if it was made for another robot than the ``robot`` parameter's."""
+    table = GaitTable.from_parameters(values)
+    robot_of(values).check_table(table)
     feedforward = build_dataclass(
         FeedforwardParams, values, "feedforward.",
         pid=build_dataclass(PidGains, values, "feedforward.pid."))
     params = build_dataclass(SpeedControllerParams, values,
                              pid=build_dataclass(PidGains, values, "pid."),
                              feedforward=feedforward)
-    return build_dataclass(SpeedControllerConfig, values, controller=params,
-                           table=GaitTable.from_parameters(values))
+    return build_dataclass(SpeedControllerConfig, values, controller=params, table=table)
 
 
 class SpeedControllerNode(Node):

@@ -14,10 +14,16 @@ and the alternative is an option (see docs/physics.md):
   the minor diameter) or "rod" (slender rod, m L^2/12);
 - ``moment_coefficient`` C_M of eq. 2.22 is not given in the thesis; the default
   1 makes the added-mass moment equal to the strip-theory value with C_A = 1.
+
+Beyond the thesis, link length, both diameters and the body density may differ from link to
+link: each is one value for every link (the thesis body) or a tuple of ``n_links`` values,
+head first. The per-link arrays (``link_lengths``, ``link_masses``, ...) are what the kernel
+reads either way.
 """
 from __future__ import annotations
 
 import math
+import numbers
 from dataclasses import dataclass, fields
 
 import numpy as np
@@ -31,15 +37,20 @@ INERTIA_MODES = ("cylinder", "rod")
 
 
 def _length(default: float, doc: str) -> object:
-    return param(default, doc, "m", low=0.0, high=10.0, low_open=True)
+    return param(default, doc, "m", low=0.0, high=10.0, low_open=True, elementwise=True)
 
 
-def _density(default: float, doc: str) -> object:
-    return param(default, doc, "kg/m^3", low=0.0, high=2.0e4, low_open=True)
+def _density(default: float, doc: str, elementwise: bool = True) -> object:
+    return param(default, doc, "kg/m^3", low=0.0, high=2.0e4, low_open=True,
+                 elementwise=elementwise)
 
 
 def _coefficient(default: float, doc: str) -> object:
     return param(default, doc, low=0.0, high=100.0)
+
+
+PER_LINK_FIELDS = ("link_length", "major_diameter", "minor_diameter", "body_density")
+"""Fields given as one value for every link or as a tuple of ``n_links`` values."""
 
 
 @dataclass(frozen=True)
@@ -48,11 +59,12 @@ class SwimmerParams:
     density equal to the fluid's: neutrally buoyant."""
 
     n_links: int = param(10, "number of links", low=2, high=200)
-    link_length: float = _length(0.1, "link length L")
-    major_diameter: float = _length(0.1, "major diameter D, parallel to the joint axes")
-    minor_diameter: float = _length(0.05, "minor diameter, the in-plane width")
-    fluid_density: float = _density(1000.0, "fluid density rho")
-    body_density: float = _density(1000.0, "body density")
+    link_length: float | tuple[float, ...] = _length(0.1, "link length L")
+    major_diameter: float | tuple[float, ...] = _length(
+        0.1, "major diameter D, parallel to the joint axes")
+    minor_diameter: float | tuple[float, ...] = _length(0.05, "minor diameter, the in-plane width")
+    fluid_density: float = _density(1000.0, "fluid density rho", elementwise=False)
+    body_density: float | tuple[float, ...] = _density(1000.0, "body density")
     drag_coefficient: float = _coefficient(2.0, "lateral pressure drag coefficient C_D")
     added_mass_coefficient: float = _coefficient(1.0, "lateral added-mass coefficient C_A")
     friction_coefficient: float = _coefficient(0.03, "axial skin-friction coefficient C_f")
@@ -62,50 +74,93 @@ class SwimmerParams:
     inertia: str = param("cylinder", "link inertia model", choices=INERTIA_MODES)
 
     def __post_init__(self) -> None:
+        if not isinstance(self.n_links, numbers.Integral) or isinstance(self.n_links, bool):
+            raise GeometryParameterError(
+                f"SwimmerParams: n_links={self.n_links!r} must be an integer")
+        for name in PER_LINK_FIELDS:
+            self._per_link(name)
         check_params(self, GeometryParameterError)
+
+    def _per_link(self, name: str) -> None:
+        """A list or array becomes a tuple of n_links floats (a frozen field must hash)."""
+        value = getattr(self, name)
+        if isinstance(value, (list, tuple, np.ndarray)):
+            value = tuple(float(v) for v in value)
+            if len(value) != self.n_links:
+                raise GeometryParameterError(
+                    f"SwimmerParams: {name} has {len(value)} values but n_links={self.n_links}")
+            object.__setattr__(self, name, value)
+        elif not isinstance(value, numbers.Real) or isinstance(value, bool):
+            raise GeometryParameterError(
+                f"SwimmerParams: {name}={value!r} must be a number or {self.n_links} numbers")
+
+    def _links(self, name: str) -> np.ndarray:
+        return np.broadcast_to(np.asarray(getattr(self, name), dtype=np.float64),
+                               (self.n_links,)).copy()
 
     @property
     def n_joints(self) -> int:
         return self.n_links - 1
 
     @property
-    def body_length(self) -> float:
-        """[m]"""
-        return self.n_links * self.link_length
+    def link_lengths(self) -> np.ndarray:
+        """(n,) [m]"""
+        return self._links("link_length")
 
     @property
-    def link_mass(self) -> float:
-        """[kg] elliptical cylinder."""
-        return (self.body_density * math.pi * 0.25 * self.major_diameter * self.minor_diameter
-                * self.link_length)
+    def major_diameters(self) -> np.ndarray:
+        """(n,) [m]"""
+        return self._links("major_diameter")
+
+    @property
+    def minor_diameters(self) -> np.ndarray:
+        """(n,) [m]"""
+        return self._links("minor_diameter")
+
+    @property
+    def body_length(self) -> float:
+        """[m]"""
+        return math.fsum(self.link_lengths)
+
+    @property
+    def mean_link_length(self) -> float:
+        """[m] the body length over the link count: the solvers' length scale."""
+        return self.body_length / self.n_links
+
+    @property
+    def link_masses(self) -> np.ndarray:
+        """(n,) [kg] elliptical cylinders."""
+        return (self._links("body_density") * math.pi * 0.25 * self.major_diameters
+                * self.minor_diameters * self.link_lengths)
 
     @property
     def total_mass(self) -> float:
         """[kg]"""
-        return self.n_links * self.link_mass
+        return math.fsum(self.link_masses)
 
     @property
-    def added_mass(self) -> float:
-        """[kg] theoretical lateral added mass of one link: rho * pi * (D/2)^2 * L."""
-        return self.fluid_density * math.pi * (0.5 * self.major_diameter) ** 2 * self.link_length
+    def added_masses(self) -> np.ndarray:
+        """(n,) [kg] theoretical lateral added mass of each link: rho * pi * (D/2)^2 * L."""
+        return self.fluid_density * math.pi * (0.5 * self.major_diameters) ** 2 * self.link_lengths
 
     @property
-    def link_inertia(self) -> float:
-        """[kg m^2] about the joint-axis direction through the link's center of mass."""
-        rod = self.link_length ** 2 / 12.0
+    def link_inertias(self) -> np.ndarray:
+        """(n,) [kg m^2] about the joint-axis direction through each link's center of mass."""
+        rod = self.link_lengths ** 2 / 12.0
         if self.inertia == "rod":
-            return self.link_mass * rod
-        return self.link_mass * (rod + (0.5 * self.minor_diameter) ** 2 / 4.0)
+            return self.link_masses * rod
+        return self.link_masses * (rod + (0.5 * self.minor_diameters) ** 2 / 4.0)
 
     def as_kernel_array(self) -> np.ndarray:
-        """The float64 vector the compiled kernel reads (layout in ``_kernel.P_*``)."""
-        return np.array([
-            self.link_length, self.link_mass, self.link_inertia, self.added_mass,
-            self.fluid_density, self.major_diameter, self.drag_coefficient,
-            self.added_mass_coefficient, self.friction_coefficient, self.moment_coefficient,
-            float(ACCEL_PERP_MODES.index(self.accel_perp)),
-            float(LATERAL_DRAG_MODES.index(self.lateral_drag)),
-        ], dtype=np.float64)
+        """The float64 vector the compiled kernel reads: the scalars ``_kernel.P_*``, then
+        ``_kernel.N_LINK_ARRAYS`` blocks of n per-link values (layout in ``_kernel.LINK_*``)."""
+        head = [self.mean_link_length, self.fluid_density, self.drag_coefficient,
+                self.added_mass_coefficient, self.friction_coefficient, self.moment_coefficient,
+                float(ACCEL_PERP_MODES.index(self.accel_perp)),
+                float(LATERAL_DRAG_MODES.index(self.lateral_drag))]
+        return np.concatenate([np.array(head, dtype=np.float64), self.link_lengths,
+                               self.link_masses, self.link_inertias, self.added_masses,
+                               self.major_diameters])
 
     def replace(self, **changes: object) -> SwimmerParams:
         """A copy with some fields changed (validated again)."""
