@@ -25,6 +25,27 @@ def test_fig26_gait_json(capsys):
     assert row["speed"] > 0.1 and row["te_abs"] == pytest.approx(row["speed"] / row["power_abs"])
 
 
+def test_the_default_gait_is_fig26_with_its_5_s_ramp(capsys):
+    _, out, _ = _run(capsys, "evaluate", "--json")
+    assert json.loads(out)["gait"] == {"gait": "exponential", "period": 1.0, "ramp_time": 5.0,
+                                       "wavelength": 1.0, "offset": 0.0, "amplitude": 0.001,
+                                       "exponent": 7.0}
+    _, out, _ = _run(capsys, "evaluate", "--gait", "spline", "--json")
+    assert json.loads(out)["gait"]["ramp_time"] == 1.0
+
+
+@pytest.mark.parametrize("option,value", [("--drag-coefficient", "1.0"),
+                                          ("--added-mass-coefficient", "0.5"),
+                                          ("--moment-coefficient", "0")])
+def test_fluid_coefficients_reach_the_model(capsys, option, value):
+    rows = []
+    for argv in ((), (option, value)):
+        _, out, _ = _run(capsys, "evaluate", "--gait", "spline", "--wavelength", "1.3", *argv,
+                         "--json")
+        rows.append(json.loads(out))
+    assert rows[1]["speed"] != pytest.approx(rows[0]["speed"], rel=1e-3)
+
+
 def test_acceleration_gait_reports_window_metrics(capsys):
     code, out, _ = _run(capsys, "evaluate", "--gait", "acceleration", "--nodes",
                         "0.3,0.2,0.5,0.4,0.6", "--wavelength", "1.3", "--json")
@@ -51,6 +72,8 @@ def test_batch_matches_single_evaluations(tmp_path, capsys):
     (["--batch", "/no/such/file"], "cannot open"),
     (["--links", "1"], "n_links=1"),
     (["--tol", "0"], "tol=0.0"),
+    (["--drag-coefficient", "-1"], "drag_coefficient=-1.0 is outside [0, 100]"),
+    (["--moment-coefficient", "nan"], "moment_coefficient=nan"),
 ])
 def test_bad_options_give_one_clear_line(capsys, argv, needle):
     code, _, err = _run(capsys, "evaluate", *argv)

@@ -32,6 +32,8 @@ _GAIT_OPTIONS = {
     "amplitudes": _LIST, "phases": _LIST, "offsets": _LIST, "spline_bc": str,
 }
 _ACCELERATION_WINDOW = 1.5  # [s] the thesis's maneuver length (Ch. 5.2.2)
+_FIG26_RAMP = 5.0           # [s] the thesis's Fig. 2.6 run (Ch. 2.4); its optimizations use 1 s
+_COEFFICIENTS = ("drag_coefficient", "added_mass_coefficient", "moment_coefficient")
 _MAX_WINDOW = 600.0         # [s] a longer record would hold millions of steps in memory
 
 
@@ -43,7 +45,8 @@ def _float_list(text: str) -> list[float]:
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
-    g = p.add_argument_group("gait (defaults: the thesis's Fig. 2.6 gait)")
+    g = p.add_argument_group("gait (defaults: the thesis's Fig. 2.6 gait, exponential with a "
+                             f"{_FIG26_RAMP:g} s ramp; other families ramp over 1 s)")
     g.add_argument("--gait", choices=list(GAIT_FAMILIES), default="exponential")
     for name, kind in _GAIT_OPTIONS.items():
         opt = "--" + name.replace("_", "-")
@@ -56,6 +59,10 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     m.add_argument("--a-perp", choices=ACCEL_PERP_MODES, default=SwimmerParams.accel_perp)
     m.add_argument("--lateral-drag", choices=LATERAL_DRAG_MODES, default=SwimmerParams.lateral_drag)
     m.add_argument("--inertia", choices=INERTIA_MODES, default=SwimmerParams.inertia)
+    for name in _COEFFICIENTS:
+        m.add_argument("--" + name.replace("_", "-"), type=float,
+                       default=getattr(SwimmerParams, name), metavar="C",
+                       help=f"default {getattr(SwimmerParams, name):g}")
     s = p.add_argument_group("integration")
     s.add_argument("--steps-per-cycle", type=int, default=SimSettings.steps_per_cycle)
     s.add_argument("--tol", type=float, default=SimSettings.tol,
@@ -94,6 +101,8 @@ def _gait_from_args(args: argparse.Namespace) -> Gait:
             raise SwimmerError(f"--{name.replace('_', '-')} does not apply to --gait {args.gait}; "
                                f"it takes {', '.join('--' + v.replace('_', '-') for v in sorted(valid))}")
         spec[name] = value
+    if args.gait == "exponential":
+        spec.setdefault("ramp_time", _FIG26_RAMP)
     return gait_from_dict(spec, where="options")
 
 
@@ -137,7 +146,8 @@ def _jsonable(row: dict) -> dict:
 
 def run(args: argparse.Namespace) -> int:
     params = SwimmerParams(n_links=args.links, accel_perp=args.a_perp,
-                           lateral_drag=args.lateral_drag, inertia=args.inertia)
+                           lateral_drag=args.lateral_drag, inertia=args.inertia,
+                           **{name: getattr(args, name) for name in _COEFFICIENTS})
     settings = SimSettings(steps_per_cycle=args.steps_per_cycle, tol=args.tol,
                            max_cycles=args.max_cycles, steady=args.steady,
                            orbit_tol=args.orbit_tol)
