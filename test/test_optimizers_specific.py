@@ -237,3 +237,33 @@ def test_process_executor_refuses_bad_settings():
         ProcessExecutor(workers=0)
     with pytest.raises(OptimizerParameterError, match="start_method='threads'; valid: "):
         ProcessExecutor(workers=1, start_method="threads")
+
+
+def test_pso_starts_from_known_points_and_evaluates_them_first():
+    known = np.array([[1.0, 0.1, 1.3, 1.0], [9.0, 0.4, 0.5, 4.0]])
+    opt = make_optimizer("pso", THESIS_BOX, population=6, seed=3)
+    random_start = opt.ask()
+    opt = make_optimizer("pso", THESIS_BOX, population=6, seed=3)
+    opt.start_from(known)
+    first = opt.ask()
+    np.testing.assert_array_equal(first[:2], known)
+    np.testing.assert_array_equal(first[2:], random_start[2:])
+    opt.tell(-np.abs(first - known[0]).sum(axis=1))
+    np.testing.assert_array_equal(opt.result().best_x, known[0])
+
+
+@pytest.mark.parametrize("points, message", [
+    (np.zeros((1, 3)), r"shape \(1, 3\), expected \(k, 4\)"),
+    (np.zeros((7, 4)), "1 <= k <= 6"),
+    (np.array([[1.0, 0.1, 1.3, 0.5]]), "inside the bounds"),
+])
+def test_pso_start_points_are_checked(points, message):
+    with pytest.raises(OptimizerParameterError, match=message):
+        make_optimizer("pso", THESIS_BOX, population=6, seed=3).start_from(points)
+
+
+def test_pso_start_points_only_before_the_first_population():
+    opt = make_optimizer("pso", THESIS_BOX, population=6, seed=3)
+    opt.ask()
+    with pytest.raises(OptimizerParameterError, match="before the first population"):
+        opt.start_from(np.array([[1.0, 0.1, 1.3, 1.0]]))

@@ -23,16 +23,19 @@ from swimmer_ros.gait_optimization.objectives import WORK_MODES
 from swimmer_ros.gait_optimization.studies import (
     ALL_ORDER,
     DEFAULT_BUDGETS,
+    STARTS,
     STUDIES,
     Budget,
     run_study,
+    starting,
     study_runs,
 )
 from swimmer_ros.optimizers import cluster
 
 NAME = "study"
 HELP = ("Run the thesis's studies (algorithms, parameterizations, efficiency, acceleration, or "
-        "all); finished runs are skipped and interrupted ones resumed.")
+        "all), the braking study, or the model-reading sensitivity study; finished runs are "
+        "skipped and interrupted ones resumed.")
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
@@ -45,6 +48,10 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--work", choices=[*WORK_MODES, "both"], default="both",
                    help="efficiency study: which work mode(s) (default both)")
     p.add_argument("--seed", type=int, default=1, help="seed of a study's first run (k-th: +k)")
+    p.add_argument("--start", choices=STARTS, default="known",
+                   help="efficiency study: first population random plus known gaits (the best "
+                        "acceleration run's, the next lower speed's optimum; default) or random "
+                        "only (the thesis's way)")
     add_steady_argument(p)
     add_execution_arguments(p)
     p.add_argument("--distribute", choices=("runs", "populations"),
@@ -138,7 +145,8 @@ def _here(args: argparse.Namespace, order: list, budgets: dict[str, Budget], out
         try:
             for study, study_works in order:
                 run_study(study, out, budgets[study], seed=args.seed, works=study_works,
-                          steady=args.steady, command=command, executor=executor,
+                          steady=args.steady, command=command, start=args.start,
+                          executor=executor,
                           progress=_bars(study, budgets[study], show, closers),
                           report=_reporter(study, problems))
         finally:
@@ -159,7 +167,8 @@ def _on_cluster(args: argparse.Namespace, order: list, budgets: dict[str, Budget
             if finished:
                 reporters[study](name, None)
             else:
-                jobs.append((f"{study}/{name}", spec, directory))
+                jobs.append((f"{study}/{name}", starting(spec, directory, out, args.start),
+                             directory))
 
     def report(label: str, doc: dict) -> None:
         study, name = label.split("/", 1)

@@ -36,6 +36,7 @@ from swimmer_ros.gait_optimization.parameterizations import (
     Parameterization,
     get_parameterization,
 )
+from swimmer_ros.gait_optimization.readings import POWER_MEASURES
 from swimmer_ros.gait_optimization.warm import NearestCycles
 from swimmer_ros.gaits.coefficients import GaitCoefficients
 from swimmer_ros.physics.evaluate import (
@@ -90,9 +91,11 @@ class EfficiencyObjective:
     """Transport economy at a desired speed (eqs. 3.1-3.2), maximized.
 
     parameterization: a name from ``PARAMETERIZATIONS``; desired_speed V_d [m/s];
-    work: "absolute" (eq. 2.27) or "net"; warm_start: start each limit cycle from that of the
-    nearest point of the previous call (gait_optimization/warm.py: faster, but no longer
-    bit-identical across resume or executors). ``details(x)`` returns the steady-state rows.
+    work: "absolute" (eq. 2.27) or "net"; power: for absolute work, "per_joint" (eq. 2.27,
+    sum_j |P_j|) or "total" (|sum_j P_j|, an experiment: ``readings.POWER_MEASURES``);
+    warm_start: start each limit cycle from that of the nearest point of the previous call
+    (gait_optimization/warm.py: faster, but no longer bit-identical across resume or
+    executors). ``details(x)`` returns the steady-state rows.
     """
 
     parameterization: str
@@ -102,6 +105,7 @@ class EfficiencyObjective:
     settings: SimSettings = field(default_factory=SimSettings)
     limits: JointLimits = field(default_factory=JointLimits)
     warm_start: bool = False
+    power: str = "per_joint"
     _warm: NearestCycles | None = field(default=None, init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
@@ -110,6 +114,9 @@ class EfficiencyObjective:
         if self.work not in WORK_MODES:
             raise ParameterError(f"EfficiencyObjective: work={self.work!r} is not one of "
                                  f"{', '.join(WORK_MODES)}")
+        if self.power not in POWER_MEASURES:
+            raise ParameterError(f"EfficiencyObjective: power={self.power!r} is not one of "
+                                 f"{', '.join(POWER_MEASURES)}")
         space = _space(self.parameterization, self.params)
         if space.name in MANEUVERS:
             raise ParameterError(f"EfficiencyObjective: the {space.name} parameterization "
@@ -137,7 +144,9 @@ class EfficiencyObjective:
     def fitness_from(self, rows: np.ndarray) -> np.ndarray:
         """Fitness (n,) from steady-state rows."""
         speed = rows[:, _COL["speed"]]
-        power = rows[:, _COL["power_abs" if self.work == "absolute" else "power_net"]]
+        column = ("power_net" if self.work == "net" else
+                  "power_abs" if self.power == "per_joint" else "power_abs_total")
+        power = rows[:, _COL[column]]
         with np.errstate(divide="ignore", invalid="ignore"):
             fitness = speed / power - shortfall_penalty(speed, self.desired_speed)
         powered = (power > 0) & np.isfinite(power) & np.isfinite(fitness)
@@ -205,13 +214,14 @@ MANEUVERS = ("acceleration", "braking")
 
 def make_objective(objective: str, parameterization: str, *, desired_speed: float | None = None,
                    work: str = "absolute", params: SwimmerParams = SwimmerParams(),
-                   settings: SimSettings = SimSettings()):
+                   settings: SimSettings = SimSettings(), power: str = "per_joint"):
     """Build an objective by name; efficiency needs ``desired_speed``, braking takes it as the
-    speed it brakes from."""
+    speed it brakes from; ``power`` applies to efficiency (``EfficiencyObjective``)."""
     if objective == "efficiency":
         if desired_speed is None:
             raise ParameterError("the efficiency objective needs a desired speed")
-        return EfficiencyObjective(parameterization, float(desired_speed), work, params, settings)
+        return EfficiencyObjective(parameterization, float(desired_speed), work, params, settings,
+                                   power=power)
     if objective == "acceleration":
         return AccelerationObjective(params, settings.steps_per_cycle, parameterization)
     if objective == "braking":

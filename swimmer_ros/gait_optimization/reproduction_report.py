@@ -17,9 +17,11 @@ import numpy as np
 
 from swimmer_ros import __version__
 from swimmer_ros.gait_optimization import plots
+from swimmer_ros.gait_optimization.readings import EXPERIMENTS, READINGS
 from swimmer_ros.gait_optimization.runs import flat_fraction
 from swimmer_ros.gait_optimization.studies import DEFAULT_BUDGETS, STUDIES
 from swimmer_ros.gait_optimization.summary import (
+    SENSITIVITY_FIT,
     THESIS,
     amplitudes,
     best_acceleration,
@@ -29,6 +31,7 @@ from swimmer_ros.gait_optimization.summary import (
     joint_work_shares,
     like_ramp,
     limit_speed,
+    sensitivity_rows,
     spread,
 )
 from swimmer_ros.gait_optimization.table_builder import study_docs
@@ -37,7 +40,8 @@ from swimmer_ros.physics.params import SwimmerParams
 
 _THESIS_BUDGET = {"efficiency": "200 x 600", "acceleration": "200 x 600, 10 runs",
                   "algorithms": "100 x 300, 10 runs per algorithm and speed",
-                  "parameterizations": "not stated", "braking": "none (not in the thesis)"}
+                  "parameterizations": "not stated", "braking": "none (not in the thesis)",
+                  "sensitivity": "none (not in the thesis)"}
 
 
 def _fmt(value: float, digits: int = 3) -> str:
@@ -347,6 +351,46 @@ class _Report:
                      ", ".join(str(j + 1) for j in sorted(np.argsort(s)[-4:])),
                      " / ".join(f"{100 * x:.0f}" for x in s)] for n, s in shares.items()])
 
+    def sensitivity(self) -> None:
+        self.add("## Model readings, re-optimized (sensitivity study)", "")
+        docs = self.docs["sensitivity"]
+        rows = sensitivity_rows(docs, READINGS)
+        if not rows:
+            self.add("No finished runs yet (`swimmer study sensitivity --out DIR`).", "")
+            return
+        budgets = sorted({f"{d['spec']['population']} x {d['spec']['iterations']}"
+                          for d in docs.values()})
+        fit = ", ".join(THESIS[k][0] for k in SENSITIVITY_FIT)
+        self.add(f"Each documented reading of the model (docs/physics.md) with every problem "
+                 f"re-optimized under it by PSO from the same seeds, budget {', '.join(budgets)} "
+                 f"(below the thesis's 100 x 300 and 200 x 600: a larger `--budget "
+                 f"sensitivity=...` resumes the runs). TE is in the reading's own power measure; "
+                 f"recovery is the net-work spline-A optimum's TE over the absolute-work one at "
+                 f"0.3 m/s. *Misfit* is the mean of |ours / thesis - 1| over: {fit}. "
+                 f"{', '.join(EXPERIMENTS)} changes the thesis's stated power (eq. 2.27) and is "
+                 f"an experiment, not a reading.", "")
+        t = {k: THESIS[k][1] for k in ("pso_te_0.3", "pso_te_0.7", "recovery", "acc_avg", "wl_abs")}
+        table = [["thesis", _fmt(t["pso_te_0.3"]), _fmt(t["pso_te_0.7"]), "-", "-",
+                  _fmt(t["recovery"]), f"{_thesis_text(t['wl_abs'])} (all speeds)", "-",
+                  _fmt(t["acc_avg"]), "0"]]
+        for r in rows:
+            label = f"{r.reading} (experiment)" if r.reading in EXPERIMENTS else r.reading
+            table.append([label, _fmt(r.te_exp[0]), _fmt(r.te_exp[1]), _fmt(r.te_spline[0]),
+                          _fmt(r.te_spline[1]), _fmt(r.recovery),
+                          f"{_fmt(r.wavelength[0])} / {_fmt(r.wavelength[1])}",
+                          _fmt(r.frequency_03), _fmt(r.accel_avg), _fmt(r.misfit, 2)])
+        self.table(["reading", "TE 4-param 0.3 [m/J]", "TE 4-param 0.7", "TE spline-A 0.3",
+                    "TE spline-A 0.7", "recovery [x]", "lambda 0.3 / 0.7 [m]",
+                    "f at 0.3 m/s [Hz]", "a_avg [m/s^2]", "misfit"], table)
+        scored = [r for r in rows if math.isfinite(r.misfit)]
+        readings = [r for r in scored if r.reading not in EXPERIMENTS]
+        if readings:
+            best = min(readings, key=lambda r: r.misfit)
+            self.add(f"Closest to the thesis's numbers among the readings: **{best.reading}** "
+                     f"(misfit {_fmt(best.misfit, 2)}; default "
+                     f"{_fmt(next((r.misfit for r in rows if r.reading == 'default'), math.nan), 2)})."
+                     , "")
+
     def comparison(self) -> list[str]:
         rows = []
         for key, (label, value, unit, where) in THESIS.items():
@@ -460,7 +504,7 @@ def write_report(studies: str | Path, out: str | Path, figures: str | Path, *, c
         figures.resolve().is_relative_to(out.parent.resolve())) else f"{figures.resolve()}/"
     report = _Report(Path(studies), figures, prefix)
     for section in (report.budgets, report.efficiency, report.acceleration, report.algorithms,
-                    report.parameterizations):
+                    report.parameterizations, report.sensitivity):
         section()
         log(f"report: {section.__name__} done")
     counts = ", ".join(f"{s}: {len(report.docs[s])}" for s in STUDIES)

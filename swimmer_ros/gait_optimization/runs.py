@@ -44,6 +44,7 @@ from swimmer_ros.gait_optimization.objectives import (
     make_objective,
 )
 from swimmer_ros.gait_optimization.parameterizations import PARAMETERIZATIONS, ga_bits
+from swimmer_ros.gait_optimization.readings import READINGS, reading_params, reading_power
 from swimmer_ros.gaits.families import Gait
 from swimmer_ros.optimizers import (
     Executor,
@@ -76,7 +77,9 @@ class RunSpec:
     speed it brakes from; acceleration: None);
     work: "absolute" | "net" (efficiency); population and iterations: the budget; seed;
     steady: how the steady state is found, a STEADY_MODES name ("thesis" for a spec.json
-    written before the periodic solver, which has no such key)."""
+    written before the periodic solver, which has no such key); reading: the model reading,
+    a ``readings.READINGS`` name; start: known points (k, d) the first population begins
+    with (PSO only; empty: the thesis's uniformly random start)."""
 
     objective: str
     parameterization: str
@@ -87,11 +90,17 @@ class RunSpec:
     iterations: int
     seed: int
     steady: str = "periodic"
+    reading: str = "default"
+    start: tuple[tuple[float, ...], ...] = ()
 
     def __post_init__(self) -> None:
+        object.__setattr__(self, "start", tuple(tuple(float(v) for v in p) for p in self.start))
+        if self.start and self.algorithm != "pso":
+            raise ParameterError(f"RunSpec: start points need algorithm 'pso', got "
+                                 f"{self.algorithm!r}")
         for name, allowed in (("objective", OBJECTIVES), ("parameterization", PARAMETERIZATIONS),
                               ("algorithm", available_optimizers()), ("work", WORK_MODES),
-                              ("steady", STEADY_MODES)):
+                              ("steady", STEADY_MODES), ("reading", tuple(READINGS))):
             if getattr(self, name) not in allowed:
                 raise ParameterError(f"RunSpec: {name}={getattr(self, name)!r} is not one of "
                                      f"{', '.join(allowed)}")
@@ -117,8 +126,8 @@ class RunSpec:
     @classmethod
     def from_dict(cls, data: dict, where: str = "run spec") -> RunSpec:
         names = {f.name for f in fields(cls)}
-        if isinstance(data, dict) and "steady" not in data:
-            data = {**data, "steady": "thesis"}
+        if isinstance(data, dict):   # keys a spec.json written before them lacks
+            data = {"steady": "thesis", "reading": "default", "start": (), **data}
         if not isinstance(data, dict) or set(data) != names:
             raise RunError(f"{where}: expected the keys {', '.join(sorted(names))}")
         return cls(**data)
@@ -126,13 +135,18 @@ class RunSpec:
     def objective_fn(self) -> EfficiencyObjective | AccelerationObjective:
         return make_objective(self.objective, self.parameterization,
                               desired_speed=self.desired_speed, work=self.work,
-                              settings=SimSettings(steady=self.steady))
+                              params=reading_params(self.reading),
+                              settings=SimSettings(steady=self.steady),
+                              power=reading_power(self.reading))
 
     def optimizer(self) -> Optimizer:
         space = self.objective_fn().space
         options = {"bits": ga_bits(space)} if self.algorithm == "ga" else {}
-        return make_optimizer(self.algorithm, space.bounds, population=self.population,
-                              seed=self.seed, **options)
+        optimizer = make_optimizer(self.algorithm, space.bounds, population=self.population,
+                                   seed=self.seed, **options)
+        if self.start:
+            optimizer.start_from(np.array(self.start))
+        return optimizer
 
     def same_run(self, other: RunSpec) -> bool:
         """Equal apart from the iteration budget (which a resume may extend)."""
@@ -182,7 +196,8 @@ def gait_metrics(spec: RunSpec, best_x: np.ndarray) -> dict:
     if spec.objective == "braking":
         return {"maneuver": objective.details(best_x[None, :])[0]}
     gait = objective.space.gait(best_x)
-    steady = steady_state_dicts([gait], settings=SimSettings(steady=spec.steady))[0]
+    steady = steady_state_dicts([gait], reading_params(spec.reading),
+                                SimSettings(steady=spec.steady))[0]
     steady["frequency"] = 1.0 / gait.period
     if isinstance(objective, AccelerationObjective):
         return {"maneuver": objective.details(best_x[None, :])[0], "steady": steady}

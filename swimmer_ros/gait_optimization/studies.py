@@ -11,6 +11,11 @@ continues where it stopped; a larger iteration budget extends finished runs.
 | algorithms | Ch. 3.4 | 4-parameter gait, PSO/GA/CMA-ES, 10 runs each at 0.3 and 0.7 m/s (100 x 300) |
 | parameterizations | Ch. 4.1 | Fourier-wave, flapping, spline-AP, spline-A at 0.2/0.5/0.8 m/s (200 x 300) |
 | braking | ours | braking gait from the table's efficient 0.8 m/s gait, PSO, 3 runs (100 x 100) |
+| sensitivity | ours | per model reading: 4-parameter, spline-A 0.3/0.7 m/s, net 0.3, acceleration (100x300) |
+
+An efficiency study run starts (``STARTS``) from a uniformly random population with known
+gaits put in ("known", the default) or without them ("random", the thesis's way); a run
+that has begun keeps the start its spec.json records.
 """
 from __future__ import annotations
 
@@ -22,7 +27,10 @@ from pathlib import Path
 
 from swimmer_ros.errors import ParameterError, check_range
 from swimmer_ros.gait_optimization.objectives import WORK_MODES
-from swimmer_ros.gait_optimization.runs import GAIT, SPEC, RunSpec, optimize
+from swimmer_ros.gait_optimization.parameterizations import ACCEL_PERIOD, get_parameterization
+from swimmer_ros.gait_optimization.readings import READINGS
+from swimmer_ros.gait_optimization.runs import GAIT, HISTORY, SPEC, RunSpec, optimize
+from swimmer_ros.gaits.families import SplineA
 from swimmer_ros.optimizers import Executor, Optimizer
 
 EFFICIENCY_SPEEDS = tuple(round(0.1 * k, 1) for k in range(1, 11))   # [m/s]
@@ -30,6 +38,8 @@ ALGORITHM_SPEEDS = (0.3, 0.7)
 ALGORITHMS = ("pso", "ga", "cmaes")
 PARAMETERIZATION_SPEEDS = (0.2, 0.5, 0.8)
 COMPARED_PARAMETERIZATIONS = ("fourier-wave", "flapping", "spline-ap", "spline-a")
+SENSITIVITY_SPEEDS = (0.3, 0.7)
+STARTS = ("known", "random")
 
 
 @dataclass(frozen=True)
@@ -61,14 +71,16 @@ DEFAULT_BUDGETS = {
     "algorithms": Budget(100, 300, 10),      # thesis Ch. 3.2.3, 3.3.3
     "parameterizations": Budget(200, 300),   # thesis: not stated
     "braking": Budget(100, 100, 3),          # ours: ~6 ms an evaluation, about 1 min a run
+    "sensitivity": Budget(100, 300),         # ours: 36 runs; resumes at a larger --budget
 }
 BRAKING_SPEED = 0.8   # [m/s] braking starts from the efficient gait of the fastest mission leg
 STUDIES = tuple(DEFAULT_BUDGETS)
-ALL_ORDER = (("efficiency", "absolute"), ("acceleration", None), ("efficiency", "net"),
+ALL_ORDER = (("acceleration", None), ("efficiency", "absolute"), ("efficiency", "net"),
              ("algorithms", None), ("parameterizations", None))
-"""``study all``: the gait table's inputs first (absolute-work efficiency, acceleration).
-Braking is not in it: it starts from a table's efficient gait, so it runs after
-``swimmer table`` (then ``swimmer table`` again adds the braking gait)."""
+"""``study all``: the gait table's inputs first (acceleration, whose gait the efficiency runs
+start from, then absolute-work efficiency). Braking is not in it: it starts from a table's
+efficient gait, so it runs after ``swimmer table`` (then ``swimmer table`` again adds the
+braking gait). Sensitivity is not in it either: it is the report's, not the table's."""
 
 
 def _speed_tag(v: float) -> str:
@@ -79,7 +91,8 @@ def plan(study: str, budget: Budget, seed: int = 1, works: tuple[str, ...] = WOR
          steady: str = "periodic") -> list[tuple[str, RunSpec]]:
     """(run name, spec) of every run of ``study``, in execution order. The r-th repeat of the
     g-th group (one algorithm/parameterization/work mode at one speed) gets the seed
-    ``seed + 1000 g + r``, so a run's seed does not change with ``runs`` or ``works``."""
+    ``seed + 1000 g + r``, so a run's seed does not change with ``runs`` or ``works``
+    (sensitivity: g counts the problems, the same under every reading)."""
     if study not in DEFAULT_BUDGETS:
         raise ParameterError(f"study={study!r} is not one of {', '.join(STUDIES)}")
     base = RunSpec("efficiency", "spline-a", "pso", 0.5, "absolute", budget.population,
@@ -90,6 +103,9 @@ def plan(study: str, budget: Budget, seed: int = 1, works: tuple[str, ...] = WOR
     elif study in ("acceleration", "braking"):
         groups = [("run", dict(objective=study, parameterization=study,
                                desired_speed=None if study == "acceleration" else BRAKING_SPEED))]
+    elif study == "sensitivity":
+        groups = [(f"{reading}_{label}", changes | {"reading": reading})
+                  for reading in READINGS for label, changes in _SENSITIVITY_PROBLEMS]
     elif study == "algorithms":
         groups = [(f"{algorithm}_{_speed_tag(v)}", dict(parameterization="exponential",
                                                        algorithm=algorithm, desired_speed=v))
@@ -107,8 +123,61 @@ def plan(study: str, budget: Budget, seed: int = 1, works: tuple[str, ...] = WOR
             maneuver = study in ("acceleration", "braking")
             name = label if repeats == 1 and not maneuver else (
                 f"{label}{'' if maneuver else '_r'}{r + 1:02d}")
-            runs.append((name, replace(spec, seed=seed + 1000 * g + r)))
+            # sensitivity: one seed per problem across readings (common random numbers)
+            k = g % len(_SENSITIVITY_PROBLEMS) if study == "sensitivity" else g
+            runs.append((name, replace(spec, seed=seed + 1000 * k + r)))
     return runs
+
+
+_SENSITIVITY_PROBLEMS = (
+    *((f"exponential_{_speed_tag(v)}", dict(parameterization="exponential", desired_speed=v))
+      for v in SENSITIVITY_SPEEDS),
+    *((f"spline-a_{_speed_tag(v)}", dict(desired_speed=v)) for v in SENSITIVITY_SPEEDS),
+    (f"spline-a_net_{_speed_tag(0.3)}", dict(desired_speed=0.3, work="net")),
+    ("acceleration", dict(objective="acceleration", parameterization="acceleration",
+                          desired_speed=None)),
+)
+"""Per reading: the algorithm study's problem and the efficiency study's at 0.3 and 0.7 m/s,
+the net-work optimum below the 1 Hz limit (energy recovery) and the acceleration problem."""
+
+
+def _best_doc(directories) -> dict | None:
+    docs = [json.loads((d / HISTORY).read_text()) for d in directories if (d / GAIT).is_file()]
+    docs = [d for d in docs if d.get("problem") is None and d["best_fitness"] > 0]
+    return max(docs, key=lambda d: d["best_fitness"]) if docs else None
+
+
+def known_start(spec: RunSpec, out: str | Path) -> tuple[tuple[float, ...], ...]:
+    """Known gaits for a spline-A efficiency run, from finished runs under ``out``: the best
+    acceleration run's gait at its T = 1 s (it swims about 1 m/s: feasible up to its
+    steady speed) and the optimum of the same work mode at the next lower study speed.
+    A 1.0 m/s run from a random start alone ends on a high-amplitude, long-wave local optimum
+    7x worse than the acceleration gait's steady state (docs/optimization.md)."""
+    if spec.objective != "efficiency" or spec.parameterization != "spline-a":
+        return ()
+    points = []
+    accel = _best_doc((Path(out) / "acceleration").glob("run*"))
+    if accel is not None:
+        g = accel["gait"]
+        points.append(get_parameterization("spline-a").vector(
+            SplineA(period=ACCEL_PERIOD, wavelength=g["wavelength"], nodes=tuple(g["nodes"]))))
+    lower = [v for v in EFFICIENCY_SPEEDS if v < spec.desired_speed - 1e-9]
+    if lower:
+        doc = _best_doc([Path(out) / "efficiency" / f"{spec.work}_{_speed_tag(lower[-1])}"])
+        if doc is not None:
+            points.append(doc["best_x"])
+    return tuple(tuple(float(v) for v in p) for p in points)
+
+
+def starting(spec: RunSpec, directory: Path, out: str | Path, start: str) -> RunSpec:
+    """``spec`` with its start points: those its spec.json records if the run has begun,
+    else ``known_start`` for "known" and none for "random"."""
+    if start not in STARTS:
+        raise ParameterError(f"start={start!r} is not one of {', '.join(STARTS)}")
+    if (directory / SPEC).is_file():
+        return replace(spec, start=RunSpec.from_dict(json.loads((directory / SPEC).read_text()),
+                                                     str(directory / SPEC)).start)
+    return replace(spec, start=known_start(spec, out) if start == "known" else ())
 
 
 def run_finished(directory: Path, spec: RunSpec) -> bool:
@@ -130,18 +199,19 @@ def study_runs(study: str, out: str | Path, budget: Budget, *, seed: int = 1,
 
 def run_study(study: str, out: str | Path, budget: Budget, *, seed: int = 1,
               works: tuple[str, ...] = WORK_MODES, steady: str = "periodic", command: str,
-              executor: Executor | None = None,
+              start: str = "known", executor: Executor | None = None,
               progress: Callable[[str], Callable[[Optimizer], None] | None] | None = None,
               report: Callable[[str, dict | None], None] | None = None) -> None:
     """Run every unfinished run of ``study`` under ``out/study``. ``progress(name)`` gives a
     per-iteration callback for that run; ``report(name, doc)`` is told each outcome (doc
-    None: skipped as already finished)."""
+    None: skipped as already finished); ``start``: a STARTS name (``starting``)."""
     for name, spec, directory, finished in study_runs(study, out, budget, seed=seed, works=works,
                                                        steady=steady):
         if finished:
             if report is not None:
                 report(name, None)
             continue
+        spec = starting(spec, directory, out, start)
         doc = optimize(spec, directory, command=f"{command}  # run {study}/{name}", resume=True,
                        executor=executor, progress=None if progress is None else progress(name))
         if report is not None:

@@ -11,6 +11,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from swimmer_ros.gait_optimization.objectives import MANEUVER_TIME
+from swimmer_ros.gait_optimization.readings import reading_power
 from swimmer_ros.gait_optimization.runs import flat_fraction
 from swimmer_ros.gait_optimization.table_builder import (
     FREQUENCY_LIMIT,
@@ -140,6 +141,70 @@ def by_group(docs: dict[str, dict], key) -> dict:
     for name in sorted(docs):
         groups.setdefault(key(docs[name]), []).append(docs[name])
     return groups
+
+
+@dataclass(frozen=True)
+class SensitivityRow:
+    """One model reading re-optimized (the sensitivity study): transport economy [m/J] of the
+    4-parameter (``te_exp``) and spline-A (``te_spline``) optima at 0.3 and 0.7 m/s, the
+    energy-recovery ratio (net-work over absolute-work spline-A optimum at 0.3 m/s, each in
+    its own work mode), the spline-A wavelengths [m] at 0.3/0.7 m/s, the spline-A frequency
+    [Hz] at 0.3 m/s and the acceleration a_avg [m/s^2]; NaN where a run is missing or
+    penalized. ``misfit``: mean |ours / thesis - 1| over ``SENSITIVITY_FIT``."""
+
+    reading: str
+    te_exp: tuple[float, float]
+    te_spline: tuple[float, float]
+    recovery: float
+    wavelength: tuple[float, float]
+    frequency_03: float
+    accel_avg: float
+
+    @property
+    def misfit(self) -> float:
+        ours = {"pso_te_0.3": self.te_exp[0], "pso_te_0.7": self.te_exp[1],
+                "recovery": self.recovery, "acc_avg": self.accel_avg}
+        return float(np.mean([abs(ours[k] / THESIS[k][1] - 1.0) for k in SENSITIVITY_FIT]))
+
+
+SENSITIVITY_FIT = ("pso_te_0.3", "pso_te_0.7", "recovery", "acc_avg")
+"""The thesis's single numbers a reading is scored against (``SensitivityRow.misfit``)."""
+
+
+def sensitivity_rows(docs: dict[str, dict], readings) -> list[SensitivityRow]:
+    """One row per reading in ``readings`` that has runs, from the sensitivity study's
+    documents (run names ``<reading>_<problem>``, ``studies._SENSITIVITY_PROBLEMS``)."""
+    def doc(reading: str, problem: str) -> dict | None:
+        d = docs.get(f"{reading}_{problem}")
+        return d if d is not None and d.get("problem") is None and d["best_fitness"] > 0 else None
+
+    def steady(reading: str, problem: str, key: str) -> float:
+        d = doc(reading, problem)
+        return math.nan if d is None else float(d["metrics"]["steady"][key])
+
+    def te_abs(reading: str, problem: str) -> float:
+        """Transport economy under the reading's own absolute-work power measure."""
+        power = "power_abs" if reading_power(reading) == "per_joint" else "power_abs_total"
+        return steady(reading, problem, "speed") / steady(reading, problem, power)
+
+    def wavelength(reading: str, problem: str) -> float:
+        d = doc(reading, problem)
+        return math.nan if d is None else float(d["gait"]["wavelength"])
+
+    rows = []
+    for reading in readings:
+        if not any(name.startswith(f"{reading}_") for name in docs):
+            continue
+        accel = doc(reading, "acceleration")
+        rows.append(SensitivityRow(
+            reading,
+            (te_abs(reading, "exponential_v0.30"), te_abs(reading, "exponential_v0.70")),
+            (te_abs(reading, "spline-a_v0.30"), te_abs(reading, "spline-a_v0.70")),
+            steady(reading, "spline-a_net_v0.30", "te_net") / te_abs(reading, "spline-a_v0.30"),
+            (wavelength(reading, "spline-a_v0.30"), wavelength(reading, "spline-a_v0.70")),
+            steady(reading, "spline-a_v0.30", "frequency"),
+            math.nan if accel is None else float(accel["metrics"]["maneuver"]["accel_avg"])))
+    return rows
 
 
 # What the thesis reports: (label, value or (low, high), unit, where).

@@ -15,7 +15,7 @@ from typing import Any
 
 import numpy as np
 
-from .base import Bounds, Optimizer, check_option
+from .base import Bounds, Optimizer, OptimizerParameterError, check_option
 
 
 @dataclasses.dataclass(frozen=True)
@@ -88,6 +88,20 @@ class ParticleSwarm(Optimizer):
         self._v = self._rng.uniform(-self._v_max, self._v_max, shape)
         self._p_best = self._x.copy()
         self._p_best_fitness = np.full(self.population, -np.inf)
+
+    def start_from(self, points: np.ndarray) -> None:
+        """Put known points (k, d), k <= population, inside the bounds, in place of the first
+        k particles of the first population (their random velocities are kept)."""
+        x = np.asarray(points, dtype=np.float64)
+        if self._iteration or self._pending is not None:
+            raise OptimizerParameterError("pso: start_from() only before the first population")
+        if x.ndim != 2 or x.shape[1] != self.bounds.dims or not 0 < len(x) <= self.population:
+            raise OptimizerParameterError(
+                f"pso: start points have shape {x.shape}, expected (k, {self.bounds.dims}) with "
+                f"1 <= k <= {self.population}")
+        if not np.all((x >= self.bounds.low) & (x <= self.bounds.high)):
+            raise OptimizerParameterError("pso: start points must lie inside the bounds")
+        self._x[:len(x)] = x
 
     def _propose(self) -> np.ndarray:
         return self._x.copy()

@@ -403,7 +403,7 @@ def simulate_span(state, t0, dt, n_steps, amp, phase, offset, omega, t_ramp, p, 
 # Columns of the steady-state output (steady_batch and _periodic.periodic_batch).
 STEADY_COLUMNS = ("speed", "power_abs", "power_net", "te_abs", "te_net", "strouhal",
                   "t_steady", "joint_power_peak", "tail_amplitude", "turn_rate",
-                  "converged", "cycles", "status", "residual")
+                  "converged", "cycles", "status", "residual", "power_abs_total")
 # Codes of the status column: why a gait has, or has no, steady state.
 STATUS_NOT_CONVERGED, STATUS_LIMIT_CYCLE, STATUS_TURNING, STATUS_DIVERGED = range(4)
 STATUS_NAMES = ("not_converged", "limit_cycle", "turning", "diverged")
@@ -424,9 +424,11 @@ def cycle_metrics(rec, jpow, steps, period, status, cycles, residual, out):
     speed = dist / period
     p_abs = 0.0
     p_net = 0.0
+    p_total = 0.0   # |sum_j P_j|: the sensitivity study's labelled experiment, not eq. 2.27
     peak = 0.0
     for k in range(steps):
         p_net += 0.5 * (rec[k, R_PJ] + rec[k + 1, R_PJ])
+        p_total += 0.5 * (abs(rec[k, R_PJ]) + abs(rec[k + 1, R_PJ]))
         for j in range(nj):
             p_abs += 0.5 * (abs(jpow[k, j]) + abs(jpow[k + 1, j]))
             peak = max(peak, abs(jpow[k, j]))
@@ -458,6 +460,7 @@ def cycle_metrics(rec, jpow, steps, period, status, cycles, residual, out):
     out[11] = cycles
     out[12] = status
     out[13] = residual
+    out[14] = p_total / steps
 
 
 @njit(cache=True)

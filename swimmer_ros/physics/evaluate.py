@@ -169,7 +169,8 @@ def steady_state_dicts(gaits: Sequence[Gait | GaitCoefficients],
     for row_values, code, peak in zip(values, statuses(values, params), peaks):
         row: dict = dict(zip(STEADY_COLUMNS, (float(v) for v in row_values)))
         if code in (DIVERGED, JOINT_LIMIT):
-            row.update(dict.fromkeys(STEADY_COLUMNS[:STEADY_COLUMNS.index("converged")]))
+            row.update(dict.fromkeys((*STEADY_COLUMNS[:STEADY_COLUMNS.index("converged")],
+                                      "power_abs_total")))
         row["converged"] = bool(row["converged"])
         kernel_status = STATUS_NAMES[int(row_values[STEADY_COLUMNS.index("status")])]
         row["status"] = kernel_status if code in (STEADY, NO_STEADY_STATE) else STATUSES[code]
