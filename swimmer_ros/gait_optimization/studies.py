@@ -11,7 +11,7 @@ continues where it stopped; a larger iteration budget extends finished runs.
 | algorithms | Ch. 3.4 | 4-parameter gait, PSO/GA/CMA-ES, 10 runs each at 0.3 and 0.7 m/s (100 x 300) |
 | parameterizations | Ch. 4.1 | Fourier-wave, flapping, spline-AP, spline-A at 0.2/0.5/0.8 m/s (200 x 300) |
 | braking | ours | braking gait from the table's efficient 0.8 m/s gait, PSO, 3 runs (100 x 100) |
-| sensitivity | ours | per model reading: 4-parameter, spline-A 0.3/0.7 m/s, net 0.3, acceleration (100x300) |
+| sensitivity | ours | per model reading: 4-parameter, spline-A 0.3/0.7 m/s, net 0.3, acceleration (60x150) |
 
 An efficiency study run starts (``STARTS``) from a uniformly random population with known
 gaits put in ("known", the default) or without them ("random", the thesis's way); a run
@@ -71,7 +71,7 @@ DEFAULT_BUDGETS = {
     "algorithms": Budget(100, 300, 10),      # thesis Ch. 3.2.3, 3.3.3
     "parameterizations": Budget(200, 300),   # thesis: not stated
     "braking": Budget(100, 100, 3),          # ours: ~6 ms an evaluation, about 1 min a run
-    "sensitivity": Budget(100, 300),         # ours: 36 runs; resumes at a larger --budget
+    "sensitivity": Budget(60, 150),          # ours: 36 runs; resumes at a larger --budget
 }
 BRAKING_SPEED = 0.8   # [m/s] braking starts from the efficient gait of the fastest mission leg
 STUDIES = tuple(DEFAULT_BUDGETS)
