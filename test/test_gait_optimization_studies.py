@@ -31,21 +31,20 @@ def _spec(speed=1.0, work="absolute", **changes):
     return RunSpec("efficiency", "spline-a", "pso", speed, work, 20, 5, 9001, **changes)
 
 
-def test_known_start_takes_the_best_acceleration_gait_and_the_lower_speed_optimum(tmp_path):
+def test_known_start_is_the_best_acceleration_gait_at_its_period(tmp_path):
+    assert known_start(_spec(), tmp_path) == ()                    # no acceleration runs yet
     _finished(tmp_path / "acceleration" / "run01", {"best_fitness": 0.70, "gait": {
         **ACCEL_GAIT, "wavelength": 2.0}, "problem": None})
     _finished(tmp_path / "acceleration" / "run02", {"best_fitness": 0.75, "gait": ACCEL_GAIT,
                                                     "problem": None})
-    lower = [0.3, 0.1, 0.3, 0.5, 0.1, 1.1, 1.0]
-    _finished(tmp_path / "efficiency" / "absolute_v0.90", {"best_fitness": 0.14,
-                                                           "best_x": lower, "problem": None})
-    _finished(tmp_path / "efficiency" / "net_v0.90", {"best_fitness": -1e6, "best_x": lower,
-                                                      "problem": "short of it"})
-    assert known_start(_spec(), tmp_path) == ((*ACCEL_GAIT["nodes"], 1.309, 1.0), tuple(lower))
-    assert known_start(_spec(work="net"), tmp_path) == ((*ACCEL_GAIT["nodes"], 1.309, 1.0),)
-    assert known_start(_spec(0.1), tmp_path) == ((*ACCEL_GAIT["nodes"], 1.309, 1.0),)
+    _finished(tmp_path / "acceleration" / "run03", {"best_fitness": 0.9, "gait": ACCEL_GAIT,
+                                                    "problem": "penalized"})
+    point = ((*ACCEL_GAIT["nodes"], 1.309, 1.0),)
+    assert known_start(_spec(), tmp_path) == point
+    assert known_start(_spec(0.1, "net"), tmp_path) == point
     assert known_start(RunSpec("efficiency", "exponential", "pso", 1.0, "absolute", 20, 5, 1),
                        tmp_path) == ()
+    assert starting(_spec(), tmp_path / "run", tmp_path, "known").start == point
     assert starting(_spec(), tmp_path / "run", tmp_path, "random").start == ()
     with pytest.raises(ParameterError, match="start='seeded' is not one of known, random"):
         starting(_spec(), tmp_path / "run", tmp_path, "seeded")

@@ -49,9 +49,9 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    help="efficiency study: which work mode(s) (default both)")
     p.add_argument("--seed", type=int, default=1, help="seed of a study's first run (k-th: +k)")
     p.add_argument("--start", choices=STARTS, default="known",
-                   help="efficiency study: first population random plus known gaits (the best "
-                        "acceleration run's, the next lower speed's optimum; default) or random "
-                        "only (the thesis's way)")
+                   help="efficiency study: first population random plus a known feasible gait "
+                        "(the best finished acceleration run's; default) or random only (the "
+                        "thesis's way)")
     add_steady_argument(p)
     add_execution_arguments(p)
     p.add_argument("--distribute", choices=("runs", "populations"),

@@ -13,9 +13,9 @@ continues where it stopped; a larger iteration budget extends finished runs.
 | braking | ours | braking gait from the table's efficient 0.8 m/s gait, PSO, 3 runs (100 x 100) |
 | sensitivity | ours | per model reading: 4-parameter, spline-A 0.3/0.7 m/s, net 0.3, acceleration (60x150) |
 
-An efficiency study run starts (``STARTS``) from a uniformly random population with known
-gaits put in ("known", the default) or without them ("random", the thesis's way); a run
-that has begun keeps the start its spec.json records.
+An efficiency study run starts (``STARTS``) from a uniformly random population with a known
+feasible gait put in ("known", the default: ``known_start``) or without it ("random", the
+thesis's way); a run that has begun keeps the start its spec.json records.
 """
 from __future__ import annotations
 
@@ -71,7 +71,7 @@ DEFAULT_BUDGETS = {
     "algorithms": Budget(100, 300, 10),      # thesis Ch. 3.2.3, 3.3.3
     "parameterizations": Budget(200, 300),   # thesis: not stated
     "braking": Budget(100, 100, 3),          # ours: ~6 ms an evaluation, about 1 min a run
-    "sensitivity": Budget(60, 150),          # ours: 36 runs; resumes at a larger --budget
+    "sensitivity": Budget(60, 150),          # ours: 36 runs; resumes at more iterations
 }
 BRAKING_SPEED = 0.8   # [m/s] braking starts from the efficient gait of the fastest mission leg
 STUDIES = tuple(DEFAULT_BUDGETS)
@@ -148,25 +148,21 @@ def _best_doc(directories) -> dict | None:
 
 
 def known_start(spec: RunSpec, out: str | Path) -> tuple[tuple[float, ...], ...]:
-    """Known gaits for a spline-A efficiency run, from finished runs under ``out``: the best
-    acceleration run's gait at its T = 1 s (it swims about 1 m/s: feasible up to its
-    steady speed) and the optimum of the same work mode at the next lower study speed.
-    A 1.0 m/s run from a random start alone ends on a high-amplitude, long-wave local optimum
-    7x worse than the acceleration gait's steady state (docs/optimization.md)."""
+    """Known feasible gaits for a spline-A efficiency run, from finished runs under ``out``:
+    the best acceleration run's gait at its T = 1 s (it swims about 1 m/s, so it is feasible
+    up to its steady speed). A 1.0 m/s run from a random start alone ends on a
+    high-amplitude, long-wave local optimum 7x worse than that gait's steady state
+    (docs/optimization.md). The optimum at the next lower speed was tried too and dropped:
+    infeasible by construction, it pulled the 0.3 m/s net-work runs 6-9 % lower."""
     if spec.objective != "efficiency" or spec.parameterization != "spline-a":
         return ()
-    points = []
     accel = _best_doc((Path(out) / "acceleration").glob("run*"))
-    if accel is not None:
-        g = accel["gait"]
-        points.append(get_parameterization("spline-a").vector(
-            SplineA(period=ACCEL_PERIOD, wavelength=g["wavelength"], nodes=tuple(g["nodes"]))))
-    lower = [v for v in EFFICIENCY_SPEEDS if v < spec.desired_speed - 1e-9]
-    if lower:
-        doc = _best_doc([Path(out) / "efficiency" / f"{spec.work}_{_speed_tag(lower[-1])}"])
-        if doc is not None:
-            points.append(doc["best_x"])
-    return tuple(tuple(float(v) for v in p) for p in points)
+    if accel is None:
+        return ()
+    g = accel["gait"]
+    point = get_parameterization("spline-a").vector(
+        SplineA(period=ACCEL_PERIOD, wavelength=g["wavelength"], nodes=tuple(g["nodes"])))
+    return (tuple(float(v) for v in point),)
 
 
 def starting(spec: RunSpec, directory: Path, out: str | Path, start: str) -> RunSpec:
