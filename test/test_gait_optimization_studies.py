@@ -1,7 +1,9 @@
 """Study plans and the known start of the efficiency runs (studies.py), model readings
 (readings.py) and the power measure of the efficiency objective."""
 import json
+import re
 from dataclasses import asdict
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -159,3 +161,11 @@ def test_sensitivity_rows_read_each_reading_and_score_it_against_the_thesis(tmp_
     assert "| cm0 | 4.4 | 0.52 | 2 | n/a | 15 | 2 / n/a | 0.7 | 0.38 | 0.28 |" in text
     assert "| power_abs_total (experiment) | 3 |" in text
     assert "Closest to the thesis's numbers among the readings: **cm0**" in text
+
+
+def test_the_committed_report_links_only_committed_figures():
+    """The #16 rename moved docs/figures/fig_4_4_parameterizations_relative.png but the report
+    still wrote and linked the old spelling."""
+    root = Path(__file__).resolve().parents[1] / "docs"
+    names = re.findall(r"\]\(figures/([^)]+)\)", (root / "reproduction.md").read_text())
+    assert names and [n for n in names if not (root / "figures" / n).is_file()] == []

@@ -187,7 +187,7 @@ class _Report:
                     "Transport economy per parameterization (like Fig. 4.3).")
         if "fourier-wave" in values:
             base = values["fourier-wave"]
-            self.figure("fig_4_4_parameterisations_relative.png",
+            self.figure("fig_4_4_parameterizations_relative.png",
                         plots.bars_figure(labels, [(n, values[n] / base) for n in names],
                                           "TE / Fourier-wave TE", "Relative to the Fourier-wave gait"),
                         "Transport economy relative to the Fourier-wave gait (like Fig. 4.4).")
@@ -363,8 +363,9 @@ class _Report:
         fit = ", ".join(THESIS[k][0] for k in SENSITIVITY_FIT)
         self.add(f"Each documented reading of the model (docs/physics.md) with every problem "
                  f"re-optimized under it by PSO from the same seeds, budget {', '.join(budgets)} "
-                 f"(below the thesis's 100 x 300 and 200 x 600: a larger `--budget "
-                 f"sensitivity=...` resumes the runs). TE is in the reading's own power measure; "
+                 f"(below the thesis's 100 x 300 and 200 x 600; `--budget sensitivity=POPxITERS` "
+                 f"with the same population resumes the runs). TE is in the reading's own power "
+                 f"measure; "
                  f"recovery is the net-work spline-A optimum's TE over the absolute-work one at "
                  f"0.3 m/s. *Misfit* is the mean of |ours / thesis - 1| over: {fit}. "
                  f"{', '.join(EXPERIMENTS)} changes the thesis's stated power (eq. 2.27) and is "

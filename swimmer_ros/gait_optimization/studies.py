@@ -152,8 +152,8 @@ def known_start(spec: RunSpec, out: str | Path) -> tuple[tuple[float, ...], ...]
     the best acceleration run's gait at its T = 1 s (it swims about 1 m/s, so it is feasible
     up to its steady speed). A 1.0 m/s run from a random start alone ends on a
     high-amplitude, long-wave local optimum 7x worse than that gait's steady state
-    (docs/optimization.md). The optimum at the next lower speed was tried too and dropped:
-    infeasible by construction, it pulled the 0.3 m/s net-work runs 6-9 % lower."""
+    (docs/optimization.md). The optimum at the next lower speed was tried and dropped: it
+    made a run's start depend on the order the runs execute (one process vs a cluster)."""
     if spec.objective != "efficiency" or spec.parameterization != "spline-a":
         return ()
     accel = _best_doc((Path(out) / "acceleration").glob("run*"))
