@@ -56,7 +56,10 @@ def test_thesis_robot_figures_unchanged():
     now = figures(default_robot().params)
     assert default_robot().params == SwimmerParams()
     for key, values in before.items():
-        np.testing.assert_allclose(_flat(now[key]), _flat(values), rtol=1e-12, atol=1e-12,
+        current = now[key]
+        if key.startswith("steady_"):   # columns appended since (power_abs_total) are new
+            current = [row[:len(old)] for row, old in zip(current, values)]
+        np.testing.assert_allclose(_flat(current), _flat(values), rtol=1e-12, atol=1e-12,
                                    err_msg=key)
     # The baseline is not vacuous: the gaits swim.
     assert min(row[0] for row in before["steady_thesis"]) > 0.05

@@ -24,9 +24,11 @@ from swimmer_ros.gait_optimization.objectives import WORK_MODES
 from swimmer_ros.gait_optimization.studies import (
     ALL_ORDER,
     DEFAULT_BUDGETS,
+    STARTS,
     STUDIES,
     Budget,
     run_study,
+    starting,
     study_runs,
 )
 from swimmer_ros.optimizers import cluster
@@ -34,7 +36,8 @@ from swimmer_ros.optimizers.errors import ClusterError
 
 NAME = "study"
 HELP = ("Run the thesis's studies (algorithms, parameterizations, efficiency, acceleration, or "
-        "all); finished runs are skipped and interrupted ones resumed.")
+        "all), the braking study, or the model-reading sensitivity study; finished runs are "
+        "skipped and interrupted ones resumed.")
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
@@ -47,6 +50,10 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--work", choices=[*WORK_MODES, "both"], default="both",
                    help="efficiency study: which work mode(s) (default both)")
     p.add_argument("--seed", type=int, default=1, help="seed of a study's first run (k-th: +k)")
+    p.add_argument("--start", choices=STARTS, default="known",
+                   help="efficiency study: first population random plus a known feasible gait "
+                        "(the best finished acceleration run's; default) or random only (the "
+                        "thesis's way)")
     add_steady_argument(p)
     add_robot_argument(p)
     add_execution_arguments(p)
@@ -143,6 +150,7 @@ def _here(args: argparse.Namespace, order: list, budgets: dict[str, Budget], out
             for study, study_works in order:
                 run_study(study, out, budgets[study], seed=args.seed, works=study_works,
                           steady=args.steady, command=command, robot=args.robot,
+                          start=args.start,
                           executor=executor,
                           progress=_bars(study, budgets[study], show, closers),
                           report=_reporter(study, problems))
@@ -165,7 +173,8 @@ def _on_cluster(args: argparse.Namespace, order: list, budgets: dict[str, Budget
             if finished:
                 reporters[study](name, None)
             else:
-                jobs.append((f"{study}/{name}", spec, directory))
+                jobs.append((f"{study}/{name}", starting(spec, directory, out, args.start),
+                             directory))
 
     def report(label: str, doc: dict) -> None:
         study, name = label.split("/", 1)

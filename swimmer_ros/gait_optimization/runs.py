@@ -45,6 +45,7 @@ from swimmer_ros.gait_optimization.objectives import (
     infeasible_counts,
 )
 from swimmer_ros.gait_optimization.parameterizations import PARAMETERIZATIONS, ga_bits
+from swimmer_ros.gait_optimization.readings import READINGS, reading_params, reading_power
 from swimmer_ros.gaits.families import Gait
 from swimmer_ros.optimizers import (
     Executor,
@@ -71,14 +72,15 @@ SPEC, CHECKPOINT, ELAPSED, HISTORY, PLOT, GAIT = (
 
 def make_objective(objective: str, parameterization: str, *, desired_speed: float | None = None,
                    work: str = "absolute", params: SwimmerParams = SwimmerParams(),
-                   settings: SimSettings = SimSettings(), limits: JointLimits = JointLimits()):
+                   settings: SimSettings = SimSettings(), limits: JointLimits = JointLimits(),
+                   power: str = "per_joint"):
     """Build an objective by name; efficiency needs ``desired_speed``, braking takes it as the
-    speed it brakes from."""
+    speed it brakes from; ``power`` applies to efficiency (``EfficiencyObjective``)."""
     if objective == "efficiency":
         if desired_speed is None:
             raise ParameterError("the efficiency objective needs a desired speed")
         return EfficiencyObjective(parameterization, float(desired_speed), work, params, settings,
-                                   limits)
+                                   limits, power=power)
     if objective == "acceleration":
         return AccelerationObjective(params, settings.steps_per_cycle, parameterization, limits)
     if objective == "braking":
@@ -98,7 +100,10 @@ class RunSpec:
     steady: how the steady state is found, a STEADY_MODES name ("thesis" for a spec.json
     written before the periodic solver, which has no such key); robot: the robot optimized
     for (the thesis's for a spec.json written before robot descriptions), whose body and
-    joint limits the objective uses; spec.json records it (``RobotDescription.record``)."""
+    joint limits the objective uses; spec.json records it (``RobotDescription.record``);
+    reading: the model reading, a ``readings.READINGS`` name, applied to the robot's body;
+    start: known points (k, d) the first population begins with (PSO only; empty: the
+    thesis's uniformly random start)."""
 
     objective: str
     parameterization: str
@@ -110,11 +115,17 @@ class RunSpec:
     seed: int
     steady: str = "periodic"
     robot: RobotDescription = field(default_factory=default_robot)
+    reading: str = "default"
+    start: tuple[tuple[float, ...], ...] = ()
 
     def __post_init__(self) -> None:
+        object.__setattr__(self, "start", tuple(tuple(float(v) for v in p) for p in self.start))
+        if self.start and self.algorithm != "pso":
+            raise ParameterError(f"RunSpec: start points need algorithm 'pso', got "
+                                 f"{self.algorithm!r}")
         for name, allowed in (("objective", OBJECTIVES), ("parameterization", PARAMETERIZATIONS),
                               ("algorithm", available_optimizers()), ("work", WORK_MODES),
-                              ("steady", STEADY_MODES)):
+                              ("steady", STEADY_MODES), ("reading", tuple(READINGS))):
             if getattr(self, name) not in allowed:
                 raise ParameterError(f"RunSpec: {name}={getattr(self, name)!r} is not one of "
                                      f"{', '.join(allowed)}")
@@ -145,8 +156,8 @@ class RunSpec:
     @classmethod
     def from_dict(cls, data: dict, where: str = "run spec") -> RunSpec:
         names = {f.name for f in fields(cls)}
-        if isinstance(data, dict):
-            data = {"steady": "thesis", "robot": None, **data}
+        if isinstance(data, dict):   # keys a spec.json written before them lacks
+            data = {"steady": "thesis", "robot": None, "reading": "default", "start": (), **data}
         if not isinstance(data, dict) or set(data) != names:
             raise RunError(f"{where}: expected the keys {', '.join(sorted(names))}")
         robot = (default_robot() if data["robot"] is None
@@ -156,14 +167,18 @@ class RunSpec:
     def objective_fn(self) -> EfficiencyObjective | AccelerationObjective:
         return make_objective(self.objective, self.parameterization,
                               desired_speed=self.desired_speed, work=self.work,
-                              params=self.robot.params, settings=SimSettings(steady=self.steady),
-                              limits=self.robot.limits)
+                              params=reading_params(self.reading, self.robot.params),
+                              settings=SimSettings(steady=self.steady),
+                              limits=self.robot.limits, power=reading_power(self.reading))
 
     def optimizer(self) -> Optimizer:
         space = self.objective_fn().space
         options = {"bits": ga_bits(space)} if self.algorithm == "ga" else {}
-        return make_optimizer(self.algorithm, space.bounds, population=self.population,
-                              seed=self.seed, **options)
+        optimizer = make_optimizer(self.algorithm, space.bounds, population=self.population,
+                                   seed=self.seed, **options)
+        if self.start:
+            optimizer.start_from(np.array(self.start))
+        return optimizer
 
     def same_run(self, other: RunSpec) -> bool:
         """Equal apart from the iteration budget (which a resume may extend)."""
@@ -218,8 +233,8 @@ def gait_metrics(spec: RunSpec, best_x: np.ndarray) -> dict:
     if spec.objective == "braking":
         return {"maneuver": objective.details(best_x[None, :])[0]}
     gait = objective.space.gait(best_x)
-    steady = steady_state_dicts([gait], spec.robot.params, SimSettings(steady=spec.steady),
-                                spec.robot.limits)[0]
+    steady = steady_state_dicts([gait], reading_params(spec.reading, spec.robot.params),
+                                SimSettings(steady=spec.steady), spec.robot.limits)[0]
     steady["frequency"] = 1.0 / gait.period
     if isinstance(objective, AccelerationObjective):
         return {"maneuver": objective.details(best_x[None, :])[0], "steady": steady}
