@@ -2,7 +2,6 @@
 (readings.py) and the power measure of the efficiency objective."""
 import json
 import re
-from dataclasses import asdict
 from pathlib import Path
 
 import numpy as np
@@ -72,11 +71,11 @@ def test_the_acceleration_gait_start_finds_a_cheap_1_m_s_gait(tmp_path):
 
 
 def test_a_spec_written_before_readings_and_starts_reads_as_the_thesis_run():
-    old = {k: v for k, v in asdict(_spec()).items() if k not in ("reading", "start", "steady")}
+    old = {k: v for k, v in _spec().to_dict().items() if k not in ("reading", "start", "steady")}
     spec = RunSpec.from_dict(old)
     assert (spec.reading, spec.start, spec.steady) == ("default", (), "thesis")
     with_start = _spec(start=[[0.1] * 5 + [1.3, 1.0]])
-    assert RunSpec.from_dict(json.loads(json.dumps(asdict(with_start)))) == with_start
+    assert RunSpec.from_dict(json.loads(json.dumps(with_start.to_dict()))) == with_start
     with pytest.raises(ParameterError, match="start points need algorithm 'pso'"):
         RunSpec("efficiency", "spline-a", "ga", 1.0, "absolute", 20, 5, 1, start=((0.1,) * 7,))
     with pytest.raises(ParameterError, match="reading='wet' is not one of default, link_frame"):
