@@ -1,14 +1,19 @@
 """Physics benchmark: steady-state gait evaluations per second, side by side with the thesis's
 literal method (the 6n-3 system at every step, adaptive RK45), for both ways to the steady
 state: the periodic-orbit solver (cold, and warm-started from a nearby gait as within an
-optimization run) and the thesis's 1 % rule from rest.
+optimization run; and cold at the previous defaults, orbit closed to 1e-8 after a 16-step
+pass, for comparison) and the thesis's 1 % rule from rest.
 
     .venv/bin/python benchmarks/physics_bench.py [--gaits 2000] [--out benchmarks/results/physics.json]
+    .venv/bin/python benchmarks/physics_bench.py --quick     # 200 gaits, 2 literal: a smoke run
 
-Everything is measured in one run on the same random spline-A gaits, so the ratios are fair
-on a noisy machine. A batch's cost is its marginal cost per gait, (t(N) - t(N/10)) / (0.9 N),
-each time the best of a few repeats, so fixed per-call costs do not flatter or hurt. Accuracy
-is judged against the literal method's own converged limit cycle (reference.py).
+The >= 3000x target is measured by the full run (2000 gaits, 4 literal ones); --quick writes
+its own file and says so. Everything is measured in one run on the same random spline-A gaits,
+so the ratios are fair on a noisy machine. A batch's cost is its marginal cost per gait,
+(t(N) - t(N/10)) / (0.9 N), each time the best of a few rounds that take every solver in
+turn, so fixed per-call costs do not flatter or hurt and a burst of load hits all of them.
+Periods per gait (integrated periods of 64 steps) are the machine-independent figure.
+Accuracy is judged against the literal method's own converged limit cycle (reference.py).
 """
 from __future__ import annotations
 
@@ -29,6 +34,8 @@ from swimmer_ros.physics.params import SwimmerParams
 from swimmer_ros.physics.reference import limit_cycle_reference, steady_state_reference
 
 TARGETS = {"speedup": 3000, "speed_rel_diff": 1e-3, "power_rel_diff": 5e-3}
+# The solver's defaults before this benchmark's last change, timed beside the current ones.
+PREVIOUS = SimSettings(orbit_tol=1e-8, coarse_steps=16)
 _CYCLES = STEADY_COLUMNS.index("cycles")
 
 
@@ -48,31 +55,37 @@ def _neighbours(gaits: list[SplineA], seed: int) -> list[SplineA]:
             for g in gaits]
 
 
-def _best_time(fn, repeats: int) -> float:
-    best = np.inf
-    for _ in range(repeats):
-        t0 = time.perf_counter()
-        fn()
-        best = min(best, time.perf_counter() - t0)
-    return best
-
-
-def _marginal(fn, n: int, repeats: int = 3) -> float:
-    """Marginal seconds per gait of fn(k) (evaluates the first k gaits) between n/10 and n."""
-    small = n // 10
-    return (_best_time(lambda: fn(n), repeats) - _best_time(lambda: fn(small), repeats)) / (n - small)
+def _marginal(jobs: dict, n: int, rounds: int = 3) -> dict[str, float]:
+    """Marginal seconds per gait of each fn(k) (evaluates the first k gaits) between n/10 and
+    n, best of ``rounds``; every round times every job, so load bursts are shared."""
+    sizes = (n, n // 10)
+    best = {label: [np.inf, np.inf] for label in jobs}
+    for _ in range(rounds):
+        for label, fn in jobs.items():
+            for i, k in enumerate(sizes):
+                t0 = time.perf_counter()
+                fn(k)
+                best[label][i] = min(best[label][i], time.perf_counter() - t0)
+    return {label: (big - small) / (sizes[0] - sizes[1]) for label, (big, small) in best.items()}
 
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--out", default="benchmarks/results/physics.json")
-    ap.add_argument("--gaits", type=int, default=2000)
-    ap.add_argument("--baseline-gaits", type=int, default=4)
+    ap.add_argument("--out", default=None,
+                    help="default benchmarks/results/physics.json (physics_quick.json with --quick)")
+    ap.add_argument("--gaits", type=int, default=None, help="default 2000 (200 with --quick)")
+    ap.add_argument("--baseline-gaits", type=int, default=None, help="default 4 (2 with --quick)")
     ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--quick", action="store_true",
+                    help="a smoke run: fewer gaits; not the targets' methodology")
     args = ap.parse_args()
+    args.gaits = args.gaits or (200 if args.quick else 2000)
+    args.baseline_gaits = args.baseline_gaits or (2 if args.quick else 4)
+    args.out = args.out or f"benchmarks/results/physics{'_quick' if args.quick else ''}.json"
 
     params = SwimmerParams()
-    modes = {"periodic": SimSettings(), "thesis": SimSettings(steady="thesis")}
+    modes = {"periodic": SimSettings(), "previous": PREVIOUS,
+             "thesis": SimSettings(steady="thesis")}
     gaits = _gaits(args.gaits, args.seed)
     coefs = [g.coefficients(params) for g in gaits]
     moved = [g.coefficients(params) for g in _neighbours(gaits, args.seed)]
@@ -81,19 +94,20 @@ def main() -> None:
     load_before = os.getloadavg()
 
     rows, cycles = limit_cycles(coefs, params, modes["periodic"])
+    previous_rows = limit_cycles(coefs, params, modes["previous"])[0]
     thesis_rows = limit_cycles(coefs, params, modes["thesis"])[0]
     warm_rows = limit_cycles(moved, params, modes["periodic"], cycles)[0]
-    cost = {
-        "periodic_cold": _marginal(lambda k: limit_cycles(coefs[:k], params, modes["periodic"]),
-                                   len(coefs)),
-        "periodic_warm": _marginal(lambda k: limit_cycles(moved[:k], params, modes["periodic"],
-                                                          cycles[:k]), len(coefs)),
-        "thesis": _marginal(lambda k: limit_cycles(coefs[:k], params, modes["thesis"]),
-                            len(coefs)),
-    }
+    cost = _marginal({
+        "periodic_cold": lambda k: limit_cycles(coefs[:k], params, modes["periodic"]),
+        "periodic_warm": lambda k: limit_cycles(moved[:k], params, modes["periodic"], cycles[:k]),
+        "periodic_previous_cold": lambda k: limit_cycles(coefs[:k], params, modes["previous"]),
+        "thesis": lambda k: limit_cycles(coefs[:k], params, modes["thesis"]),
+    }, len(coefs))
     periods = {"periodic_cold": float(rows[:, _CYCLES].mean()),
                "periodic_warm": float(warm_rows[:, _CYCLES].mean()),
+               "periodic_previous_cold": float(previous_rows[:, _CYCLES].mean()),
                "thesis": float(thesis_rows[:, _CYCLES].mean())}
+    closure = np.abs(rows[:, :3] / previous_rows[:, :3] - 1)
 
     base = []
     for g, c, row, cycle, thesis in zip(gaits, coefs, rows, cycles, thesis_rows):
@@ -119,16 +133,22 @@ def main() -> None:
         "swimmer_ros": __version__, "machine": platform.machine(), "cpus": os.cpu_count(),
         "numba_threads": numba.config.NUMBA_NUM_THREADS,
         "load_average_before": load_before, "load_average_after": os.getloadavg(),
+        "mode": "quick" if args.quick else "full",
         "settings": {"steps_per_cycle": modes["periodic"].steps_per_cycle,
                      "coarse_steps": modes["periodic"].coarse_steps,
-                     "orbit_tol": modes["periodic"].orbit_tol, "thesis_tol": modes["thesis"].tol},
+                     "orbit_tol": modes["periodic"].orbit_tol, "thesis_tol": modes["thesis"].tol,
+                     "previous": {"coarse_steps": PREVIOUS.coarse_steps,
+                                  "orbit_tol": PREVIOUS.orbit_tol}},
         "gaits": len(coefs),
         "ms_per_gait": {k: 1e3 * v for k, v in cost.items()},
         "periods_per_gait": periods,
         "status_counts": {k: np.bincount(r[:, STEADY_COLUMNS.index("status")].astype(int),
                                          minlength=4).tolist()
                           for k, r in (("periodic_cold", rows), ("periodic_warm", warm_rows),
+                                       ("periodic_previous_cold", previous_rows),
                                        ("thesis", thesis_rows))},
+        "periodic_vs_previous_max_rel_diff": dict(zip(("speed", "power_abs", "power_net"),
+                                                      closure.max(axis=0).tolist())),
         "thesis_rule_speed_vs_orbit": {"mean": float(thesis_gap.mean()),
                                        "min": float(thesis_gap.min())},
         "baseline": {"method": "6n-3 system + scipy RK45 rtol 1e-6 atol 1e-9, thesis 1 % rule",
@@ -152,6 +172,11 @@ def main() -> None:
           f"{result['max_power_abs_rel_diff']:.2e}, power_net {result['max_power_net_rel_diff']:.2e} "
           f"(targets {TARGETS['speed_rel_diff']:g} / {TARGETS['power_rel_diff']:g})")
     print(f"thesis rule vs the orbit, speed: mean {thesis_gap.mean():+.2%}, worst {thesis_gap.min():+.2%}")
+    print("periodic vs the previous defaults' orbit, largest difference: " + ", ".join(
+        f"{k} {v:.1e}" for k, v in result["periodic_vs_previous_max_rel_diff"].items()))
+    verdict = "met" if result["speedup_vs_literal"]["periodic_cold"] >= TARGETS["speedup"] else "missed"
+    print(f"target >= {TARGETS['speedup']}x (cold, the default): {verdict}"
+          + (" (quick run: not the target's methodology)" if args.quick else ""))
     print(f"load average {load_before[0]:.2f} -> {os.getloadavg()[0]:.2f}; written to {out}")
 
 

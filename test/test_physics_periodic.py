@@ -41,11 +41,27 @@ def _cycle_speeds(gait, z, periods, steps=64):
 def test_the_result_is_a_closed_orbit(gait):
     rows, cycles = limit_cycles([gait], PARAMS)
     row = dict(zip(STEADY_COLUMNS, rows[0]))
-    assert row["status"] == _kernel.STATUS_LIMIT_CYCLE and row["residual"] <= 1e-8
+    assert row["status"] == _kernel.STATUS_LIMIT_CYCLE
+    assert row["residual"] <= SimSettings().orbit_tol
     speeds = _cycle_speeds(gait, cycles[0, :3], 5)
-    # Swimming on from the solved state, nothing changes from one cycle to the next.
-    assert np.abs(np.diff(speeds)).max() < 1e-6 * speeds[0]
+    # Swimming on from the solved state, the speed changes by far less than the issue's 1e-4
+    # from one cycle to the next.
+    assert np.abs(np.diff(speeds)).max() < 1e-5 * speeds[0]
     assert speeds[0] == pytest.approx(row["speed"], rel=1e-12)
+
+
+def test_the_default_closure_is_within_the_integration_error_of_an_exact_one():
+    """orbit_tol's default (1e-6) against the orbit closed to 1e-11: the metrics of random
+    spline gaits differ by far less than the 64-step integration error (~1e-5..1e-4)."""
+    rng = np.random.default_rng(3)
+    gaits = [SplineA(nodes=rng.uniform(0.02, 0.6, 5), wavelength=rng.uniform(0.6, 2.0),
+                     period=rng.uniform(1.0, 2.0)) for _ in range(40)]
+    rows = steady_state(gaits, PARAMS)
+    exact = steady_state(gaits, PARAMS, SimSettings(orbit_tol=1e-11))
+    moving = exact[:, COL["speed"]] > 0.05       # a crawl's relative speed error is larger
+    err = np.abs(rows[:, :3] / exact[:, :3] - 1)
+    assert err[moving, 0].max() < 5e-5 and err[:, 1].max() < 1e-5 and err[:, 2].max() < 1e-4
+    assert rows[:, COL["cycles"]].mean() < exact[:, COL["cycles"]].mean()
 
 
 def test_the_thesis_rule_approaches_the_limit_cycle_from_below():
@@ -79,7 +95,8 @@ def test_a_warm_start_changes_the_cost_not_the_answer():
     cold_rows, cold_cycles = limit_cycles([SPLINE, near], PARAMS)
     start = np.vstack([cold_cycles[0], cold_cycles[0]])     # near starts from SPLINE's cycle
     warm_rows, warm_cycles = limit_cycles([SPLINE, near], PARAMS, start=start)
-    np.testing.assert_allclose(warm_rows[:, :3], cold_rows[:, :3], rtol=1e-7)
+    # The same orbit within what the closure tolerance leaves (the closure test above).
+    np.testing.assert_allclose(warm_rows[:, :3], cold_rows[:, :3], rtol=2e-5)
     assert warm_rows[0, COL["cycles"]] == 1                 # already closed: one period
     assert warm_rows[1, COL["cycles"]] < cold_rows[1, COL["cycles"]]
     assert np.all(warm_rows[:, COL["status"]] == _kernel.STATUS_LIMIT_CYCLE)
@@ -87,7 +104,7 @@ def test_a_warm_start_changes_the_cost_not_the_answer():
     bad = np.full((1, N_CYCLE), 0.0)
     bad[0, :3] = (50.0, -50.0, 100.0)
     assert limit_cycles([near], PARAMS, start=bad)[0][0, COL["speed"]] == pytest.approx(
-        cold_rows[1, COL["speed"]], rel=1e-7)
+        cold_rows[1, COL["speed"]], rel=2e-5)
 
 
 def test_gaits_without_a_limit_cycle_say_why():

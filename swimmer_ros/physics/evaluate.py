@@ -52,17 +52,18 @@ class SimSettings:
     closed to orbit_tol) or "thesis" (the 1 % rule, tol); tol: relative change of the
     cycle-mean speed that counts as steady under the thesis rule (0.01); orbit_tol: relative
     change of the head-frame velocity over one period at which the periodic orbit counts as
-    closed; coarse_steps: steps per period of the periodic solver's rough first pass (cold
-    starts only; steps_per_cycle or more turns it off); max_cycles: give up after this many
-    periods (the result then has converged = False).
+    closed (1e-6: the metrics are then within ~1e-5 of the exactly closed orbit's, below the
+    integration error; docs/physics.md); coarse_steps: steps per period of the periodic
+    solver's rough first pass (cold starts only; steps_per_cycle or more turns it off);
+    max_cycles: give up after this many periods (the result then has converged = False).
     """
 
     steps_per_cycle: int = 64
     tol: float = 0.01
     max_cycles: int = 120
     steady: str = "periodic"
-    orbit_tol: float = 1e-8
-    coarse_steps: int = 16
+    orbit_tol: float = 1e-6
+    coarse_steps: int = 12
 
     def __post_init__(self) -> None:
         check_range("SimSettings", "steps_per_cycle", self.steps_per_cycle, 8, 100000)
