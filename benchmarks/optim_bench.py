@@ -2,16 +2,17 @@
 spline-A gait, one speed), its wall time and evaluations per second, and the best fitness
 PSO, GA and CMA-ES reach per evaluation budget on the same problem; and, side by side in the
 same run, PSO with each steady-state solver: the thesis's 1 % rule, the periodic orbit cold
-(the default), and the periodic orbit warm-started from the previous iteration's cycles.
+(the default), the periodic orbit cold at its previous defaults (closed to 1e-8 after a
+16-step pass), and the periodic orbit warm-started from the previous iteration's cycles.
 
     .venv/bin/python benchmarks/optim_bench.py [--speed 0.5] [--population 200]
-        [--iterations 600] [--algorithms pso,ga,cmaes] [--solvers thesis,periodic,warm]
+        [--iterations 600] [--algorithms pso,ga,cmaes] [--solvers thesis,periodic,previous,warm]
         [--out benchmarks/results/optim.json]
 
 Prints a summary and writes JSON. The thesis took 10-15 hours per run; the target here is
-under 25 s for one PSO run. The machine's load average is recorded, since other work shares
-the cores. Every optimum is re-scored on the limit cycle (periodic, cold), so the solvers'
-optima compare on one footing.
+under 25 s for one PSO run, measured by the default (full) command: the ``pso periodic`` row.
+The machine's load average is recorded, since other work shares the cores. Every optimum is
+re-scored on the limit cycle (periodic, cold), so the solvers' optima compare on one footing.
 """
 from __future__ import annotations
 
@@ -24,22 +25,25 @@ from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
+from physics_bench import PREVIOUS  # the script's own directory is on sys.path
 
 from swimmer_ros import __version__
 from swimmer_ros.gait_optimization.runs import RunSpec
 from swimmer_ros.gait_optimization.studies import EFFICIENCY_SPEEDS
 from swimmer_ros.optimizers import run
+from swimmer_ros.physics.evaluate import SimSettings
 
 BUDGET_FRACTIONS = (0.05, 0.1, 0.25, 0.5, 0.75, 1.0)
 TARGET_SECONDS = 25.0
-SOLVERS = {"thesis": ("thesis", False), "periodic": ("periodic", False),
-           "warm": ("periodic", True)}
+# name: (RunSpec.steady, warm start, settings other than the defaults)
+SOLVERS = {"thesis": ("thesis", False, None), "periodic": ("periodic", False, None),
+           "previous": ("periodic", False, PREVIOUS), "warm": ("periodic", True, None)}
 
 
-def _one(spec: RunSpec, warm: bool = False) -> dict:
+def _one(spec: RunSpec, warm: bool = False, settings: SimSettings | None = None) -> dict:
     objective = spec.objective_fn()
-    if warm:
-        objective = replace(objective, warm_start=True)
+    if warm or settings is not None:
+        objective = replace(objective, warm_start=warm, settings=settings or objective.settings)
     optimizer = spec.optimizer()
     objective(optimizer.ask()[:2])   # compile/load the kernel outside the timing
     start = time.perf_counter()
@@ -54,6 +58,8 @@ def _one(spec: RunSpec, warm: bool = False) -> dict:
     steady = objective.details(result.best_x[None, :])[0]
     on_orbit = replace(spec, steady="periodic").objective_fn()
     return {"algorithm": spec.algorithm, "steady": spec.steady, "warm_start": warm,
+            "settings": None if settings is None else {"orbit_tol": settings.orbit_tol,
+                                                       "coarse_steps": settings.coarse_steps},
             "fitness_on_limit_cycle": float(on_orbit(result.best_x[None, :])[0]),
             "seconds": seconds, "evaluations": result.evaluations,
             "evaluations_per_second": result.evaluations / seconds,
@@ -67,23 +73,23 @@ def main() -> int:
     p.add_argument("--population", type=int, default=200)
     p.add_argument("--iterations", type=int, default=600)
     p.add_argument("--algorithms", default="pso,ga,cmaes")
-    p.add_argument("--solvers", default="thesis,periodic,warm",
+    p.add_argument("--solvers", default="thesis,periodic,previous,warm",
                    help="PSO runs with these steady-state solvers: " + ", ".join(SOLVERS))
     p.add_argument("--seed", type=int, default=1)
     p.add_argument("--out", default=str(Path(__file__).parent / "results" / "optim.json"))
     args = p.parse_args()
     load_before = os.getloadavg()
     runs = []
-    jobs = [(a, "periodic", False) for a in args.algorithms.split(",") if a]
+    jobs = [(a, "periodic", False, None) for a in args.algorithms.split(",") if a]
     jobs += [("pso", *SOLVERS[s]) for s in args.solvers.split(",") if s
              and ("pso", *SOLVERS[s]) not in jobs]
-    for algorithm, steady, warm in jobs:
+    for algorithm, steady, warm, settings in jobs:
         spec = RunSpec("efficiency", "spline-a", algorithm, args.speed, "absolute",
                        args.population, args.iterations, args.seed, steady)
-        row = _one(spec, warm)
+        row = _one(spec, warm, settings)
         runs.append(row)
-        label = f"{algorithm} {steady}{' warm' if warm else ''}"
-        print(f"{label:20s} {row['seconds']:7.1f} s  {row['evaluations_per_second']:7.0f} evals/s  "
+        label = f"{algorithm} {steady}{' warm' if warm else ''}{' previous' if settings else ''}"
+        print(f"{label:22s} {row['seconds']:7.1f} s  {row['evaluations_per_second']:7.0f} evals/s  "
               f"best {row['best_fitness']:.6g} (on the limit cycle {row['fitness_on_limit_cycle']:.6g}, "
               f"speed {row['best_speed']:.6f})  (target < {TARGET_SECONDS:.0f} s: "
               f"{'met' if row['seconds'] < TARGET_SECONDS else 'missed'})", flush=True)
@@ -91,8 +97,9 @@ def main() -> int:
     budgets = list(runs[0]["best_fitness_per_evaluations"])
     print("  evaluations " + " ".join(f"{b:>10s}" for b in budgets))
     for row in runs:
-        label = f"{row['algorithm']} {row['steady'][:4]}{' warm' if row['warm_start'] else ''}"
-        print(f"  {label:11s} " + " ".join(
+        label = (f"{row['algorithm']} {row['steady'][:4]}{' warm' if row['warm_start'] else ''}"
+                 f"{' prev' if row['settings'] else ''}")
+        print(f"  {label:13s} " + " ".join(
             f"{v:10.5g}" for v in row["best_fitness_per_evaluations"].values()))
     doc = {"benchmark": "optim", "problem": {"objective": "efficiency", "parameterization": "spline-a",
                                              "work": "absolute", "desired_speed": args.speed,
