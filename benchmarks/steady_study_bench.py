@@ -6,7 +6,11 @@ told apart into "the rule mis-scored today's optimum" and "the search found a be
         [--runs absolute_v0.20,absolute_v0.50,net_v0.40] [--out benchmarks/results/steady_study.json]
 
 New runs go to --out-runs (outside git; a finished run there is reused, not redone); the
-committed studies/ are only read.
+committed studies/ are only read. ``--runs all`` redoes the whole efficiency study (its 20
+base runs, without the repeats *_rNN): the command that measures the study's < 10 min target
+(the sum of the runs' compute seconds). ``--previous`` (default: the --out file as it was)
+holds an earlier run of this benchmark, whose periodic optima each new one is compared with,
+so a change to the solver shows what it does to the optima.
 """
 from __future__ import annotations
 
@@ -24,6 +28,7 @@ from swimmer_ros.gaits.families import gait_from_dict
 from swimmer_ros.physics.evaluate import STEADY_MODES, SimSettings
 
 STUDY = Path(__file__).resolve().parent.parent / "studies" / "efficiency"
+TARGET_STUDY_SECONDS = 600.0
 
 
 def _scores(spec: RunSpec, gait_doc: dict) -> dict:
@@ -41,9 +46,15 @@ def main() -> int:
     p.add_argument("--runs", default="absolute_v0.20,absolute_v0.50,net_v0.40")
     p.add_argument("--out-runs", required=True, metavar="DIR")
     p.add_argument("--out", default=str(Path(__file__).parent / "results" / "steady_study.json"))
+    p.add_argument("--previous", default=None, metavar="JSON",
+                   help="an earlier result of this benchmark (default: --out, if it exists)")
     args = p.parse_args()
+    previous_path = Path(args.previous or args.out)
+    previous = (json.loads(previous_path.read_text())["runs"] if previous_path.is_file() else {})
+    names = ([d.name for d in sorted(STUDY.iterdir()) if (d / GAIT).is_file() and "_r" not in d.name]
+             if args.runs == "all" else args.runs.split(","))
     rows = {}
-    for name in args.runs.split(","):
+    for name in names:
         old_dir = STUDY / name
         old = yaml.safe_load((old_dir / GAIT).read_text())
         spec = replace(RunSpec.from_dict(json.loads((old_dir / SPEC).read_text())), steady="periodic")
@@ -60,14 +71,36 @@ def main() -> int:
         as_reported = row["new"]["periodic"]["fitness"] / row["today"]["thesis"]["fitness"] - 1
         row["new_vs_today_on_the_orbit"] = on_orbit
         row["new_vs_today_as_reported"] = as_reported
+        if name in previous:
+            row["previous_periodic"] = previous[name]["new"]["periodic"]
+            row["previous_compute_seconds"] = previous[name]["new_compute_seconds"]
+            row["new_vs_previous_periodic"] = (row["new"]["periodic"]["fitness"]
+                                               / row["previous_periodic"]["fitness"] - 1)
         rows[name] = row
         t = row["today"]
         print(f"{name}: today's optimum {t['thesis']['fitness']:.6g} as reported (thesis rule, "
               f"V {t['thesis']['speed']:.5f}), {t['periodic']['fitness']:.6g} on its limit cycle "
               f"(V {t['periodic']['speed']:.5f}); new {row['new']['periodic']['fitness']:.6g} "
               f"(V {row['new']['periodic']['speed']:.5f}): {on_orbit:+.2%} on the orbit, "
-              f"{as_reported:+.2%} vs as reported; {row['new_compute_seconds']:.0f} s", flush=True)
-    Path(args.out).write_text(json.dumps({"benchmark": "steady_study", "runs": rows}, indent=1) + "\n")
+              f"{as_reported:+.2%} vs as reported; {row['new_compute_seconds']:.0f} s"
+              + (f"; {row['new_vs_previous_periodic']:+.3%} vs the previous periodic optimum "
+                 f"({row['previous_compute_seconds']:.0f} s)" if name in previous else ""),
+              flush=True)
+    total = sum(r["new_compute_seconds"] for r in rows.values())
+    summary = {"runs": len(rows), "compute_seconds": total, "target_seconds": TARGET_STUDY_SECONDS,
+               "load_average_after": os.getloadavg()}
+    changes = [r["new_vs_previous_periodic"] for r in rows.values() if "new_vs_previous_periodic" in r]
+    if changes:
+        summary["new_vs_previous_periodic"] = {"min": min(changes), "max": max(changes)}
+        summary["previous_compute_seconds"] = sum(r["previous_compute_seconds"] for r in rows.values()
+                                                  if "previous_compute_seconds" in r)
+    print(f"{len(rows)} runs, {total:.0f} s of compute" + (
+        f" (the previous run: {summary['previous_compute_seconds']:.0f} s; optima "
+        f"{min(changes):+.3%} .. {max(changes):+.3%})" if changes else "")
+        + (f"; study target < {TARGET_STUDY_SECONDS:.0f} s: "
+           f"{'met' if total < TARGET_STUDY_SECONDS else 'missed'}" if args.runs == "all" else ""))
+    Path(args.out).write_text(json.dumps({"benchmark": "steady_study", "summary": summary,
+                                          "runs": rows}, indent=1) + "\n")
     print(f"wrote {args.out}")
     return 0
 
