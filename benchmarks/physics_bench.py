@@ -55,18 +55,25 @@ def _neighbours(gaits: list[SplineA], seed: int) -> list[SplineA]:
             for g in gaits]
 
 
-def _marginal(jobs: dict, n: int, rounds: int = 3) -> dict[str, float]:
+_CLOCKS = (time.perf_counter, time.process_time)
+
+
+def _marginal(jobs: dict, n: int, rounds: int = 3) -> tuple[dict[str, float], dict[str, float]]:
     """Marginal seconds per gait of each fn(k) (evaluates the first k gaits) between n/10 and
-    n, best of ``rounds``; every round times every job, so load bursts are shared."""
+    n, best of ``rounds``, in wall time and in CPU time of this process (all its threads:
+    under load it leaves out the time spent waiting for a core); every round times every
+    job, so load bursts are shared."""
     sizes = (n, n // 10)
-    best = {label: [np.inf, np.inf] for label in jobs}
+    best = {label: np.full((2, 2), np.inf) for label in jobs}
     for _ in range(rounds):
         for label, fn in jobs.items():
             for i, k in enumerate(sizes):
-                t0 = time.perf_counter()
+                t0 = [clock() for clock in _CLOCKS]
                 fn(k)
-                best[label][i] = min(best[label][i], time.perf_counter() - t0)
-    return {label: (big - small) / (sizes[0] - sizes[1]) for label, (big, small) in best.items()}
+                for c, clock in enumerate(_CLOCKS):
+                    best[label][c, i] = min(best[label][c, i], clock() - t0[c])
+    return tuple({label: (b[c, 0] - b[c, 1]) / (sizes[0] - sizes[1]) for label, b in best.items()}
+                 for c in range(len(_CLOCKS)))
 
 
 def main() -> None:
@@ -97,7 +104,7 @@ def main() -> None:
     previous_rows = limit_cycles(coefs, params, modes["previous"])[0]
     thesis_rows = limit_cycles(coefs, params, modes["thesis"])[0]
     warm_rows = limit_cycles(moved, params, modes["periodic"], cycles)[0]
-    cost = _marginal({
+    cost, cpu_cost = _marginal({
         "periodic_cold": lambda k: limit_cycles(coefs[:k], params, modes["periodic"]),
         "periodic_warm": lambda k: limit_cycles(moved[:k], params, modes["periodic"], cycles[:k]),
         "periodic_previous_cold": lambda k: limit_cycles(coefs[:k], params, modes["previous"]),
@@ -108,18 +115,20 @@ def main() -> None:
                "periodic_previous_cold": float(previous_rows[:, _CYCLES].mean()),
                "thesis": float(thesis_rows[:, _CYCLES].mean())}
     closure = np.abs(rows[:, :3] / previous_rows[:, :3] - 1)
+    moving = previous_rows[:, 0] > 0.05     # a crawl's relative speed difference is larger
 
     base = []
     for g, c, row, cycle, thesis in zip(gaits, coefs, rows, cycles, thesis_rows):
         if len(base) == args.baseline_gaits:
             break
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         literal = steady_state_reference(c, params, tol=0.01, rtol=1e-6, atol=1e-9)
-        wall = time.perf_counter() - t0
+        wall, cpu = time.perf_counter() - t0, time.process_time() - c0
         # The literal method's own limit cycle, iterated from the kernel's z until it closes.
         orbit = limit_cycle_reference(c, params, start=cycle[:3], tol=1e-7, rtol=1e-8, atol=1e-11)
         ref = np.array([orbit["speed"], orbit["power_abs"], orbit["power_net"]])
-        base.append({"gait": g.to_dict(), "literal_thesis_rule_s": wall, "nfev": literal["nfev"],
+        base.append({"gait": g.to_dict(), "literal_thesis_rule_s": wall,
+                     "literal_thesis_rule_cpu_s": cpu, "nfev": literal["nfev"],
                      "literal_cycles": literal["cycles"], "literal_orbit_cycles": orbit["cycles"],
                      "periodic_rel_diff": (np.abs(row[:3] / ref - 1)).tolist(),
                      "thesis_rule_rel_diff": (np.abs(thesis[:3] / ref - 1)).tolist(),
@@ -127,6 +136,7 @@ def main() -> None:
                          np.array([literal["speed"], literal["power_abs"], literal["power_net"]])
                          / ref - 1)).tolist()})
     literal_s = float(np.mean([b["literal_thesis_rule_s"] for b in base]))
+    literal_cpu_s = float(np.mean([b["literal_thesis_rule_cpu_s"] for b in base]))
     diffs = np.array([b["periodic_rel_diff"] for b in base])
     thesis_gap = (thesis_rows[:, 0] / rows[:, 0] - 1)
     result = {
@@ -141,6 +151,7 @@ def main() -> None:
                                   "orbit_tol": PREVIOUS.orbit_tol}},
         "gaits": len(coefs),
         "ms_per_gait": {k: 1e3 * v for k, v in cost.items()},
+        "cpu_ms_per_gait": {k: 1e3 * v for k, v in cpu_cost.items()},
         "periods_per_gait": periods,
         "status_counts": {k: np.bincount(r[:, STEADY_COLUMNS.index("status")].astype(int),
                                          minlength=4).tolist()
@@ -149,13 +160,16 @@ def main() -> None:
                                        ("thesis", thesis_rows))},
         "periodic_vs_previous_max_rel_diff": dict(zip(("speed", "power_abs", "power_net"),
                                                       closure.max(axis=0).tolist())),
+        "periodic_vs_previous_max_rel_diff_moving": dict(zip(
+            ("speed", "power_abs", "power_net"), closure[moving].max(axis=0).tolist())),
         "thesis_rule_speed_vs_orbit": {"mean": float(thesis_gap.mean()),
                                        "min": float(thesis_gap.min())},
         "baseline": {"method": "6n-3 system + scipy RK45 rtol 1e-6 atol 1e-9, thesis 1 % rule",
                      "accuracy_reference": "6n-3 system + RK45 rtol 1e-8, iterated to its own "
                                            "limit cycle (change < 1e-7)",
-                     "gaits": base, "s_per_gait": literal_s},
+                     "gaits": base, "s_per_gait": literal_s, "cpu_s_per_gait": literal_cpu_s},
         "speedup_vs_literal": {k: literal_s / v for k, v in cost.items()},
+        "cpu_speedup_vs_literal": {k: literal_cpu_s / v for k, v in cpu_cost.items()},
         "max_speed_rel_diff": float(diffs[:, 0].max()),
         "max_power_abs_rel_diff": float(diffs[:, 1].max()),
         "max_power_net_rel_diff": float(diffs[:, 2].max()),
@@ -165,15 +179,19 @@ def main() -> None:
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(json.dumps(result, indent=2) + "\n")
     for k in cost:
-        print(f"{k:14s}: {1e3 * cost[k]:.3f} ms/gait marginal over {len(coefs)} gaits, "
-              f"{periods[k]:.2f} periods, {result['speedup_vs_literal'][k]:.0f}x the literal method")
-    print(f"literal 6n-3 + RK45 (1 % rule): {literal_s:.3f} s/gait")
+        print(f"{k:22s}: {1e3 * cost[k]:.3f} ms/gait marginal over {len(coefs)} gaits, "
+              f"{periods[k]:.2f} periods, {result['speedup_vs_literal'][k]:.0f}x the literal "
+              f"method (CPU time: {1e3 * cpu_cost[k]:.3f} ms, "
+              f"{result['cpu_speedup_vs_literal'][k]:.0f}x)")
+    print(f"literal 6n-3 + RK45 (1 % rule): {literal_s:.3f} s/gait ({literal_cpu_s:.3f} s CPU)")
     print(f"periodic vs the literal limit cycle: speed {result['max_speed_rel_diff']:.2e}, power_abs "
           f"{result['max_power_abs_rel_diff']:.2e}, power_net {result['max_power_net_rel_diff']:.2e} "
           f"(targets {TARGETS['speed_rel_diff']:g} / {TARGETS['power_rel_diff']:g})")
     print(f"thesis rule vs the orbit, speed: mean {thesis_gap.mean():+.2%}, worst {thesis_gap.min():+.2%}")
     print("periodic vs the previous defaults' orbit, largest difference: " + ", ".join(
-        f"{k} {v:.1e}" for k, v in result["periodic_vs_previous_max_rel_diff"].items()))
+        f"{k} {v:.1e}" for k, v in result["periodic_vs_previous_max_rel_diff"].items())
+          + "; gaits faster than 0.05 m/s: " + ", ".join(
+        f"{k} {v:.1e}" for k, v in result["periodic_vs_previous_max_rel_diff_moving"].items()))
     verdict = "met" if result["speedup_vs_literal"]["periodic_cold"] >= TARGETS["speedup"] else "missed"
     print(f"target >= {TARGETS['speedup']}x (cold, the default): {verdict}"
           + (" (quick run: not the target's methodology)" if args.quick else ""))
