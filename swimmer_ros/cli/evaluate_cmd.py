@@ -70,7 +70,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                         "thesis's rule (--tol, from rest)")
     s.add_argument("--orbit-tol", type=float, default=SimSettings.orbit_tol,
                    help="relative change of the head-frame velocity over one period at which "
-                        "the orbit counts as closed (default 1e-8)")
+                        "the orbit counts as closed (default %(default)g)")
     s.add_argument("--window", type=float,
                    help="also report start-from-rest acceleration metrics over this many seconds "
                         f"(default {_ACCELERATION_WINDOW} s for the acceleration gait)")
