@@ -10,7 +10,8 @@ committed studies/ are only read. ``--runs all`` redoes the whole efficiency stu
 base runs, without the repeats *_rNN): the command that measures the study's < 10 min target
 (the sum of the runs' compute seconds). ``--previous`` (default: the --out file as it was)
 holds an earlier run of this benchmark, whose periodic optima each new one is compared with,
-so a change to the solver shows what it does to the optima.
+so a change to the solver shows what it does to the optima. Runs of the --out file that are
+not redone are kept as they were; each redone row records the solver settings it ran with.
 """
 from __future__ import annotations
 
@@ -49,8 +50,10 @@ def main() -> int:
     p.add_argument("--previous", default=None, metavar="JSON",
                    help="an earlier result of this benchmark (default: --out, if it exists)")
     args = p.parse_args()
-    previous_path = Path(args.previous or args.out)
-    previous = (json.loads(previous_path.read_text())["runs"] if previous_path.is_file() else {})
+    previous_path, out_path = Path(args.previous or args.out), Path(args.out)
+    previous = json.loads(previous_path.read_text())["runs"] if previous_path.is_file() else {}
+    kept = json.loads(out_path.read_text())["runs"] if out_path.is_file() else {}
+    settings = SimSettings()
     names = ([d.name for d in sorted(STUDY.iterdir()) if (d / GAIT).is_file() and "_r" not in d.name]
              if args.runs == "all" else args.runs.split(","))
     rows = {}
@@ -66,7 +69,8 @@ def main() -> int:
         row = {"today": _scores(spec, old["gait"]), "new": _scores(spec, new["gait"]),
                "today_compute_seconds": old["provenance"]["compute_seconds"],
                "new_compute_seconds": new["provenance"]["compute_seconds"],
-               "load_average_before": load}
+               "load_average_before": load,
+               "solver": {"orbit_tol": settings.orbit_tol, "coarse_steps": settings.coarse_steps}}
         on_orbit = row["new"]["periodic"]["fitness"] / row["today"]["periodic"]["fitness"] - 1
         as_reported = row["new"]["periodic"]["fitness"] / row["today"]["thesis"]["fitness"] - 1
         row["new_vs_today_on_the_orbit"] = on_orbit
@@ -99,8 +103,8 @@ def main() -> int:
         f"{min(changes):+.3%} .. {max(changes):+.3%})" if changes else "")
         + (f"; study target < {TARGET_STUDY_SECONDS:.0f} s: "
            f"{'met' if total < TARGET_STUDY_SECONDS else 'missed'}" if args.runs == "all" else ""))
-    Path(args.out).write_text(json.dumps({"benchmark": "steady_study", "summary": summary,
-                                          "runs": rows}, indent=1) + "\n")
+    out_path.write_text(json.dumps({"benchmark": "steady_study", "summary": summary,
+                                    "runs": kept | rows}, indent=1) + "\n")
     print(f"wrote {args.out}")
     return 0
 
