@@ -91,7 +91,7 @@ def main() -> int:
                  f"({row['previous_compute_seconds']:.0f} s)" if name in previous else ""),
               flush=True)
     total = sum(r["new_compute_seconds"] for r in rows.values())
-    summary = {"runs": len(rows), "compute_seconds": total, "target_seconds": TARGET_STUDY_SECONDS,
+    summary = {"redone": list(rows), "compute_seconds": total, "target_seconds": TARGET_STUDY_SECONDS,
                "load_average_after": os.getloadavg()}
     changes = [r["new_vs_previous_periodic"] for r in rows.values() if "new_vs_previous_periodic" in r]
     if changes:
