@@ -31,13 +31,27 @@ from swimmer_ros import __version__
 from swimmer_ros.gait_optimization.runs import RunSpec
 from swimmer_ros.gait_optimization.studies import EFFICIENCY_SPEEDS
 from swimmer_ros.optimizers import run
-from swimmer_ros.physics.evaluate import SimSettings
+from swimmer_ros.physics.evaluate import STEADY_COLUMNS, SimSettings
 
 BUDGET_FRACTIONS = (0.05, 0.1, 0.25, 0.5, 0.75, 1.0)
+_CYCLES = STEADY_COLUMNS.index("cycles")
 TARGET_SECONDS = 25.0
 # name: (RunSpec.steady, warm start, settings other than the defaults)
 SOLVERS = {"thesis": ("thesis", False, None), "periodic": ("periodic", False, None),
            "previous": ("periodic", False, PREVIOUS), "warm": ("periodic", True, None)}
+
+
+class _Counted:
+    """The objective, counting the periods its steady states integrate (machine-independent)."""
+
+    def __init__(self, objective) -> None:
+        self.objective = objective
+        self.periods = 0.0
+
+    def __call__(self, x: np.ndarray) -> np.ndarray:
+        rows = self.objective.details(x)
+        self.periods += float(rows[:, _CYCLES].sum())
+        return self.objective.fitness_from(rows)
 
 
 def _one(spec: RunSpec, warm: bool = False, settings: SimSettings | None = None) -> dict:
@@ -46,9 +60,10 @@ def _one(spec: RunSpec, warm: bool = False, settings: SimSettings | None = None)
         objective = replace(objective, warm_start=warm, settings=settings or objective.settings)
     optimizer = spec.optimizer()
     objective(optimizer.ask()[:2])   # compile/load the kernel outside the timing
-    start = time.perf_counter()
-    result = run(optimizer, objective, spec.iterations)
-    seconds = time.perf_counter() - start
+    counted = _Counted(objective)
+    start, cpu_start = time.perf_counter(), time.process_time()
+    result = run(optimizer, counted, spec.iterations)
+    seconds, cpu_seconds = time.perf_counter() - start, time.process_time() - cpu_start
     best = np.asarray(result.history.best_so_far)
     evals = np.asarray(result.history.evaluations)
     per_budget = {}
@@ -61,7 +76,8 @@ def _one(spec: RunSpec, warm: bool = False, settings: SimSettings | None = None)
             "settings": None if settings is None else {"orbit_tol": settings.orbit_tol,
                                                        "coarse_steps": settings.coarse_steps},
             "fitness_on_limit_cycle": float(on_orbit(result.best_x[None, :])[0]),
-            "seconds": seconds, "evaluations": result.evaluations,
+            "seconds": seconds, "cpu_seconds": cpu_seconds, "evaluations": result.evaluations,
+            "periods_per_evaluation": counted.periods / result.evaluations,
             "evaluations_per_second": result.evaluations / seconds,
             "best_fitness": result.best_fitness, "best_fitness_per_evaluations": per_budget,
             "best_speed": float(steady[0]), "best_x": result.best_x.tolist()}
@@ -89,7 +105,9 @@ def main() -> int:
         row = _one(spec, warm, settings)
         runs.append(row)
         label = f"{algorithm} {steady}{' warm' if warm else ''}{' previous' if settings else ''}"
-        print(f"{label:22s} {row['seconds']:7.1f} s  {row['evaluations_per_second']:7.0f} evals/s  "
+        print(f"{label:22s} {row['seconds']:7.1f} s ({row['cpu_seconds']:.0f} s CPU, "
+              f"{row['periods_per_evaluation']:.2f} periods an evaluation)  "
+              f"{row['evaluations_per_second']:7.0f} evals/s  "
               f"best {row['best_fitness']:.6g} (on the limit cycle {row['fitness_on_limit_cycle']:.6g}, "
               f"speed {row['best_speed']:.6f})  (target < {TARGET_SECONDS:.0f} s: "
               f"{'met' if row['seconds'] < TARGET_SECONDS else 'missed'})", flush=True)
