@@ -23,6 +23,10 @@ import math
 import numpy as np
 from numba import njit, prange
 
+# numba's cache is keyed on this file alone: after an edit to a compiled function this module
+# calls (in _kernel.py or gaits/kernel.py), edit this file too (or delete its __pycache__/*.nb*),
+# or the cached machine code keeps calling the old one.
+from swimmer_ros.gaits.kernel import gait_joints_sincos
 from swimmer_ros.physics._kernel import (
     N_FRAME,
     N_REC,
@@ -32,7 +36,6 @@ from swimmer_ros.physics._kernel import (
     STATUS_LIMIT_CYCLE,
     STATUS_NOT_CONVERGED,
     STEADY_COLUMNS,
-    _gait_joints,
     cycle_metrics,
     head_accelerations,
     joint_frames,
@@ -61,7 +64,7 @@ def _gait_table(amp, phase, offset, omega, dt, steps):
     sp = np.sin(phase)
     cp = np.cos(phase)
     for k in range(2 * steps + 1):
-        _gait_joints(amp, sp, cp, offset, omega, 0.0, 0.5 * k * dt, q)
+        gait_joints_sincos(amp, sp, cp, offset, omega, 0.0, 0.5 * k * dt, q)
         joint_frames(q, frames[k])
         if k % 2 == 0:
             rates[k // 2] = q[1]
