@@ -27,10 +27,13 @@ GAITS = [Serpenoid(period=1.0, wavelength=1.0, amplitude=0.3),
 
 def figures(params: SwimmerParams) -> dict:
     out = {}
+    closure = {"orbit_tol": 1e-8, "coarse_steps": 16}   # the baseline's (SimSettings then)
     for mode in ("periodic", "thesis"):
-        out[f"steady_{mode}"] = steady_state(GAITS, params, SimSettings(steady=mode)).tolist()
+        settings = SimSettings(steady=mode, **closure)
+        out[f"steady_{mode}"] = steady_state(GAITS, params, settings).tolist()
     other = params.replace(accel_perp="link_frame", lateral_drag="strip", inertia="rod")
-    out["steady_link_frame_strip_rod"] = steady_state(GAITS[:2], other).tolist()
+    out["steady_link_frame_strip_rod"] = steady_state(GAITS[:2], other,
+                                                      SimSettings(**closure)).tolist()
     traj = simulate([Acceleration(ramp_time=0.5, wavelength=0.9)], 2.0, params)[0]
     out["accel_maneuver"] = maneuver_metrics(traj, 1.0)
     out["accel_final_head"] = traj.head[-1].tolist()
