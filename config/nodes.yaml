@@ -20,11 +20,11 @@ plant:
     max_lead: 10.0  # trajectories stamped further ahead of the plant clock are refused [s]; in [0, 3600]
     lockstep: false  # wait for the answer to each odometry before stepping on
     lockstep_timeout: 0.5  # longest wall-clock wait for that answer [s]; in (0, 60]
-    max_joint_angle: 2.0  # largest |joint angle|; beyond pi two links overlap [rad]; in (0, 3.14159] or .inf (no limit)
-    max_joint_velocity: 20.0  # largest |joint rate| [rad/s]; in (0, 10000] or .inf (no limit)
-    max_joint_acceleration: 500.0  # largest |joint acceleration| [rad/s^2]; in (0, 1e+06] or .inf (no limit)
-    max_joint_effort: 10.0  # largest |joint torque| [N m]; in (0, 10000] or .inf (no limit)
-    max_joint_power: 10.0  # largest |joint power| (thesis: 10 W) [W]; in (0, 100000] or .inf (no limit)
+    max_joint_angle: .inf  # largest |joint angle|; beyond pi two links overlap [rad]; in (0, 3.14159] or .inf (no limit); tightens the robot file's limit at run time: the smaller of the two holds, a value above the robot's has no effect
+    max_joint_velocity: .inf  # largest |joint rate| [rad/s]; in (0, 10000] or .inf (no limit); tightens the robot file's limit at run time: the smaller of the two holds, a value above the robot's has no effect
+    max_joint_acceleration: .inf  # largest |joint acceleration| [rad/s^2]; in (0, 1e+06] or .inf (no limit); tightens the robot file's limit at run time: the smaller of the two holds, a value above the robot's has no effect
+    max_joint_effort: .inf  # largest |joint torque| [N m]; in (0, 10000] or .inf (no limit); tightens the robot file's limit at run time: the smaller of the two holds, a value above the robot's has no effect
+    max_joint_power: .inf  # largest |joint power| (thesis: 10 W) [W]; in (0, 100000] or .inf (no limit); tightens the robot file's limit at run time: the smaller of the two holds, a value above the robot's has no effect
     joint_prefix: joint_  # joint names are <prefix>1 .. <prefix>n-1 (start-up)
     frame_id: odom  # frame of the odometry (and of missions) (start-up)
     child_frame_id: base_link  # body frame (center of mass, head-link yaw) (start-up)

@@ -9,6 +9,7 @@ import pytest
 import yaml
 
 from swimmer_ros.control.closed_loop import ClosedLoop, LoopConfig
+from swimmer_ros.errors import ParameterError
 from swimmer_ros.gait_optimization import studies
 from swimmer_ros.gait_optimization.runs import RunError, RunSpec, optimize
 from swimmer_ros.gait_optimization.studies import Budget, run_study
@@ -146,3 +147,46 @@ def test_node_configs_take_their_body_from_the_robot_file(tmp_path, six_studies)
     slim.write_text(yaml.safe_dump(SIX_SLIM))
     with pytest.raises(GaitTableError, match="made for robot six "):
         plant.plant_config(values | {"robot": str(slim)} | table.to_parameters())
+
+
+FIVE_WATTS = {**SIX, "name": "six_5w", "joint_limits": {"max_joint_angle": 2.0, "max_joint_power": 5.0}}
+
+
+def test_the_plant_enforces_the_robot_files_limits_and_a_tighter_parameter_wins(tmp_path):
+    """The robot file is the one source of the hardware limits; the plant's max_joint_*
+    parameters only tighten them (a looser one has no effect)."""
+    pytest.importorskip("rclpy")
+    from swimmer_ros.nodes import plant
+    path = tmp_path / "five.yaml"
+    path.write_text(yaml.safe_dump(FIVE_WATTS))
+    robot = load_robot(path)
+    values = _node_values(plant.parameter_specs(), robot=str(path))
+    assert plant.plant_config(values).joint_limits == robot.limits   # no parameter given
+    assert robot.limits.max_joint_power == 5.0
+    looser = plant.plant_config(values | {"max_joint_power": 20.0}).joint_limits
+    assert looser.max_joint_power == 5.0
+    tighter = plant.plant_config(values | {"max_joint_power": 2.0, "max_joint_effort": 3.0})
+    assert tighter.joint_limits == replace(robot.limits, max_joint_power=2.0, max_joint_effort=3.0)
+    with pytest.raises(ParameterError, match="max_joint_power=-1.0 W is outside"):
+        plant.plant_config(values | {"max_joint_power": -1.0})
+
+
+@pytest.mark.timeout(120)
+def test_a_plant_process_enforces_the_robot_files_limits_tightened_by_a_parameter(tmp_path):
+    """Through nodes.yaml (.inf defaults) and the command line, as swimmer launch starts it."""
+    pytest.importorskip("rclpy")
+    from swimmer_ros.resources import config_path
+    path = tmp_path / "five.yaml"
+    path.write_text(yaml.safe_dump(FIVE_WATTS))
+    node = subprocess.Popen([sys.executable, "-m", "swimmer_ros.nodes.plant", "--ros-args",
+                             "--params-file", str(config_path("nodes.yaml")), "-p", f"robot:={path}",
+                             "-p", "max_joint_effort:=3.0", "-p", "max_joint_velocity:=99.0"],
+                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    try:
+        line = node.stderr.readline()          # the plant's start-up log line
+    finally:
+        node.terminate()
+        node.wait(20)
+    assert "plant: 6 links" in line, line
+    enforced = replace(load_robot(path).limits, max_joint_effort=3.0)   # 99 rad/s: no effect
+    assert f"joint limits {enforced.summary()}" in line and "max_joint_power=5 W" in line, line

@@ -1,5 +1,7 @@
 """Joint limits and steady-state classification: the peak joint angle is exact, one limit
 serves the plant and evaluation, and diverged rows are told apart from results."""
+import math
+
 import numpy as np
 import pytest
 
@@ -18,6 +20,7 @@ from swimmer_ros.physics.limits import (
     peak_joint_angles,
 )
 from swimmer_ros.physics.params import SwimmerParams
+from swimmer_ros.robot.description import default_robot
 
 PARAMS = SwimmerParams()
 
@@ -36,7 +39,10 @@ def test_the_plant_and_evaluation_read_one_limit():
     from rclpy.parameter import Parameter
     defaults = {spec.name: spec.default for spec in plant.parameter_specs()
                 if not isinstance(spec.default, Parameter.Type)}   # those a file must give
-    assert defaults["max_joint_angle"] == JointLimits().max_joint_angle == MAX_JOINT_ANGLE
+    assert defaults["max_joint_angle"] == math.inf   # a tightening; the robot file's limit holds
+    assert (plant.plant_config(defaults).joint_limits.max_joint_angle
+            == default_robot().limits.max_joint_angle == JointLimits().max_joint_angle
+            == MAX_JOINT_ANGLE)
     with pytest.raises(ParameterError, match="max_joint_angle=4.0 rad is outside"):
         plant.plant_config({**defaults, "max_joint_angle": 4.0})
     with pytest.raises(ParameterError, match="max_joint_angle=4.0 rad is outside"):

@@ -235,7 +235,7 @@ def test_a_trajectory_beyond_the_joint_limits_is_refused_and_saturation_is_count
         assert client.spin_until(lambda: int(client.snapshot.plant.get("saturated_power", 0)) >= 5,
                                  10.0), client.snapshot.plant
     finally:
-        assert _set(client, "plant", [Parameter("max_joint_power", value=10.0)])[0].successful
+        assert _set(client, "plant", [Parameter("max_joint_power", value=math.inf)])[0].successful
     t = client.snapshot.t
     assert client.spin_until(lambda: client.snapshot.t > t + 2.0, 10.0)   # still running
     _alive(graph)

@@ -77,6 +77,15 @@ def test_limits_build_from_a_mapping_and_inf_means_none():
     assert JointLimits().max_joint_power == 10.0   # the thesis's servo (eq. 5.4)
 
 
+def test_tightened_takes_the_smaller_limit_per_field_and_a_looser_one_changes_nothing():
+    robot = JointLimits(max_joint_velocity=8.0, max_joint_power=5.0)
+    run_time = replace(THESIS_LIMITS, max_joint_power=2.0, max_joint_velocity=50.0)
+    tight = robot.tightened(run_time)
+    assert tight == replace(robot, max_joint_power=2.0)   # 50 rad/s above 8: no effect
+    assert robot.tightened(THESIS_LIMITS) == robot and THESIS_LIMITS.tightened(robot) == robot
+    assert "max_joint_power=2 W" in tight.summary() and "max_joint_velocity=8 rad/s" in tight.summary()
+
+
 # -- refused ----------------------------------------------------------------------------------
 
 def _points(**given) -> Trajectory:

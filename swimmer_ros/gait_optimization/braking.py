@@ -2,7 +2,7 @@
 speed controller's weakness, Ch. 5.4.3: the swimmer slows down by taking the slowest gait
 and drifting)::
 
-    f = d_avg - 1e10 [H(P_max - 10 W)(P_max - 10 W)^2 + H(-v_min) v_min^2
+    f = d_avg - 1e10 [H(P_max - P_lim)(P_max - P_lim)^2 + H(-v_min) v_min^2
                       + H(|dpsi| - 0.2 rad)(|dpsi| - 0.2 rad)^2]
 
 The swimmer first swims the gait table's efficient gait for ``start_speed`` to steady
@@ -11,7 +11,8 @@ frequency), exactly as the speed controller commands it, so the candidate is jud
 through the same blend the robot will use. d_avg [m/s^2] = (v_0 - v_W) / W over
 W = ``BRAKE_WINDOW``, with v_0 the cycle-mean forward speed before t0 and v_W the mean
 forward center-of-mass velocity over the window's last ``END_AVERAGE`` seconds.
-The penalties keep the 10 W per-joint limit of the acceleration study (eq. 5.4), forbid
+The penalties keep the per-joint power limit of the acceleration study (eq. 5.4: P_lim is
+the robot's ``max_joint_power``, the thesis's 10 W), forbid
 swimming backwards (v_min: the lowest forward center-of-mass velocity in the window) and
 turning (dpsi: the change of the body's mean link angle, averaged over the last period
 before t0 and over the window's last part; the head angle alone swings with the gait).
@@ -26,7 +27,12 @@ import numpy as np
 
 from swimmer_ros.control.gait_generator import GaitGenerator, GaitGeneratorParams
 from swimmer_ros.errors import check_range
-from swimmer_ros.gait_optimization.objectives import INFEASIBLE_FITNESS, PENALTY, POWER_LIMIT, _space
+from swimmer_ros.gait_optimization.objectives import (
+    INFEASIBLE_FITNESS,
+    PENALTY,
+    _space,
+    power_excess,
+)
 from swimmer_ros.gait_optimization.parameterizations import Parameterization
 from swimmer_ros.gaits.families import JOINT_AMPLITUDE_RANGE, Braking
 from swimmer_ros.gaits.table import GaitTable
@@ -34,6 +40,7 @@ from swimmer_ros.physics.errors import SimulationError
 from swimmer_ros.physics.params import SwimmerParams
 from swimmer_ros.physics.simulator import Swimmer
 from swimmer_ros.resources import config_path
+from swimmer_ros.robot.description import RobotDescription, default_robot
 
 BRAKE_WINDOW = 1.0        # [s]
 END_AVERAGE = 0.25        # [s] the end speed is averaged over the window's last part
@@ -97,7 +104,9 @@ class BrakingObjective:
     (module doc), maximized over the braking parameterization.
 
     start_speed [m/s]: the efficient gait braking starts from; table: the gait table
-    whose efficient gait that is (default: the package's config/gait_table.yaml).
+    whose efficient gait that is (default: the package's config/gait_table.yaml), refused
+    if made for another robot than ``robot``, whose ``max_joint_power`` is the power limit;
+    params: the body simulated (``robot.params``, or a reading of it).
     ``details(x)`` returns one dict of ``MANEUVER_COLUMNS`` per gait.
     """
 
@@ -105,12 +114,14 @@ class BrakingObjective:
     table: str = ""
     params: SwimmerParams = field(default_factory=SwimmerParams)
     parameterization: str = "braking"
+    robot: RobotDescription = field(default_factory=default_robot)
 
     def __post_init__(self) -> None:
         check_range("BrakingObjective", "start_speed", self.start_speed, 0.0, 5.0, "m/s",
                     low_open=True)
         if not self.table:
             object.__setattr__(self, "table", str(config_path("gait_table.yaml")))
+        self.robot.check_table(GaitTable.read_yaml(self.table), self.table)
 
     @property
     def space(self) -> Parameterization:
@@ -154,7 +165,7 @@ class BrakingObjective:
 
     def fitness_from(self, rows: list[dict]) -> np.ndarray:
         decel = np.array([r["decel_avg"] for r in rows])
-        over = np.maximum(np.array([r["joint_power_peak"] for r in rows]) - POWER_LIMIT, 0.0)
+        over = power_excess(np.array([r["joint_power_peak"] for r in rows]), self.robot.limits)
         back = np.maximum(-np.array([r["min_forward_velocity"] for r in rows]), 0.0)
         turn = np.maximum(np.abs([r["heading_change"] for r in rows]) - HEADING_LIMIT, 0.0)
         with np.errstate(invalid="ignore"):

@@ -11,11 +11,12 @@ sum_j P_j (net work, full energy recovery).
 
 Acceleration (eqs. 5.3-5.4)::
 
-    f = a_avg - 1e10 * H(P_max - 10 W) * (P_max - 10 W)^2
+    f = a_avg - 1e10 * H(P_max - P_lim) * (P_max - P_lim)^2
 
 over a 1.5 s maneuver from rest with T = 1 s; a_avg is the forward center-of-mass speed
-at 1.5 s over 1.5 s, P_max the largest single-joint |P_j| during the maneuver (the
-thesis prints ``+ C_P``; subtracted for the same reason).
+at 1.5 s over 1.5 s, P_max the largest single-joint |P_j| during the maneuver, P_lim the
+robot's ``max_joint_power`` (the thesis's 10 W servo; the thesis prints ``+ C_P``;
+subtracted for the same reason).
 
 An infeasible gait gets a finite fitness below every penalized gait the bounds allow, one
 value per reason (``INFEASIBLE_FITNESS``), so optimizers can rank it and a run's history
@@ -63,7 +64,6 @@ INFEASIBLE_FITNESS = {         # all below any penalized gait: 1e10 * (1 m/s)^2 
     "joint_limit": -4e12,
 }
 FAILED_FITNESS = max(INFEASIBLE_FITNESS.values())   # every infeasible gait is at or below it
-POWER_LIMIT = 10.0             # [W] per joint, eq. 5.4
 MANEUVER_TIME = 1.5            # [s] Ch. 5.2.2
 WORK_MODES = ("absolute", "net")
 _COL = {name: i for i, name in enumerate(STEADY_COLUMNS)}
@@ -79,6 +79,12 @@ def shortfall_penalty(value: np.ndarray, limit: float) -> np.ndarray:
     """1e10 * H(limit - value) * (limit - value)^2 (eq. 3.2): zero at or above the limit."""
     gap = np.maximum(limit - np.asarray(value, dtype=np.float64), 0.0)
     return PENALTY * gap * gap
+
+
+def power_excess(peak: np.ndarray, limits: JointLimits) -> np.ndarray:
+    """H(P_max - P_lim)(P_max - P_lim) [W] (eq. 5.4): how far each peak single-joint power
+    ``peak`` (n,) [W] exceeds ``limits.max_joint_power``; NaN stays NaN."""
+    return np.maximum(np.asarray(peak, dtype=np.float64) - limits.max_joint_power, 0.0)
 
 
 @functools.lru_cache(maxsize=32)
@@ -162,8 +168,9 @@ class EfficiencyObjective:
 
 @dataclass(frozen=True)
 class AccelerationObjective:
-    """Average acceleration of a 1.5 s start from rest under a 10 W per-joint limit
-    (eqs. 5.3-5.4), maximized, over the acceleration parameterization (5.1).
+    """Average acceleration of a 1.5 s start from rest under the per-joint power limit
+    ``limits.max_joint_power`` (eqs. 5.3-5.4, the thesis's 10 W), maximized, over the
+    acceleration parameterization (5.1).
 
     ``details(x)`` returns one ``maneuver_metrics`` dict per gait.
     """
@@ -199,7 +206,7 @@ class AccelerationObjective:
         accel = np.array([np.nan if r is None else r["accel_avg"] for r in rows])
         peak = np.array([np.nan if r is None else r["window_joint_power_peak"] for r in rows])
         with np.errstate(invalid="ignore"):
-            fitness = accel - PENALTY * np.maximum(peak - POWER_LIMIT, 0.0) ** 2
+            fitness = accel - PENALTY * power_excess(peak, self.limits) ** 2
         fitness = np.where(np.isfinite(fitness), fitness, INFEASIBLE_FITNESS["diverged"])
         return np.where(refused, INFEASIBLE_FITNESS["joint_limit"], fitness)
 

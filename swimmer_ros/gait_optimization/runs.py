@@ -58,7 +58,6 @@ from swimmer_ros.optimizers import (
     save_checkpoint,
 )
 from swimmer_ros.physics.evaluate import STEADY_MODES, SimSettings, steady_state_dicts
-from swimmer_ros.physics.limits import JointLimits
 from swimmer_ros.physics.params import SwimmerParams
 from swimmer_ros.robot.description import RobotDescription, default_robot
 
@@ -72,10 +71,13 @@ SPEC, CHECKPOINT, ELAPSED, HISTORY, PLOT, GAIT = (
 
 def make_objective(objective: str, parameterization: str, *, desired_speed: float | None = None,
                    work: str = "absolute", params: SwimmerParams = SwimmerParams(),
-                   settings: SimSettings = SimSettings(), limits: JointLimits = JointLimits(),
+                   settings: SimSettings = SimSettings(), robot: RobotDescription | None = None,
                    power: str = "per_joint"):
-    """Build an objective by name; efficiency needs ``desired_speed``, braking takes it as the
+    """Build an objective by name for ``robot`` (its joint limits; default: the thesis's),
+    simulating ``params``; efficiency needs ``desired_speed``, braking takes it as the
     speed it brakes from; ``power`` applies to efficiency (``EfficiencyObjective``)."""
+    robot = robot or default_robot()
+    limits = robot.limits
     if objective == "efficiency":
         if desired_speed is None:
             raise ParameterError("the efficiency objective needs a desired speed")
@@ -87,7 +89,7 @@ def make_objective(objective: str, parameterization: str, *, desired_speed: floa
         if desired_speed is None:
             raise ParameterError("the braking objective needs the speed it brakes from")
         return BrakingObjective(float(desired_speed), params=params,
-                                parameterization=parameterization)
+                                parameterization=parameterization, robot=robot)
     raise ParameterError(f"objective={objective!r} is not one of {', '.join(OBJECTIVES)}")
 
 
@@ -169,7 +171,7 @@ class RunSpec:
                               desired_speed=self.desired_speed, work=self.work,
                               params=reading_params(self.reading, self.robot.params),
                               settings=SimSettings(steady=self.steady),
-                              limits=self.robot.limits, power=reading_power(self.reading))
+                              robot=self.robot, power=reading_power(self.reading))
 
     def optimizer(self) -> Optimizer:
         space = self.objective_fn().space
@@ -252,9 +254,9 @@ def result_problem(spec: RunSpec, best_fitness: float, metrics: dict) -> str | N
             return (f"no gait reached the desired speed {spec.desired_speed:g} m/s ({reached}); "
                     "the fitness is the speed penalty, not a transport economy")
     elif best_fitness < plots.PENALIZED_BELOW:
-        return (f"every gait broke a constraint of the {spec.objective} objective (10 W per "
-                "joint, and for braking no swimming backwards or turning); the fitness is the "
-                "penalty")
+        return (f"every gait broke a constraint of the {spec.objective} objective "
+                f"({spec.robot.limits.max_joint_power:g} W per joint, and for braking no "
+                "swimming backwards or turning); the fitness is the penalty")
     return None
 
 

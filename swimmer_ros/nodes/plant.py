@@ -25,7 +25,7 @@ from __future__ import annotations
 import math
 import time
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any
 
 import numpy as np
@@ -56,8 +56,8 @@ from swimmer_ros.nodes.parameters import (
 )
 from swimmer_ros.nodes.publisher_watch import watch_publishers
 from swimmer_ros.nodes.robot_parameter import checked_table, robot_of, robot_spec
-from swimmer_ros.params_spec import check_params, param
-from swimmer_ros.physics.limits import JointLimits
+from swimmer_ros.params_spec import check_params, param, params_of
+from swimmer_ros.physics.limits import THESIS_LIMITS, JointLimits
 from swimmer_ros.physics.params import SwimmerParams
 from swimmer_ros.sim.pacing import Pacer
 from swimmer_ros.sim.plant import PlantCore
@@ -68,7 +68,8 @@ class PlantSettings:
     """How the plant runs (step_size is rounded so a publish period holds a whole number of
     steps). lockstep: step the next chunk only once a trajectory has arrived after the latest
     odometry (or lockstep_timeout wall seconds have passed), real_time_factor being then an
-    upper bound. The joint limits: PlantConfig.joint_limits."""
+    upper bound. The joint limits: PlantConfig.joint_limits (the robot file's, tightened by
+    the max_joint_* parameters)."""
 
     real_time_factor: float = param(1.0, "simulated seconds per wall second (1 = real time)",
                                     low=0.0, high=1000.0, low_open=True)
@@ -109,25 +110,40 @@ class PlantConfig:
 
 
 _DYNAMIC = ("real_time_factor", "max_lead", "lockstep", "lockstep_timeout")
+# The robot file holds the hardware's joint limits; the max_joint_* parameters only tighten them.
+_TIGHTENING = ("; tightens the robot file's limit at run time: the smaller of the two holds, "
+               "a value above the robot's has no effect")
+
+
+def _limit_specs() -> list[Spec]:
+    """The max_joint_* parameters: .inf by default (no tightening), all dynamic."""
+    return [replace(s, description=s.description + _TIGHTENING)
+            for s in dataclass_specs(THESIS_LIMITS)]
+
+
+def _tightening(values: Mapping[str, Any]) -> JointLimits:
+    """The max_joint_* parameters given (the rest: no tightening)."""
+    return replace(THESIS_LIMITS, **{name: values[name] for name in params_of(JointLimits)
+                                     if name in values})
 
 
 def parameter_specs() -> list[Spec]:
     return ([robot_spec()]
             + dataclass_specs(PlantSettings, read_only=True, dynamic=_DYNAMIC)
-            + dataclass_specs(JointLimits)   # all dynamic
+            + _limit_specs()
             + dataclass_specs(PlantConfig, read_only=True)
             + gait_table_specs())   # optional here: only to refuse another robot's table
 
 
 def plant_config(values: Mapping[str, Any]) -> PlantConfig:
-    """The ROS parameters -> the robot's SwimmerParams, the node's PlantSettings and
-    JointLimits; a gait table given to the graph (the launch gives every node its parameters)
-    made for another robot is refused."""
+    """The ROS parameters -> the robot's SwimmerParams, the node's PlantSettings and the
+    robot's JointLimits tightened by the max_joint_* parameters; a gait table given to the
+    graph (the launch gives every node its parameters) made for another robot is refused."""
     robot = robot_of(values)
     checked_table(values, robot)
     return build_dataclass(PlantConfig, values, swimmer=robot.params,
                            settings=build_dataclass(PlantSettings, values),
-                           joint_limits=build_dataclass(JointLimits, values))
+                           joint_limits=robot.limits.tightened(_tightening(values)))
 
 
 class PlantNode(Node):
@@ -170,7 +186,7 @@ class PlantNode(Node):
         self.get_logger().info(
             f"plant: {cfg.swimmer.n_links} links, step {s.period / self._core.steps:g} s, "
             f"publishing at {s.publish_rate:g} Hz sim, real-time factor "
-            f"{s.real_time_factor:g}")
+            f"{s.real_time_factor:g}; joint limits {cfg.joint_limits.summary()}")
 
     @property
     def sim_time(self) -> float:
@@ -193,6 +209,8 @@ class PlantNode(Node):
         self._timer = self.create_timer(self._pacer.chunk_wall, self._tick, clock=self._wall)
 
     def _reconfigure(self, cfg: PlantConfig) -> None:
+        if cfg.joint_limits != self._core.limits:
+            self.get_logger().info(f"joint limits now {cfg.joint_limits.summary()}")
         self._core.limits = cfg.joint_limits
         self._start_pacing()
 

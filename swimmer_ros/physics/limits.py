@@ -13,7 +13,7 @@ from dataclasses import dataclass, fields
 import numpy as np
 
 from swimmer_ros.gaits.coefficients import GaitCoefficients
-from swimmer_ros.params_spec import check_params, param
+from swimmer_ros.params_spec import check_params, param, params_of
 
 MAX_JOINT_ANGLE = 2.0                    # [rad] default limit, ~115 degrees
 MAX_JOINT_ANGLE_RANGE = (0.0, math.pi)   # [rad] (open at 0): beyond pi two links overlap
@@ -59,9 +59,21 @@ class JointLimits:
         for f in fields(self):
             object.__setattr__(self, f.name, float(getattr(self, f.name)))
 
+    def tightened(self, other: JointLimits) -> JointLimits:
+        """Per field the smaller of this limit and ``other``'s: a robot's hardware limits
+        (``self``, its description file) narrowed at run time (``other``, the plant's
+        parameters); where ``other`` is looser it has no effect."""
+        return JointLimits(**{f.name: min(getattr(self, f.name), getattr(other, f.name))
+                              for f in fields(self)})
+
+    def summary(self) -> str:
+        """One line naming each limit with its unit, e.g. ``max_joint_angle=2 rad, ...``."""
+        return ", ".join(f"{name}={getattr(self, name):g} {p.unit}"
+                         for name, p in params_of(JointLimits).items())
+
 
 THESIS_LIMITS = JointLimits(*[math.inf] * len(fields(JointLimits)))
-"""No limit at all: the thesis's way."""
+"""No limit at all: the thesis's way (and the plant's default run-time tightening: none)."""
 
 
 def peak_joint_angles(coefficients: Sequence[GaitCoefficients]) -> np.ndarray:
