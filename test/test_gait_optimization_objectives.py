@@ -4,6 +4,7 @@ from dataclasses import replace
 
 import numpy as np
 import pytest
+from _robots import relabelled_table, thesis_with_limits
 
 from swimmer_ros.errors import ParameterError
 from swimmer_ros.gait_optimization.braking import BrakingObjective
@@ -16,7 +17,7 @@ from swimmer_ros.gait_optimization.objectives import (
     shortfall_penalty,
 )
 from swimmer_ros.gait_optimization.runs import RunSpec, make_objective
-from swimmer_ros.gaits.table import GaitTable, GaitTableError
+from swimmer_ros.gaits.table import GaitTableError
 from swimmer_ros.physics.evaluate import (
     STEADY_COLUMNS,
     maneuver_metrics,
@@ -24,8 +25,6 @@ from swimmer_ros.physics.evaluate import (
     steady_state_dicts,
 )
 from swimmer_ros.physics.limits import JointLimits
-from swimmer_ros.resources import config_path
-from swimmer_ros.robot.description import RobotDescription, default_robot
 
 COL = {name: i for i, name in enumerate(STEADY_COLUMNS)}
 
@@ -97,36 +96,25 @@ def test_acceleration_penalises_joint_power_above_10_w():
     assert f[2] == INFEASIBLE_FITNESS["diverged"]
 
 
-def _robot(watts: float) -> RobotDescription:
-    """The thesis swimmer with a per-joint power limit of ``watts``."""
-    doc = default_robot().document
-    return RobotDescription.from_document(
-        {**doc, "name": f"thesis_{watts:g}w",
-         "joint_limits": {**doc["joint_limits"], "max_joint_power": watts}})
-
-
 def test_the_acceleration_power_penalty_is_the_robot_s_limit():
     """A 7 W peak: within a 10 W robot's limit, penalized (by 1e10 (7 - 5)^2) for a 5 W one;
     the objective is built as a run builds it, from the robot's description."""
     rows = [{"accel_avg": 0.7, "window_joint_power_peak": 7.0}]
     spec = RunSpec("acceleration", "acceleration", "pso", None, "absolute", 4, 1, 0)
     ten = spec.objective_fn()
-    five = replace(spec, robot=_robot(5.0)).objective_fn()
+    five = replace(spec, robot=thesis_with_limits("thesis_5w", max_joint_power=5.0)).objective_fn()
     assert ten.fitness_from(rows)[0] == pytest.approx(0.7)
     assert five.fitness_from(rows)[0] == pytest.approx(0.7 - 1e10 * 2.0 ** 2)
 
 
 def test_the_braking_power_penalty_is_the_robot_s_limit_and_its_table_must_be_the_robot_s(tmp_path):
-    five = _robot(5.0)
+    five = thesis_with_limits("thesis_5w", max_joint_power=5.0)
     rows = [{"decel_avg": 0.3, "joint_power_peak": 7.0, "min_forward_velocity": 0.1,
              "heading_change": 0.0}]
     assert BrakingObjective().fitness_from(rows)[0] == pytest.approx(0.3)
     with pytest.raises(GaitTableError, match=r"made for robot thesis \(.*not for robot thesis_5w"):
         BrakingObjective(robot=five)   # the default table is the thesis robot's
-    table = GaitTable.read_yaml(config_path("gait_table.yaml"))
-    path = tmp_path / "table_5w.yaml"
-    replace(table, provenance={**table.provenance, **five.table_provenance()}).write_yaml(path)
-    objective = BrakingObjective(table=str(path), robot=five)
+    objective = BrakingObjective(table=str(relabelled_table(five, tmp_path / "5w.yaml")), robot=five)
     assert objective.fitness_from(rows)[0] == pytest.approx(0.3 - 1e10 * 2.0 ** 2)
 
 

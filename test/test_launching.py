@@ -17,6 +17,7 @@ from swimmer_ros.nodes.errors import IsolationError, LaunchError
 from swimmer_ros.nodes.isolation import DomainClaim, claim_free_domain, domain_in_use, graph_environment
 from swimmer_ros.nodes.launching import GraphOptions, GraphProcesses, NodeEvent
 from swimmer_ros.nodes.launching import parameter_files as launch_files
+from swimmer_ros.resources import config_path
 
 rclpy = pytest.importorskip("rclpy")
 
@@ -42,14 +43,17 @@ def _resolved(args: list[str], name: str = "plant", namespace: str = "") -> dict
 
 @pytest.mark.parametrize("namespace", ["", "/lab"])
 def test_launcher_overrides_beat_the_node_sections_of_config_nodes_yaml(tmp_path, namespace):
-    files = launch_files(GraphOptions(real_time_factor=3.0,
+    robot = config_path("robots/eel12.yaml")
+    files = launch_files(GraphOptions(real_time_factor=3.0, robot=robot,
                                       parameters={"plant": {"lockstep": True},
                                                   "navigator": {"k_gamma": 0.3}}), tmp_path)
     args = [a for f in files for a in ("--params-file", str(f))]
     plant = _resolved(args, "plant", namespace)
     assert plant["real_time_factor"] == 3.0 and plant["lockstep"] is True
     assert plant["use_sim_time"] is True
-    assert _resolved(args, "navigator", namespace)["k_gamma"] == 0.3
+    navigator = _resolved(args, "navigator", namespace)
+    assert navigator["k_gamma"] == 0.3
+    assert plant["robot"] == navigator["robot"] == str(robot.resolve())   # not nodes.yaml's ''
 
 
 def test_a_bare_p_beats_a_node_specific_file_entry(tmp_path):

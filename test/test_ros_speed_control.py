@@ -1,13 +1,14 @@
 """A speed step through the real nodes with the committed gait table and the default
 (feedforward) speed controller: the issue's targets hold through the graph within 10 % of
 the in-process loop, with the same metric code (swimmer_ros.scenarios.metrics); with the
-plant's default joint limits too, the start then held to the 10 W per joint."""
+thesis robot file's joint limits too, the start then held to the 10 W per joint."""
 from __future__ import annotations
 
 import dataclasses
 
 import numpy as np
 import pytest
+from _robots import relabelled_table, thesis_with_limits
 
 rclpy = pytest.importorskip("rclpy")
 
@@ -42,12 +43,19 @@ def _held(t: np.ndarray, times: list[float], values: list[float]) -> np.ndarray:
 @pytest.mark.parametrize("limited", [False, True], ids=["limits_off", "limits_on"])
 def test_a_speed_step_through_the_nodes_meets_the_targets_like_the_in_process_loop(tmp_path,
                                                                                    limited):
-    """Limits off (the in-process loop has no plant, so no limits): the graph agrees with the
-    loop. Limits on (the defaults): the targets still hold, and the start that needs ~15 W
-    per joint is slowed to the 10 W limit (benchmarks/joint_limits_bench.py: by how much)."""
-    limits = dataclasses.asdict(JointLimits() if limited else THESIS_LIMITS)
-    graph = GraphProcesses(GraphOptions(real_time_factor=4.0, log_dir=tmp_path,
-                                        parameters={"plant": {"lockstep": True, **limits}}))
+    """Limits off (the in-process loop has no plant, so no limits: a robot file with none):
+    the graph agrees with the loop. Limits on (the thesis robot's): the targets still hold, and
+    the start that needs ~15 W per joint is slowed to the 10 W limit
+    (benchmarks/joint_limits_bench.py: by how much)."""
+    robot = table = None
+    if not limited:
+        unlimited = thesis_with_limits("thesis_unlimited", **dataclasses.asdict(THESIS_LIMITS))
+        robot = tmp_path / "unlimited.yaml"
+        robot.write_text(unlimited.to_yaml())
+        table = relabelled_table(unlimited, tmp_path / "table.yaml")
+    graph = GraphProcesses(GraphOptions(real_time_factor=4.0, log_dir=tmp_path, robot=robot,
+                                        gait_table=table,
+                                        parameters={"plant": {"lockstep": True}}))
     graph.start()
     context = rclpy.Context()
     rclpy.init(context=context)

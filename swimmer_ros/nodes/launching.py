@@ -119,15 +119,16 @@ def parameter_files(options: GraphOptions, directory: Path) -> list[Path]:
     for path in files:
         if not path.is_file():
             raise LaunchError(f"parameter file {path} does not exist")
-    shared: dict[str, Any] = {"use_sim_time": True}
+    overrides: dict[str, Any] = {"/**": {"ros__parameters": {"use_sim_time": True}}}
     if o.robot is not None:
         robot = Path(o.robot)
         if not robot.is_file():
             raise LaunchError(f"robot description file {robot} does not exist")
-        shared["robot"] = str(robot.resolve())   # the nodes may run in another directory
-    overrides: dict[str, Any] = {"/**": {"ros__parameters": shared},
-                                 "/**/plant": {"ros__parameters": {
-                                     "real_time_factor": float(o.real_time_factor)}}}
+        # per node: rclpy applies "/**" before a node's own section, and nodes.yaml's has robot
+        for node in NODE_NAMES:   # the path resolved: the nodes may run in another directory
+            overrides[f"/**/{node}"] = {"ros__parameters": {"robot": str(robot.resolve())}}
+    overrides.setdefault("/**/plant", {"ros__parameters": {}})["ros__parameters"][
+        "real_time_factor"] = float(o.real_time_factor)
     for node, values in o.parameters.items():
         key = node if node.startswith("/") else f"/**/{node}"
         overrides.setdefault(key, {"ros__parameters": {}})["ros__parameters"].update(values)
