@@ -1,9 +1,13 @@
 """Objectives: the penalty subtracts (eqs. 3.2, 5.4), with the thesis's magnitude, and the
 vectorized path scores a gait exactly as evaluating the gait object does."""
+from dataclasses import replace
+
 import numpy as np
 import pytest
+from _robots import relabelled_table, thesis_with_limits
 
 from swimmer_ros.errors import ParameterError
+from swimmer_ros.gait_optimization.braking import BrakingObjective
 from swimmer_ros.gait_optimization.objectives import (
     FAILED_FITNESS,
     INFEASIBLE_FITNESS,
@@ -12,7 +16,8 @@ from swimmer_ros.gait_optimization.objectives import (
     infeasible_counts,
     shortfall_penalty,
 )
-from swimmer_ros.gait_optimization.runs import make_objective
+from swimmer_ros.gait_optimization.runs import RunSpec, make_objective
+from swimmer_ros.gaits.table import GaitTableError
 from swimmer_ros.physics.evaluate import (
     STEADY_COLUMNS,
     maneuver_metrics,
@@ -89,6 +94,28 @@ def test_acceleration_penalises_joint_power_above_10_w():
     assert f[0] == pytest.approx(0.7)
     assert f[1] == pytest.approx(0.7 - 1e10 * 4.0)
     assert f[2] == INFEASIBLE_FITNESS["diverged"]
+
+
+def test_the_acceleration_power_penalty_is_the_robot_s_limit():
+    """A 7 W peak: within a 10 W robot's limit, penalized (by 1e10 (7 - 5)^2) for a 5 W one;
+    the objective is built as a run builds it, from the robot's description."""
+    rows = [{"accel_avg": 0.7, "window_joint_power_peak": 7.0}]
+    spec = RunSpec("acceleration", "acceleration", "pso", None, "absolute", 4, 1, 0)
+    ten = spec.objective_fn()
+    five = replace(spec, robot=thesis_with_limits("thesis_5w", max_joint_power=5.0)).objective_fn()
+    assert ten.fitness_from(rows)[0] == pytest.approx(0.7)
+    assert five.fitness_from(rows)[0] == pytest.approx(0.7 - 1e10 * 2.0 ** 2)
+
+
+def test_the_braking_power_penalty_is_the_robot_s_limit_and_its_table_must_be_the_robot_s(tmp_path):
+    five = thesis_with_limits("thesis_5w", max_joint_power=5.0)
+    rows = [{"decel_avg": 0.3, "joint_power_peak": 7.0, "min_forward_velocity": 0.1,
+             "heading_change": 0.0}]
+    assert BrakingObjective().fitness_from(rows)[0] == pytest.approx(0.3)
+    with pytest.raises(GaitTableError, match=r"made for robot thesis \(.*not for robot thesis_5w"):
+        BrakingObjective(robot=five)   # the default table is the thesis robot's
+    objective = BrakingObjective(table=str(relabelled_table(five, tmp_path / "5w.yaml")), robot=five)
+    assert objective.fitness_from(rows)[0] == pytest.approx(0.3 - 1e10 * 2.0 ** 2)
 
 
 def test_efficiency_objective_matches_evaluating_the_gait_object():
