@@ -146,7 +146,7 @@ def demo(limits: dict, out: Path) -> dict:
     start = text.index("{\n")
     result = json.loads(text[start:text.index("\n}", start) + 2])
     return {k: result.get(k) for k in ("completed", "time_to_complete", "cross_track_mean",
-                                       "cross_track_max", "speed_rms_error", "energy_per_metre")}
+                                       "cross_track_max", "speed_rms_error", "energy_per_meter")}
 
 
 def main() -> int:

@@ -30,7 +30,7 @@ def test_amplitude_burst_accelerates_faster_than_efficient_gaits_alone(loop, spe
     _, burst = speed_step(loop, speed, 25.0)
     _, efficient = speed_step(loop, speed, 25.0, efficient_only=True)
     assert burst["rise_time"] < efficient["rise_time"]
-    assert burst["energy_per_metre"] > efficient["energy_per_metre"]   # ...and what it costs
+    assert burst["energy_per_meter"] > efficient["energy_per_meter"]   # ...and what it costs
 
 
 def test_waypoint_mission_completes(loop):

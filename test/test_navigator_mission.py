@@ -18,7 +18,7 @@ from swimmer_ros.scenarios.metrics import mission_metrics
 
 CROSS_TRACK_MEAN = 0.2   # m
 CROSS_TRACK_MAX = 0.6    # m
-ENERGY_PER_METRE = 4.7   # J/m, the thesis navigator's on main when issue #10 was filed
+ENERGY_PER_METER = 4.7   # J/m, the thesis navigator's on main when issue #10 was filed
 TIMEOUT = 180.0          # s
 
 
@@ -50,7 +50,7 @@ def test_anticipating_navigator_meets_the_mission_targets(side_by_side):
     assert m["completed"]
     assert m["cross_track_mean"] <= CROSS_TRACK_MEAN
     assert m["cross_track_max"] <= CROSS_TRACK_MAX
-    assert m["energy_per_metre"] <= ENERGY_PER_METRE
+    assert m["energy_per_meter"] <= ENERGY_PER_METER
 
 
 def test_anticipation_follows_the_path_closer_than_the_thesis_navigator(side_by_side):
@@ -70,4 +70,4 @@ def test_path_targets_hold_with_another_speed_response(table, plan, speed, effic
     assert m["completed"]
     assert m["cross_track_mean"] <= CROSS_TRACK_MEAN
     assert m["cross_track_max"] <= CROSS_TRACK_MAX
-    assert np.isfinite(m["energy_per_metre"]) and m["energy_per_metre"] <= ENERGY_PER_METRE
+    assert np.isfinite(m["energy_per_meter"]) and m["energy_per_meter"] <= ENERGY_PER_METER

@@ -15,12 +15,12 @@ from swimmer_ros.optimizers.errors import OptimizerParameterError
 
 ALGORITHMS = available_optimizers()
 BOX = Bounds([-5.0, -5.0, 0.2, 1.0], [5.0, 5.0, 3.0, 5.0], names=("a", "b", "wavelength", "T"))
-CENTRE = np.array([1.234, -2.1, 0.5, 3.3])
+CENTER = np.array([1.234, -2.1, 0.5, 3.3])
 
 
 def sphere(x):
-    """Maximum 0 at CENTRE; (n, 4) -> (n,)."""
-    return -np.sum((x - CENTRE) ** 2, axis=1)
+    """Maximum 0 at CENTER; (n, 4) -> (n,)."""
+    return -np.sum((x - CENTER) ** 2, axis=1)
 
 
 def rastrigin(x):
@@ -69,7 +69,7 @@ def test_every_point_asked_is_inside_the_bounds(name):
     assert np.all(points >= BOX.low) and np.all(points <= BOX.high)
     # It was pushed against the walls, and got near the best corner.
     best_corner = corner(np.array([[5.0, -5.0, 3.0, 1.0]]))[0]
-    assert result.best_fitness > best_corner - 0.05 * (best_corner - corner(CENTRE[None])[0])
+    assert result.best_fitness > best_corner - 0.05 * (best_corner - corner(CENTER[None])[0])
 
 
 @pytest.mark.parametrize("objective", [sphere, rastrigin])

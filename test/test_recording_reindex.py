@@ -87,7 +87,7 @@ def _messages(path, recover=False):
                 for m in reader.messages()]
 
 
-def test_report_recover_analyses_a_killed_recording(tmp_path, capsys):
+def test_report_recover_analyzes_a_killed_recording(tmp_path, capsys):
     bag = _killed_bag(tmp_path)
     assert main(["report", str(bag), "--out", str(tmp_path / "refused")]) == 2
     err = capsys.readouterr().err

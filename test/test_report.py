@@ -72,7 +72,7 @@ def test_report_reproduces_in_process_mission_metrics(tmp_path, capsys):
     metrics = json.loads((tmp_path / "report" / "metrics.json").read_text())
     assert metrics["kind"] == "mission" and metrics["completed"]
     assert metrics["time_to_complete"] == pytest.approx(expected["time_to_complete"], abs=0.06)
-    for key in ("path_length", "energy_per_metre"):
+    for key in ("path_length", "energy_per_meter"):
         assert metrics[key] == pytest.approx(expected[key], rel=1e-6), key
     # navigator/progress carries the cross-track error to 0.1 mm (conversions.to_progress)
     assert metrics["cross_track_max"] == pytest.approx(expected["cross_track_max"], abs=5.1e-5)
@@ -105,5 +105,5 @@ def test_report_gives_the_step_metrics_of_a_recorded_speed_change(tmp_path):
     metrics = report(tmp_path / "run", tmp_path / "report")
     assert metrics["kind"] == "speed" and metrics["start_speed"] == 0.3
     for key in ("step_time", "time_to_90_percent", "speed_ripple_percent", "set_point_ripple",
-                "undershoot_percent", "overshoot_percent", "steady_energy_per_metre"):
+                "undershoot_percent", "overshoot_percent", "steady_energy_per_meter"):
         assert metrics[key] == pytest.approx(records[-1][key], rel=1e-3, abs=1e-9), key

@@ -6,7 +6,7 @@ import pytest
 
 from swimmer_ros.scenarios.metrics import (
     SETTLING_BAND,
-    energy_per_metre,
+    energy_per_meter,
     steady_metrics,
     step_metrics,
     step_records,
@@ -74,15 +74,15 @@ def test_ripple_of_a_known_oscillation():
     assert m["steady_state_error"] == pytest.approx(0.0, abs=1e-6)
 
 
-def test_steady_energy_per_metre_spans_whole_gait_periods():
+def test_steady_energy_per_meter_spans_whole_gait_periods():
     """Power 2 + 1.5 sin(2 pi f t) at 0.3 Hz while swimming 0.5 m/s: 4 J/m over whole periods; a
     plain 5 s window (1.5 periods) would be off by several per cent."""
     f, t = 0.3, np.arange(0.0, 40.0 + DT / 2, DT)
     power = 2.0 + 1.5 * np.sin(2 * np.pi * f * t)
     run = _run(t, np.full_like(t, 0.5), power=power, frequency=f)
-    assert steady_metrics(run, 0.5)["steady_energy_per_metre"] == pytest.approx(4.0, rel=1e-4)
+    assert steady_metrics(run, 0.5)["steady_energy_per_meter"] == pytest.approx(4.0, rel=1e-4)
     last5 = t >= t[-1] - 5.0
-    assert abs(energy_per_metre(t[last5], power[last5], run["x"][last5], run["y"][last5]) / 4.0 - 1) > 0.03
+    assert abs(energy_per_meter(t[last5], power[last5], run["x"][last5], run["y"][last5]) / 4.0 - 1) > 0.03
 
 
 def test_step_records_one_per_change_timed_from_it():

@@ -59,9 +59,9 @@ def test_transitions_give_one_record_per_change(loop):
 def test_ripple_compares_with_the_efficient_gaits_own_steady_state(loop):
     m = ripple(loop, 0.6, 30.0)
     own = steady_metrics(loop.run(30.0, speed_goal=lambda _t: 0.6, efficient_only=True).data, 0.6)
-    assert m["efficient_energy_per_metre"] == own["steady_energy_per_metre"]
+    assert m["efficient_energy_per_meter"] == own["steady_energy_per_meter"]
     assert m["energy_excess_percent"] == pytest.approx(
-        (m["steady_energy_per_metre"] / own["steady_energy_per_metre"] - 1) * 100)
+        (m["steady_energy_per_meter"] / own["steady_energy_per_meter"] - 1) * 100)
     assert m["efficient_speed"] == pytest.approx(0.6, rel=0.05)
     assert m["set_point_ripple"] >= 0.0 and m["speed_ripple_percent"] >= 0.0
 

@@ -70,7 +70,7 @@ def test_the_fig_5_13_mission_is_tracked_tighter_and_cheaper_than_with_the_thesi
     _, thesis = mission(THESIS, plan, 180.0)
     assert m["completed"] and math.isfinite(m["time_to_complete"])
     assert m["cross_track_mean"] <= 0.2 and m["cross_track_max"] <= 0.6, m
-    assert m["energy_per_metre"] <= 4.7, m
+    assert m["energy_per_meter"] <= 4.7, m
     # the issue's 0.05 m/s is not met (0.080: the two steps' transients on the lagging cycle
     # mean dominate, docs/control.md); it must at least beat the thesis's structure
     assert m["speed_rms_error"] < thesis["speed_rms_error"], (m, thesis)

@@ -489,7 +489,7 @@ def _control(path: Path | None) -> list[str]:
         out.append(f"| {label} | {'yes' if m['completed'] else 'no'} | "
                    f"{_fmt(m['time_to_complete'])} | {_fmt(m['cross_track_mean'], 2)} / "
                    f"{_fmt(m['cross_track_max'], 2)} | {_fmt(m['speed_rms_error'], 2)} | "
-                   f"{_fmt(m['energy_per_metre'])} |")
+                   f"{_fmt(m['energy_per_meter'])} |")
     return out + [""]
 
 

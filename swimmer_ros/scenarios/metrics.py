@@ -23,7 +23,7 @@ def _first_time(t: np.ndarray, mask: np.ndarray) -> float:
     return float(t[idx[0]]) if idx.size else math.nan
 
 
-def energy_per_metre(t: np.ndarray, power_abs: np.ndarray, x: np.ndarray, y: np.ndarray) -> float:
+def energy_per_meter(t: np.ndarray, power_abs: np.ndarray, x: np.ndarray, y: np.ndarray) -> float:
     """Absolute joint work per distance swum along the path [J/m]."""
     distance = float(np.sum(np.hypot(np.diff(x), np.diff(y))))
     return float(np.trapezoid(power_abs, t) / distance) if distance > 0 else math.inf
@@ -34,7 +34,7 @@ def steady_metrics(run: Run, set_speed: float, window: float = STEADY_WINDOW) ->
 
     steady_state_error: mean speed error [m/s]; speed_ripple_percent: peak-to-peak of the
     cycle-mean speed in % of the set speed; set_point_ripple: peak-to-peak of the amplitude set
-    point; steady_energy_per_metre [J/m]: over the last whole number of gait periods (at the
+    point; steady_energy_per_meter [J/m]: over the last whole number of gait periods (at the
     final frequency) that spans at least ``window``, so the window's phase in the cycle biases
     nothing (the whole window if the gait has stopped).
     """
@@ -48,7 +48,7 @@ def steady_metrics(run: Run, set_speed: float, window: float = STEADY_WINDOW) ->
         "speed_ripple_percent": (float(np.ptp(speed[tail]) / set_speed * 100.0)
                                  if set_speed > 0 else math.nan),
         "set_point_ripple": float(np.ptp(run["set_point"][tail])),
-        "steady_energy_per_metre": energy_per_metre(t[periods], run["power_abs"][periods],
+        "steady_energy_per_meter": energy_per_meter(t[periods], run["power_abs"][periods],
                                                     run["x"][periods], run["y"][periods]),
     }
 
@@ -64,7 +64,7 @@ def step_metrics(run: Run, set_speed: float, start_speed: float = 0.0,
     undershoot_percent: the largest excursion above / below the set speed once it has been
     reached (a step down's undershoot is its dip below the new speed); settling_time: from which
     on the speed stays within +-5 % of the set speed (nan if it ends outside); speed_at_step;
-    energy_per_metre [J/m] over the segment; and the :func:`steady_metrics` of its end.
+    energy_per_meter [J/m] over the segment; and the :func:`steady_metrics` of its end.
     """
     change = set_speed - start_speed
     if change == 0.0:
@@ -94,7 +94,7 @@ def step_metrics(run: Run, set_speed: float, start_speed: float = 0.0,
         "overshoot_percent": float(max(0.0, after.max() - set_speed) / abs(change) * 100.0),
         "undershoot_percent": float(max(0.0, set_speed - after.min()) / abs(change) * 100.0),
         "settling_time": settling,
-        "energy_per_metre": energy_per_metre(run["t"], run["power_abs"], run["x"], run["y"]),
+        "energy_per_meter": energy_per_meter(run["t"], run["power_abs"], run["x"], run["y"]),
         **steady_metrics(run, set_speed, steady_window),
     }
 
@@ -115,7 +115,7 @@ def mission_metrics(t: np.ndarray, x: np.ndarray, y: np.ndarray, speed: np.ndarr
                     desired: np.ndarray, cross_track: np.ndarray, complete: np.ndarray,
                     power_abs: np.ndarray) -> dict:
     """completed, time_to_complete [s], cross-track error mean |.| and max |.| [m], speed
-    tracking RMS error [m/s] (after the first 5 s), path length [m], energy_per_metre [J/m]."""
+    tracking RMS error [m/s] (after the first 5 s), path length [m], energy_per_meter [J/m]."""
     done = np.flatnonzero(complete > 0)
     after = t >= t[0] + 5.0
     err = speed[after] - desired[after]
@@ -126,5 +126,5 @@ def mission_metrics(t: np.ndarray, x: np.ndarray, y: np.ndarray, speed: np.ndarr
         "cross_track_max": float(np.nanmax(np.abs(cross_track))),
         "speed_rms_error": float(np.sqrt(np.mean(err ** 2))) if err.size else math.nan,
         "path_length": float(np.sum(np.hypot(np.diff(x), np.diff(y)))),
-        "energy_per_metre": energy_per_metre(t, power_abs, x, y),
+        "energy_per_meter": energy_per_meter(t, power_abs, x, y),
     }

@@ -50,15 +50,15 @@ def ripple(loop: ClosedLoop, speed: float, duration: float) -> dict:
     """Steady state at ``speed`` [m/s] after ``duration`` [s] (:func:`steady_metrics`), beside
     the efficient gait's own (``efficient_only``: its set point and feedforward frequency, no
     feedback): efficient_speed, its mean speed [m/s] (not quite the set speed: nothing corrects
-    it), efficient_energy_per_metre [J/m] and energy_excess_percent, the controller's steady
+    it), efficient_energy_per_meter [J/m] and energy_excess_percent, the controller's steady
     energy per meter above it [%]."""
     m = steady_metrics(loop.run(duration, speed_goal=lambda _t: speed).data, speed)
     e = steady_metrics(loop.run(duration, speed_goal=lambda _t: speed, efficient_only=True).data, speed)
-    own = e["steady_energy_per_metre"]
+    own = e["steady_energy_per_meter"]
     return {"set_speed": speed, **m,
             "efficient_speed": speed + e["steady_state_error"],
-            "efficient_energy_per_metre": own,
-            "energy_excess_percent": (m["steady_energy_per_metre"] / own - 1.0) * 100.0}
+            "efficient_energy_per_meter": own,
+            "energy_excess_percent": (m["steady_energy_per_meter"] / own - 1.0) * 100.0}
 
 
 def mission(loop: ClosedLoop, plan: Mission, timeout: float) -> tuple[LoopRecord, dict]:
