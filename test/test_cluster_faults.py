@@ -186,11 +186,35 @@ def test_losing_every_dask_worker_ends_within_the_timeout_and_resumes(tmp_path, 
         code = main([*RUN, "--out", str(out), "--scheduler", address, "--timeout", "4"])
         took = time.monotonic() - fired["at"]
     assert code == exit_codes.CLUSTER and took < 4.0 + 4.0
-    _one_line_error(capsys.readouterr().err, "no task finished within 4 s")
+    # killed while tasks run ("no task finished") or between their end and the gather
+    _one_line_error(capsys.readouterr().err, "within 4 s (--timeout)")
     assert (out / "checkpoint.pkl").is_file() and not (out / "gait.yaml").exists()
     resumed = main([*RUN, "--out", str(out), "--resume"])
     assert resumed == main([*RUN, "--out", str(reference)])
     assert _history(out) == _history(reference)
+
+
+def test_results_lost_with_their_workers_after_the_tasks_finished_end_within_the_timeout():
+    """All tasks done, then every worker killed before the results are fetched: gather alone
+    would wait forever for a recompute (the clean-clone CI hung 300 s there)."""
+    from swimmer_ros.optimizers import cluster
+
+    with dask_cluster() as (address, _, workers):
+        client = cluster.connect(address)
+        try:
+            futures = [client.submit(pow, 2, k, pure=False) for k in range(4)]
+            assert cluster.first_completed(client, futures, 60.0) is not None
+            while not all(f.done() for f in futures):
+                time.sleep(0.05)
+            for worker in workers:
+                worker.kill()
+                worker.wait()
+            start = time.monotonic()
+            with pytest.raises(ClusterError, match="within 2 s"):
+                cluster.wait_for_results(client, futures, 2.0)
+            assert time.monotonic() - start < 2.0 + 4.0
+        finally:
+            cluster.close(client)
 
 
 def test_losing_the_dask_scheduler_ends_the_run_at_once_with_a_checkpoint(tmp_path, capsys):

@@ -143,7 +143,7 @@ def wait_for_results(client: Any, futures: Sequence[Any], timeout: float) -> lis
             while pending:
                 done = _first_completed(client, pending, timeout)
                 pending -= done
-            return client.gather(list(futures))
+            return _gather(client, futures, timeout)
     finally:
         if pending:
             _bounded(lambda: client.cancel(list(pending)))
@@ -156,12 +156,19 @@ def first_completed(client: Any, futures: Sequence[Any], timeout: float) -> set[
 
 
 def _first_completed(client: Any, pending: set[Any], timeout: float) -> set[Any]:
-    # distributed.wait() would need this client to be the process-wide default one.
+    # distributed.wait() would need this client to be the process-wide default one. The done
+    # callbacks only wake the wait: a future can finish and then go back to pending (its
+    # result lost with its worker), so what counts is done() at the time of looking.
     finished = threading.Event()
     for future in pending:
         future.add_done_callback(lambda _: finished.set())
     deadline = time.monotonic() + timeout
-    while not finished.wait(min(_POLL, max(0.0, deadline - time.monotonic()))):
+    while True:
+        finished.wait(min(_POLL, max(0.0, deadline - time.monotonic())))
+        finished.clear()
+        done = {future for future in pending if future.done()}
+        if done:
+            return done
         if client.status != "running":   # the scheduler connection dropped: do not wait it out
             raise ClusterError(f"scheduler {client.scheduler.address}: lost the scheduler "
                                f"(client {client.status})")
@@ -170,7 +177,33 @@ def _first_completed(client: Any, pending: set[Any], timeout: float) -> set[Any]
             raise ClusterError(f"no task finished within {timeout:g} s (--timeout); "
                                + ("no worker is left" if workers == "0"
                                   else f"the cluster has {workers} worker(s)"))
-    return {future for future in pending if future.done()}
+
+
+def _gather(client: Any, futures: Sequence[Any], timeout: float) -> list[Any]:
+    """``client.gather(futures)`` within ``timeout`` [s]: results stay on the workers, and a
+    worker lost between its task's end and the gather leaves gather waiting for a recompute
+    that no worker may be left to do (seen: a test hung 300 s after all workers were killed)."""
+    outcome: list[tuple[bool, Any]] = []
+
+    def run() -> None:
+        try:
+            outcome.append((True, client.gather(list(futures))))
+        except BaseException as exc:   # re-raised below, on the caller's thread
+            outcome.append((False, exc))
+
+    thread = threading.Thread(target=run, daemon=True)
+    thread.start()
+    thread.join(timeout)
+    if not outcome:
+        if client.status != "running":
+            raise ClusterError(f"scheduler {client.scheduler.address}: lost the scheduler "
+                               f"(client {client.status})")
+        raise ClusterError(f"no result arrived within {timeout:g} s (--timeout) of the last task "
+                           f"finishing; the cluster has {_worker_count(client)} worker(s)")
+    ok, value = outcome[0]
+    if not ok:
+        raise value
+    return value
 
 
 def _bounded(call: Any, seconds: float = _CALL_TIMEOUT) -> list[Any]:
