@@ -1,4 +1,5 @@
-"""Benchmark: the plant's joint limits on (the defaults) and off (.inf, the thesis's way),
+"""Benchmark: the plant's joint limits on (the thesis robot's) and off (a robot file with every
+limit .inf, the thesis's way, driving the same table: the plant's parameters only tighten),
 side by side, through the real node graph (lockstep): speed steps from rest with the default
 feedforward controller (time to 90 %, overshoot, settling, the largest single-joint power in
 the first 2 s after the goal, the plant's saturation counters of the last run), the
@@ -24,7 +25,6 @@ from pathlib import Path
 
 import numpy as np
 import rclpy
-import yaml
 from std_msgs.msg import Float64MultiArray
 
 from swimmer_ros import __version__
@@ -40,12 +40,13 @@ from swimmer_ros.nodes.launching import GraphOptions, GraphProcesses
 from swimmer_ros.physics.limits import THESIS_LIMITS, JointLimits
 from swimmer_ros.physics.params import SwimmerParams
 from swimmer_ros.resources import config_path
+from swimmer_ros.robot.variants import relabelled_table, thesis_with_limits
 from swimmer_ros.scenarios.metrics import step_metrics
 from swimmer_ros.sim.plant import PlantCore
 
 DURATION = 10.0    # s of simulated time after the goal
 BURST = 2.0        # s after the goal over which the start's joint power is read
-LIMITS = {"on": dataclasses.asdict(JointLimits()), "off": dataclasses.asdict(THESIS_LIMITS)}
+LIMITS = {"on": JointLimits(), "off": THESIS_LIMITS}
 _STEP_KEYS = ("time_to_90_percent", "overshoot_percent", "settling_time")
 
 
@@ -54,14 +55,24 @@ def _held(t: np.ndarray, times: list[float], values: list[float]) -> np.ndarray:
     return np.where(idx >= 0, np.array(values)[np.maximum(idx, 0)], 0.0)
 
 
-def graph_step(goal: float, limits: dict) -> dict:
-    """A 0 -> goal step through the nodes, the plant with ``limits``."""
+def robot_files(limits: JointLimits, directory: Path) -> tuple[Path, Path]:
+    """(robot file, gait table) of the thesis robot with ``limits`` (the package's table
+    labeled for it)."""
+    robot = thesis_with_limits("thesis_bench", **dataclasses.asdict(limits))
+    directory.mkdir(parents=True, exist_ok=True)
+    (directory / "robot.yaml").write_text(robot.to_yaml())
+    return directory / "robot.yaml", relabelled_table(robot, directory / "gait_table.yaml")
+
+
+def graph_step(goal: float, files: tuple[Path, Path]) -> dict:
+    """A 0 -> goal step through the nodes, with the robot file and table ``files``."""
+    robot, table = files
     with claim_free_domain() as claim:
         os.environ.update(graph_environment(claim.domain_id))
         graph = GraphProcesses(GraphOptions(
             real_time_factor=4.0, domain_id=claim.domain_id,
-            log_dir=tempfile.mkdtemp(prefix="joint_limits_bench_"),
-            parameters={"plant": {"lockstep": True, **limits}}))
+            log_dir=tempfile.mkdtemp(prefix="joint_limits_bench_"), robot=robot,
+            gait_table=table, parameters={"plant": {"lockstep": True}}))
         graph.start()
         context = rclpy.Context()
         rclpy.init(context=context)
@@ -134,13 +145,12 @@ def core_cost(limits: JointLimits, chunks: int = 400) -> float:
     return best
 
 
-def demo(limits: dict, out: Path) -> dict:
-    """The Fig. 5.13 mission through ``swimmer demo`` with the plant's ``limits``."""
-    params = out / "plant_limits.yaml"
-    out.mkdir(parents=True, exist_ok=True)
-    params.write_text(yaml.safe_dump({"plant": {"ros__parameters": limits}}))
+def demo(files: tuple[Path, Path], out: Path) -> dict:
+    """The Fig. 5.13 mission through ``swimmer demo`` with the robot file and table ``files``."""
+    robot, table = files
     done = subprocess.run([sys.executable, "-m", "swimmer_ros.cli.main", "demo", "--out",
-                           str(out), "--params-file", str(params), "--timeout", "300"],
+                           str(out), "--robot", str(robot), "--gait-table", str(table),
+                           "--timeout", "300"],
                           capture_output=True, text=True, check=False)
     text = done.stdout
     start = text.index("{\n")
@@ -156,13 +166,15 @@ def main() -> int:
     p.add_argument("--no-mission", action="store_true")
     p.add_argument("--out", default=str(Path(__file__).parent / "results" / "joint_limits.json"))
     args = p.parse_args()
-    cost = {label: core_cost(JointLimits(**limits)) for label, limits in LIMITS.items()}
+    cost = {label: core_cost(limits) for label, limits in LIMITS.items()}
     print(f"PlantCore.advance per chunk [us]: {cost}", flush=True)
+    work = Path(tempfile.mkdtemp(prefix="joint_limits_bench_robots_"))
+    files = {label: robot_files(limits, work / label) for label, limits in LIMITS.items()}
     steps = []
     for goal in args.goals:
         row = {"goal": goal, "in_process": loop_step(goal)}
-        for label, limits in LIMITS.items():
-            runs = [graph_step(goal, limits) for _ in range(args.repeats)]
+        for label in LIMITS:
+            runs = [graph_step(goal, files[label]) for _ in range(args.repeats)]
             # the graph's runs differ by a few odometry periods (when the goal lands in the
             # lockstep cycle): medians, and every run's time to 90 %
             row[f"graph_limits_{label}"] = {
@@ -174,11 +186,12 @@ def main() -> int:
     missions = {}
     if not args.no_mission:
         with tempfile.TemporaryDirectory(prefix="joint_limits_demo_") as tmp:
-            for label, limits in LIMITS.items():
-                missions[f"limits_{label}"] = demo(limits, Path(tmp) / label)
+            for label in LIMITS:
+                missions[f"limits_{label}"] = demo(files[label], Path(tmp) / label)
                 print(label, json.dumps(missions[f"limits_{label}"]), flush=True)
     out = {"version": __version__, "load_average": os.getloadavg()[0],
-           "limits_on": LIMITS["on"], "plant_core_us_per_chunk": cost, "steps": steps, "mission": missions}
+           "limits_on": dataclasses.asdict(LIMITS["on"]), "plant_core_us_per_chunk": cost,
+           "steps": steps, "mission": missions}
     Path(args.out).write_text(json.dumps(out, indent=2, default=str) + "\n")
     print(f"wrote {args.out}")
     return 0

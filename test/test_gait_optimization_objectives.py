@@ -4,7 +4,6 @@ from dataclasses import replace
 
 import numpy as np
 import pytest
-from _robots import relabelled_table, thesis_with_limits
 
 from swimmer_ros.errors import ParameterError
 from swimmer_ros.gait_optimization.braking import BrakingObjective
@@ -25,6 +24,7 @@ from swimmer_ros.physics.evaluate import (
     steady_state_dicts,
 )
 from swimmer_ros.physics.limits import JointLimits
+from swimmer_ros.robot.variants import relabelled_table, thesis_with_limits
 
 COL = {name: i for i, name in enumerate(STEADY_COLUMNS)}
 

@@ -8,7 +8,8 @@ import dataclasses
 
 import numpy as np
 import pytest
-from _robots import relabelled_table, thesis_with_limits
+
+from swimmer_ros.robot.variants import relabelled_table, thesis_with_limits
 
 rclpy = pytest.importorskip("rclpy")
 

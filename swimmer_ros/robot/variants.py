@@ -1,6 +1,7 @@
-"""Test robots: the thesis body with other joint limits, and the package's gait table labelled
-for such a robot (a robot's limits are part of its identity, so the thesis table is refused
-for it as it stands; its efficient gaits are those of the same body)."""
+"""The thesis body with other joint limits, and the package's gait table labeled for such a
+robot: what tests and benchmarks compare the plant's limits with (a robot's limits are part of
+its identity, so the thesis table is refused for it as it stands; its efficient gaits are those
+of the same body)."""
 from __future__ import annotations
 
 from dataclasses import replace
