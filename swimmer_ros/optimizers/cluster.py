@@ -183,24 +183,14 @@ def _gather(client: Any, futures: Sequence[Any], timeout: float) -> list[Any]:
     """``client.gather(futures)`` within ``timeout`` [s]: results stay on the workers, and a
     worker lost between its task's end and the gather leaves gather waiting for a recompute
     that no worker may be left to do (seen: a test hung 300 s after all workers were killed)."""
-    outcome: list[tuple[bool, Any]] = []
-
-    def run() -> None:
-        try:
-            outcome.append((True, client.gather(list(futures))))
-        except BaseException as exc:   # re-raised below, on the caller's thread
-            outcome.append((False, exc))
-
-    thread = threading.Thread(target=run, daemon=True)
-    thread.start()
-    thread.join(timeout)
-    if not outcome:
+    outcome = _within(lambda: client.gather(list(futures)), timeout)
+    if outcome is None:
         if client.status != "running":
             raise ClusterError(f"scheduler {client.scheduler.address}: lost the scheduler "
                                f"(client {client.status})")
         raise ClusterError(f"no result arrived within {timeout:g} s (--timeout) of the last task "
                            f"finishing; the cluster has {_worker_count(client)} worker(s)")
-    ok, value = outcome[0]
+    ok, value = outcome
     if not ok:
         raise value
     return value
@@ -209,17 +199,26 @@ def _gather(client: Any, futures: Sequence[Any], timeout: float) -> list[Any]:
 def _bounded(call: Any, seconds: float = _CALL_TIMEOUT) -> list[Any]:
     """``[call()]``, or ``[]`` if it raised or took longer than ``seconds``: a scheduler that has
     lost its workers can leave the client's own calls waiting forever (seen under load: a
-    test hung for 300 s), so calls made while failing run on a daemon thread with a bound."""
-    answer: list[Any] = []
+    test hung for 300 s), so calls made while failing run with a bound."""
+    outcome = _within(call, seconds)
+    return [outcome[1]] if outcome is not None and outcome[0] else []
+
+
+def _within(call: Any, seconds: float) -> tuple[bool, Any] | None:
+    """``(True, call())`` or ``(False, the exception it raised)``, from a daemon thread; None
+    if it took longer than ``seconds`` (the thread is left to finish on its own)."""
+    outcome: list[tuple[bool, Any]] = []
 
     def run() -> None:
-        with contextlib.suppress(Exception):
-            answer.append(call())
+        try:
+            outcome.append((True, call()))
+        except BaseException as exc:   # handed to the caller's thread
+            outcome.append((False, exc))
 
     thread = threading.Thread(target=run, daemon=True)
     thread.start()
     thread.join(seconds)
-    return answer
+    return outcome[0] if outcome else None
 
 
 def _worker_count(client: Any) -> str:
