@@ -236,7 +236,7 @@ def test_sigterm_during_a_dask_run_checkpoints_without_tracebacks(tmp_path):
                                 stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
         when_run_reaches(out, 10, lambda: proc.send_signal(signal.SIGTERM))
         _, err = proc.communicate(timeout=240)
-    assert proc.returncode == exit_codes.INTERRUPTED
+    assert proc.returncode == exit_codes.INTERRUPTED, err
     _one_line_error(err, "checkpoint saved")
     assert (out / "checkpoint.pkl").is_file()
 

@@ -180,3 +180,32 @@ def test_tell_refuses_what_does_not_fit_the_ask(name):
         opt.result()
     opt.tell(sphere(x))
     assert opt.iteration == 1 and opt.evaluations == 10
+
+
+@pytest.mark.parametrize("after_replace", [False, True], ids=["before-replace", "after-replace"])
+def test_an_interrupt_while_checkpointing_stays_an_interrupt_and_loses_no_checkpoint(
+        after_replace, tmp_path, monkeypatch):
+    """SIGTERM (raised as KeyboardInterrupt) can land anywhere in the write, also just after
+    the temporary file was moved into place: the caller must still see the interrupt."""
+    import os
+
+    from swimmer_ros.optimizers import base
+
+    path = tmp_path / "run.ckpt"
+    earlier = make_optimizer("pso", BOX, population=6, seed=1)
+    save_checkpoint(earlier, path)
+    later = make_optimizer("pso", BOX, population=6, seed=1)
+    run(later, sphere, 3)
+    real_replace = os.replace
+
+    def interrupted_replace(src, dst):
+        if after_replace:
+            real_replace(src, dst)
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(base.os, "replace", interrupted_replace)
+    with pytest.raises(KeyboardInterrupt):
+        save_checkpoint(later, path)
+    monkeypatch.undo()
+    assert load_checkpoint(path).iteration == (3 if after_replace else 0)
+    assert [p.name for p in tmp_path.iterdir()] == ["run.ckpt"]

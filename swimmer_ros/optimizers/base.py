@@ -6,6 +6,7 @@ scores every row of a population independently of the others.
 """
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import math
 import os
@@ -327,7 +328,10 @@ def save_checkpoint(optimizer: Optimizer, path: str | os.PathLike) -> None:
             pickle.dump(optimizer.state_dict(), stream, protocol=pickle.HIGHEST_PROTOCOL)
         os.replace(tmp, path)
     except BaseException:
-        os.unlink(tmp)
+        # A Ctrl-C or SIGTERM can land after the replace: the temporary name is then gone and
+        # the checkpoint complete (CI saw FileNotFoundError replace the interrupt here).
+        with contextlib.suppress(FileNotFoundError):
+            os.unlink(tmp)
         raise
 
 
