@@ -17,9 +17,9 @@ def rastrigin(x):
 def test_ipop_escapes_the_local_optima_a_plain_run_stalls_in():
     plain, ipop, restarts = [], [], []
     for seed in range(6):
-        plain.append(run(make_optimizer("cmaes", RASTRIGIN_BOX, population=8, seed=seed),
-                         rastrigin, 1000).best_fitness)
-        opt = make_optimizer("cmaes", RASTRIGIN_BOX, population=8, seed=seed, restarts="ipop")
+        plain.append(run(make_optimizer("cmaes", RASTRIGIN_BOX, population=8, seed=seed,
+                                        restarts="none"), rastrigin, 1000).best_fitness)
+        opt = make_optimizer("cmaes", RASTRIGIN_BOX, population=8, seed=seed)   # IPOP: default
         ipop.append(run(opt, rastrigin, 1000).best_fitness)
         restarts.append(opt.restarts)
     plain, ipop = np.array(plain), np.array(ipop)

@@ -5,15 +5,16 @@ very different ranges (beta in [0, 10] beside A in [0, 0.5] rad) get comparable 
 ``cma``'s ``BoundTransform`` keeps every sample inside [0, 1]. ``cma`` minimizes, so it is
 told the negated fitness.
 
-``restarts="none"`` (the default, what the committed studies ran) is one strategy for the
-whole run; its stopping tests are not consulted. ``restarts="ipop"`` is IPOP-CMA-ES (Auger &
+``restarts="ipop"`` (the default since the 2026-12-18 rerun of the studies) is IPOP-CMA-ES (Auger &
 Hansen 2005, pycma's ``cma.fmin(..., restarts=k, incpopsize=2)``): when ``cma``'s own stopping
 tests fire (bar its "creeping" test, ``_NOT_A_STALL``) or the strategy's best has not
 improved for ``stall_iterations`` generations, and it has had that many generations (a
 stall in a small feasible pocket amid the penalty trips none of ``cma``'s tests), a new
 strategy starts at a fresh uniformly random point with ``incpopsize`` times the population.
 The driver's population stays fixed: a generation of k x ``population`` points is asked in k
-consecutive iterations and told to ``cma`` once all are in.
+consecutive iterations and told to ``cma`` once all are in. ``restarts="none"`` is one
+strategy for the whole run, its stopping tests not consulted (what the studies ran before:
+one of the twenty algorithm-study runs stalled at 0.00026 m/J, docs/reproduction.md).
 """
 from __future__ import annotations
 
@@ -41,12 +42,12 @@ class CMAESOptions:
     """``sigma0``: initial step size as a fraction of each parameter's range. 0.1: with 0.3 the
     step size outgrew the box on the efficiency problem and one seed never left its third
     iteration's best (0.036 against 0.91-0.93 with 0.1 or 0.15, 200 x 40, two seeds).
-    ``restarts``: "none" (one strategy) or "ipop" (see the module docstring);
+    ``restarts``: "ipop" (restarts) or "none" (one strategy; see the module docstring);
     ``incpopsize``: population factor per IPOP restart; ``stall_iterations``: generations
     without improvement of the strategy's best that count as a stall (IPOP only)."""
 
     sigma0: float = 0.1
-    restarts: str = "none"
+    restarts: str = "ipop"
     incpopsize: int = 2
     stall_iterations: int = 30
 
