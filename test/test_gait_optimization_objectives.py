@@ -1,5 +1,6 @@
 """Objectives: the penalty subtracts (eqs. 3.2, 5.4), with the thesis's magnitude, and the
 vectorized path scores a gait exactly as evaluating the gait object does."""
+import math
 from dataclasses import replace
 
 import numpy as np
@@ -110,12 +111,50 @@ def test_the_acceleration_power_penalty_is_the_robot_s_limit():
 def test_the_braking_power_penalty_is_the_robot_s_limit_and_its_table_must_be_the_robot_s(tmp_path):
     five = thesis_with_limits("thesis_5w", max_joint_power=5.0)
     rows = [{"decel_avg": 0.3, "joint_power_peak": 7.0, "min_forward_velocity": 0.1,
-             "heading_change": 0.0}]
+             "heading_change": 0.0, "hold_power_peak": 6.0}]
     assert BrakingObjective().fitness_from(rows)[0] == pytest.approx(0.3)
     with pytest.raises(GaitTableError, match=r"made for robot thesis \(.*not for robot thesis_5w"):
         BrakingObjective(robot=five)   # the default table is the thesis robot's
     objective = BrakingObjective(table=str(relabelled_table(five, tmp_path / "5w.yaml")), robot=five)
     assert objective.fitness_from(rows)[0] == pytest.approx(0.3 - 1e10 * 2.0 ** 2)
+
+
+def test_braking_is_penalized_for_the_power_its_gait_needs_when_held():
+    """Within the limit over the 1 s window but 12 W on its own limit cycle: penalized, as
+    the speed controller may hold the braking gait longer than the window; NaN (no steady
+    state held) is infeasible."""
+    objective = BrakingObjective()
+    row = {"decel_avg": 0.3, "joint_power_peak": 7.0, "min_forward_velocity": 0.1,
+           "heading_change": 0.0}
+    held = [row | {"hold_power_peak": p} for p in (9.0, 12.0, math.nan)]
+    fitness = objective.fitness_from(held)
+    assert fitness[0] == pytest.approx(0.3)
+    assert fitness[1] == pytest.approx(0.3 - 1e10 * 2.0 ** 2)
+    assert fitness[2] < -1e9
+
+
+def test_the_held_braking_gait_is_the_one_the_gait_generator_runs():
+    """held_brake's sinusoids against the gait generator at brake command 1: over one settled
+    period each joint's amplitude and phase (up to the generator's common start phase)."""
+    from swimmer_ros.control.gait_generator import GaitGenerator, GaitGeneratorParams
+    from swimmer_ros.gait_optimization.braking import held_brake
+    from swimmer_ros.gaits.table import GaitTable
+    from swimmer_ros.physics.params import SwimmerParams
+    from swimmer_ros.resources import config_path
+
+    table, params = GaitTable.read_yaml(config_path("gait_table.yaml")), SwimmerParams()
+    generator = GaitGenerator(table, GaitGeneratorParams(), params)
+    generator.command(0.0, 0.0, table.brake_frequency, 0.0, brake=1.0)
+    held = held_brake(table, params)
+    samples = 64
+    t = 30.0 + np.arange(samples) / (samples * table.brake_frequency)   # followers settled
+    q = generator.joints_at(t)[:, 0]
+    # q_j = A_j sin(omega t + c + phase_j): its Fourier coefficient at omega gives A_j, c
+    mode = 2.0 / samples * (q * np.exp(-1j * held.omega * t)[:, None]).sum(axis=0)
+    assert np.allclose(np.abs(mode), held.amplitude, atol=1e-9)
+    moving = held.amplitude > 1e-6     # a joint at rest has no phase
+    c = np.exp(1j * np.angle(mode * np.exp(-1j * (held.phase - np.pi / 2))))[moving]
+    assert moving.sum() >= 5 and np.allclose(c, c[0], atol=1e-9)
 
 
 def test_efficiency_objective_matches_evaluating_the_gait_object():

@@ -12,7 +12,10 @@ through the same blend the robot will use. d_avg [m/s^2] = (v_0 - v_W) / W over
 W = ``BRAKE_WINDOW``, with v_0 the cycle-mean forward speed before t0 and v_W the mean
 forward center-of-mass velocity over the window's last ``END_AVERAGE`` seconds.
 The penalties keep the per-joint power limit of the acceleration study (eq. 5.4: P_lim is
-the robot's ``max_joint_power``, the thesis's 10 W), forbid
+the robot's ``max_joint_power``, the thesis's 10 W) over the window and over the braking
+gait's own limit cycle (P_max is the larger of the two: the speed controller may hold the
+braking gait for longer than the window, and a gait optimized on the window alone needed
+14.8 W held), forbid
 swimming backwards (v_min: the lowest forward center-of-mass velocity in the window) and
 turning (dpsi: the change of the body's mean link angle, averaged over the last period
 before t0 and over the window's last part; the head angle alone swings with the gait).
@@ -34,9 +37,11 @@ from swimmer_ros.gait_optimization.objectives import (
     power_excess,
 )
 from swimmer_ros.gait_optimization.parameterizations import Parameterization
-from swimmer_ros.gaits.families import JOINT_AMPLITUDE_RANGE, Braking
+from swimmer_ros.gaits.coefficients import GaitCoefficients
+from swimmer_ros.gaits.families import JOINT_AMPLITUDE_RANGE, Braking, joint_positions
 from swimmer_ros.gaits.table import GaitTable
 from swimmer_ros.physics.errors import SimulationError
+from swimmer_ros.physics.evaluate import STEADY_COLUMNS, steady_state
 from swimmer_ros.physics.params import SwimmerParams
 from swimmer_ros.physics.simulator import Swimmer
 from swimmer_ros.resources import config_path
@@ -48,7 +53,16 @@ HEADING_LIMIT = 0.2       # [rad]
 WARM_UP = 60.0            # [s] of the efficient gait before braking (steady to < 0.1 %)
 STEP = 0.01               # [s] RK4 step, as the in-process loop's
 MANEUVER_COLUMNS = ("decel_avg", "start_speed", "end_speed", "min_forward_velocity",
-                    "heading_change", "joint_power_peak", "power_avg", "stop_distance")
+                    "heading_change", "joint_power_peak", "power_avg", "stop_distance",
+                    "hold_power_peak")
+
+
+def held_brake(table: GaitTable, params: SwimmerParams) -> GaitCoefficients:
+    """The table's braking gait held on its own (brake command 1, the gait generator's phase
+    convention, _gait_kernel.joint_motion), as sinusoids whose limit cycle can be solved."""
+    phase = math.pi - 2.0 * math.pi * table.brake_wavenumber * joint_positions(params)
+    return GaitCoefficients(np.array(table.brake_profile), phase, np.zeros(table.n_joints),
+                            2.0 * math.pi * table.brake_frequency, 1.0)
 
 
 def with_brake(table: GaitTable, gait: Braking, params: SwimmerParams) -> GaitTable:
@@ -155,17 +169,25 @@ class BrakingObjective:
 
     def details(self, x: np.ndarray) -> list[dict]:
         start = _start(self.table, self.start_speed, self.params)
+        x = np.atleast_2d(np.asarray(x, dtype=np.float64))
         rows = []
-        for row in np.atleast_2d(np.asarray(x, dtype=np.float64)):
+        for row in x:
             try:
                 rows.append(self._one(start, row))
             except SimulationError:
                 rows.append({name: math.nan for name in MANEUVER_COLUMNS})
+        held = [held_brake(with_brake(start.table, self.space.gait(row), self.params),
+                           self.params) for row in x]
+        peaks = steady_state(held, self.params)[:, STEADY_COLUMNS.index("joint_power_peak")]
+        for row, peak in zip(rows, peaks):
+            row["hold_power_peak"] = float(peak)   # NaN (no steady state): infeasible
         return rows
 
     def fitness_from(self, rows: list[dict]) -> np.ndarray:
         decel = np.array([r["decel_avg"] for r in rows])
-        over = power_excess(np.array([r["joint_power_peak"] for r in rows]), self.robot.limits)
+        peak = np.maximum([r["joint_power_peak"] for r in rows],
+                          [r["hold_power_peak"] for r in rows])
+        over = power_excess(peak, self.robot.limits)
         back = np.maximum(-np.array([r["min_forward_velocity"] for r in rows]), 0.0)
         turn = np.maximum(np.abs([r["heading_change"] for r in rows]) - HEADING_LIMIT, 0.0)
         with np.errstate(invalid="ignore"):
