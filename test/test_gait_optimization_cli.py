@@ -1,6 +1,7 @@
 """`swimmer optimize` / `study` / `table` end to end in a temp dir: outputs, resume after an
 interrupt is bit-identical, bad input exits 2 with a clear message."""
 import json
+import re
 
 import pytest
 import yaml
@@ -112,6 +113,8 @@ def test_study_skips_finished_runs_and_builds_a_table(tmp_path, capsys):
                  "--figures", str(tmp_path / "docs" / "figures"), "--benchmark", "none.json"]) == 0
     text = report.read_text()
     assert "| acceleration gait's steady speed | 1.03 m/s |" in text
+    # which steady-state method each study's runs used (issue #11: say it in the docs)
+    assert re.search(r"\| efficiency \| 6 x 2 \| [^|]+ \| 10 \| periodic orbit \|", text), text
     for name in ("fig_3_9_algorithms_v0.30.png", "fig_4_3_parameterizations.png",
                  "fig_4_5_frequency.png", "fig_5_3_acceleration_amplitudes.png"):
         assert f"(figures/{name})" in text

@@ -74,6 +74,10 @@ def _difference(ours, thesis) -> str:
     return f"{_fmt(gap) if gap < 0 else '+' + _fmt(gap)} ({100 * gap / abs(thesis):+.0f} %)"
 
 
+_STEADY_NAMES = {"periodic": "periodic orbit", "thesis": "thesis 1 % rule"}
+"""How a study's runs found the steady state (``--steady``), as the budgets table names it."""
+
+
 class _Report:
     def __init__(self, studies: Path, figures: Path, link_prefix: str) -> None:
         self.docs = {s: study_docs(studies, s) for s in STUDIES}
@@ -114,10 +118,13 @@ class _Report:
             q = max((flat_fraction(h, 0.25) for h in histories), default=math.nan)
             half = max((flat_fraction(h, 0.5) for h in histories), default=math.nan)
             seconds = sum(d["provenance"]["compute_seconds"] for d in docs.values())
+            # a spec.json written before the periodic solver has no "steady": the thesis rule
+            steady = sorted({d["spec"].get("steady", "thesis") for d in docs.values()})
             rows.append([study, ", ".join(budgets), _THESIS_BUDGET[study], str(len(docs)),
+                         ", ".join(_STEADY_NAMES[m] for m in steady),
                          f"{100 * q:.3f} %", f"{100 * half:.3f} %", f"{seconds / 60:.1f} min"])
-        self.table(["study", "our budget", "thesis budget", "runs", "gain in last 25 %",
-                    "gain in last 50 %", "compute"], rows)
+        self.table(["study", "our budget", "thesis budget", "runs", "steady state",
+                    "gain in last 25 %", "gain in last 50 %", "compute"], rows)
         eff = self.docs["efficiency"]
         if eff:
             curves = [(n, d["history"]) for n, d in sorted(eff.items()) if d["best_fitness"] > 0]
