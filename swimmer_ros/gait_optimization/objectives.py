@@ -42,6 +42,7 @@ from swimmer_ros.gait_optimization.warm import NearestCycles
 from swimmer_ros.gaits.coefficients import GaitCoefficients
 from swimmer_ros.physics.evaluate import (
     STEADY_COLUMNS,
+    TRAJECTORY_STEPS,
     SimSettings,
     limit_cycles,
     maneuver_metrics,
@@ -176,7 +177,7 @@ class AccelerationObjective:
     """
 
     params: SwimmerParams = field(default_factory=SwimmerParams)
-    steps_per_cycle: int = SimSettings.steps_per_cycle
+    steps_per_cycle: int = TRAJECTORY_STEPS
     parameterization: str = "acceleration"
     limits: JointLimits = field(default_factory=JointLimits)
 

@@ -84,7 +84,7 @@ def make_objective(objective: str, parameterization: str, *, desired_speed: floa
         return EfficiencyObjective(parameterization, float(desired_speed), work, params, settings,
                                    limits, power=power)
     if objective == "acceleration":
-        return AccelerationObjective(params, settings.steps_per_cycle, parameterization, limits)
+        return AccelerationObjective(params, parameterization=parameterization, limits=limits)
     if objective == "braking":
         if desired_speed is None:
             raise ParameterError("the braking objective needs the speed it brakes from")

@@ -19,7 +19,7 @@ from swimmer_ros.gait_optimization.table_builder import (
     dominated_by_acceleration,
 )
 from swimmer_ros.gaits.families import gait_from_dict
-from swimmer_ros.physics.evaluate import simulate
+from swimmer_ros.physics.evaluate import TRAJECTORY_STEPS, simulate
 from swimmer_ros.physics.params import SwimmerParams
 
 _AT_LIMIT = 0.99
@@ -118,7 +118,7 @@ def like_ramp(docs: dict[str, dict]) -> dict[str, dict]:
 
 
 def joint_work_shares(doc: dict, params: SwimmerParams = SwimmerParams(),
-                      steps_per_cycle: int = 64) -> np.ndarray:
+                      steps_per_cycle: int = TRAJECTORY_STEPS) -> np.ndarray:
     """(J,) share of the absolute joint work, integral of |P_j| dt over the acceleration
     window (``MANEUVER_TIME``, from rest), done by each joint of the run's gait, head first."""
     gait = gait_from_dict(doc["gait"])

@@ -170,14 +170,10 @@ def _det3(a, b, c, d, e, f, g, h, i):
 
 
 @njit(cache=True)
-def head_accelerations(state, F, p, W):
-    """Head accelerations (ax, ay, theta_dd) for head state and joint frames F (n, 5).
-
-    Assembles the 3x3 system H u = b from the sums of every link's balances (no
-    allocation: this is the innermost call) and solves it by Cramer's rule; H is
-    a mass matrix, positive definite up to the moment-arm coupling.
-    """
-    _kinematics_and_fluid(state, F, p, W)
+def _assemble(p, W):
+    """The 3x3 system H u = b from the sums of every link's balances, for the kinematics and
+    loads in W: (h00, h01, h11, h02, h12, h20, h21, h22, b0, b1, b2), H's row 1 being
+    (h01, h11, h12). No allocation: this is the innermost call."""
     n = W.shape[0]
     length, mass, inertia, added, _ = link_arrays(p, n)
     h00 = h01 = h11 = h02 = h12 = h20 = h21 = h22 = 0.0
@@ -207,10 +203,117 @@ def head_accelerations(state, F, p, W):
         b1 += fy - (m * by + ca_ma * nb * ny)
         b2 += (W[i, _TD] + rx * fy - ry * fx - J * W[i, _AL0]
                - m * (rx * by - ry * bx) - ca_ma * nb * rn)
+    return h00, h01, h11, h02, h12, h20, h21, h22, b0, b1, b2
+
+
+@njit(cache=True)
+def _cramer(h00, h01, h11, h02, h12, h20, h21, h22, b0, b1, b2):
+    """H^-1 b by Cramer's rule; H is a mass matrix, positive definite up to the moment-arm
+    coupling."""
     det = _det3(h00, h01, h02, h01, h11, h12, h20, h21, h22)
     return (_det3(b0, h01, h02, b1, h11, h12, b2, h21, h22) / det,
             _det3(h00, b0, h02, h01, b1, h12, h20, b2, h22) / det,
             _det3(h00, h01, b0, h01, h11, b1, h20, h21, b2) / det)
+
+
+@njit(cache=True)
+def head_accelerations(state, F, p, W):
+    """Head accelerations (ax, ay, theta_dd) for head state and joint frames F (n, 5)."""
+    _kinematics_and_fluid(state, F, p, W)
+    return _cramer(*_assemble(p, W))
+
+
+@njit(cache=True)
+def _abs_moments(u, w, h):
+    """int_-h^h |v| x^k dx for k = 0, 1, 2 and v(x) = u + w x: the slopes of _strip_drag's
+    integrals (d/du int v|v| = 2 int |v|, ...), split at the zero crossing as there."""
+    full0 = 2.0 * h * u
+    full1 = 2.0 * h ** 3 * w / 3.0
+    full2 = 2.0 * h ** 3 * u / 3.0
+    if abs(u) >= abs(w) * h:
+        sign = 1.0 if u >= 0.0 else -1.0
+        return sign * full0, sign * full1, sign * full2
+    x0 = -u / w
+    a = -h
+    left0 = u * (x0 - a) + w * (x0 ** 2 - a ** 2) / 2.0
+    left1 = u * (x0 ** 2 - a ** 2) / 2.0 + w * (x0 ** 3 - a ** 3) / 3.0
+    left2 = u * (x0 ** 3 - a ** 3) / 3.0 + w * (x0 ** 4 - a ** 4) / 4.0
+    sign = 1.0 if w < 0.0 else -1.0
+    return sign * (2.0 * left0 - full0), sign * (2.0 * left1 - full1), sign * (2.0 * left2 - full2)
+
+
+@njit(cache=True)
+def head_jacobian(state, a, p, W, A):
+    """A (3, 4) = d(ax, ay, theta_dd) / d(theta, vx, vy, omega) of the head at ``state``, whose
+    kinematics W holds (head_accelerations(state, ...) was the last call on W; a its result).
+
+    H depends on the velocities not at all, so d u / d v = H^-1 d b / d v, with d b / d v summed
+    link by link (the link velocities are affine in (vx, vy, omega): d v_i / d omega = D_i,
+    d w_i / d omega = 1, and the centripetal terms of B_i are quadratic in the link rates).
+    The heading's column follows from the isotropy of the fluid: turning the swimmer and its
+    velocity by phi turns its acceleration by phi.
+    """
+    n = W.shape[0]
+    length, mass, inertia, added, diameter = link_arrays(p, n)
+    link_frame = p[P_APERP] == 1.0
+    strip = p[P_LAT] == 1.0
+    db = np.zeros((3, 3))
+    dbx = dby = 0.0   # d B_i / d omega
+    for i in range(n):
+        h = 0.5 * length[i]
+        m = mass[i]
+        lat = 0.5 * p[P_CD] * p[P_RHO] * diameter[i]
+        fric = 0.5 * p[P_RHO] * diameter[i] * length[i] * p[P_CF]
+        ca_ma = p[P_CA] * added[i]
+        ex, ey, wi = W[i, _EX], W[i, _EY], W[i, _W]
+        nx, ny = -ey, ex
+        rx, ry = W[i, _RX], W[i, _RY]
+        rn = rx * ny - ry * nx
+        if i > 0:
+            k = i - 1
+            hk = 0.5 * length[k]
+            dbx += 2.0 * (hk * W[k, _W] * W[k, _EX] + h * wi * ex)
+            dby += 2.0 * (hk * W[k, _W] * W[k, _EY] + h * wi * ey)
+        vx, vy = W[i, _VX], W[i, _VY]
+        vperp = vx * nx + vy * ny
+        vpar = vx * ex + vy * ey
+        speed = math.sqrt(vx * vx + vy * vy)
+        j0, j1, j2 = _abs_moments(vperp, wi, h)
+        for d in range(3):
+            if d == 0:
+                dvx, dvy, dw = 1.0, 0.0, 0.0
+            elif d == 1:
+                dvx, dvy, dw = 0.0, 1.0, 0.0
+            else:
+                dvx, dvy, dw = W[i, _DX], W[i, _DY], 1.0
+            dperp = dvx * nx + dvy * ny
+            dpar = dvx * ex + dvy * ey
+            if strip:
+                dfperp = -lat * 2.0 * (j0 * dperp + j1 * dw)
+            else:
+                dfperp = -lat * 4.0 * h * abs(vperp) * dperp
+            if link_frame:
+                dfperp += ca_ma * (dw * vpar + wi * dpar)
+            dfpar = 0.0
+            if speed > 0.0:
+                dfpar = -fric * (dpar * speed + vpar * (vx * dvx + vy * dvy) / speed)
+            dfx = dfperp * nx + dfpar * ex
+            dfy = dfperp * ny + dfpar * ey
+            dtd = -lat * 2.0 * (j1 * dperp + j2 * dw)
+            bx, by = (dbx, dby) if d == 2 else (0.0, 0.0)
+            nb = nx * bx + ny * by
+            db[0, d] += dfx - (m * bx + ca_ma * nb * nx)
+            db[1, d] += dfy - (m * by + ca_ma * nb * ny)
+            db[2, d] += dtd + rx * dfy - ry * dfx - m * (rx * by - ry * bx) - ca_ma * nb * rn
+    h00, h01, h11, h02, h12, h20, h21, h22, _, _, _ = _assemble(p, W)
+    for d in range(3):
+        A[0, 1 + d], A[1, 1 + d], A[2, 1 + d] = _cramer(h00, h01, h11, h02, h12, h20, h21, h22,
+                                                       db[0, d], db[1, d], db[2, d])
+    # d/dphi of u(theta + phi, R(phi) v, omega) = R(phi) u at phi = 0.
+    for r in range(3):
+        A[r, 0] = -A[r, 1] * -state[4] - A[r, 2] * state[3]
+    A[0, 0] += -a[1]
+    A[1, 0] += a[0]
 
 
 @njit(cache=True)
@@ -296,26 +399,74 @@ def loads(state, q, p, W, u, torque, rec, row):
 
 
 @njit(cache=True)
-def rk4_step(state, dt, u0, F_half, F_end, p, W):
+def _stage_tangent(Ys, K, A, state, a, p, W):
+    """The tangent of one RK4 stage: K = d k / d z for the stage state whose tangent is Ys
+    (rows theta, vx, vy, omega; one column per direction), k = (omega, u) its slope."""
+    head_jacobian(state, a, p, W, A)
+    for c in range(Ys.shape[1]):
+        K[0, c] = Ys[3, c]
+        for r in range(3):
+            K[1 + r, c] = (A[r, 0] * Ys[0, c] + A[r, 1] * Ys[1, c] + A[r, 2] * Ys[2, c]
+                           + A[r, 3] * Ys[3, c])
+
+
+# The tangent argument of rk4_step when there is none: no directions.
+NO_TANGENT = np.empty((4, 0))
+
+
+@njit(cache=True)
+def _tangent_update(Y, Ys, dY, K, weight, shift):
+    """dY += weight K; Ys = Y + shift K (the next stage's tangent)."""
+    for r in range(4):
+        for c in range(Y.shape[1]):
+            dY[r, c] += weight * K[r, c]
+            Ys[r, c] = Y[r, c] + shift * K[r, c]
+
+
+@njit(cache=True)
+def rk4_step(state, dt, u0, F_half, F_end, p, W, Y=NO_TANGENT):
     """Advance the head state (x, y, theta, vx, vy, omega) in place by one classical RK4 step.
 
     u0 are the head accelerations already solved at the step's start (reused as
-    the first stage); F_half and F_end are the joint frames at t + dt/2 and t + dt.
+    the first stage; W still holds that state's kinematics); F_half and F_end are the joint
+    frames at t + dt/2 and t + dt. Y (4, m), the derivative of (theta, vx, vy, omega) in m
+    directions, is advanced too: by the exact derivative of this step (the variational
+    equations, discretized as the step discretizes the motion), one head_jacobian a stage.
     """
+    tangent = Y.shape[1] > 0
     s = np.empty(6)
     k1 = (state[3], state[4], state[5], u0[0], u0[1], u0[2])
+    if tangent:
+        A = np.empty((3, 4))
+        Ys = np.empty_like(Y)
+        K = np.empty_like(Y)
+        dY = np.zeros_like(Y)
+        _stage_tangent(Y, K, A, state, u0, p, W)
+        _tangent_update(Y, Ys, dY, K, 1.0, 0.5 * dt)
     for c in range(6):
         s[c] = state[c] + 0.5 * dt * k1[c]
     a = head_accelerations(s, F_half, p, W)
     k2 = (s[3], s[4], s[5], a[0], a[1], a[2])
+    if tangent:
+        _stage_tangent(Ys, K, A, s, a, p, W)
+        _tangent_update(Y, Ys, dY, K, 2.0, 0.5 * dt)
     for c in range(6):
         s[c] = state[c] + 0.5 * dt * k2[c]
     a = head_accelerations(s, F_half, p, W)
     k3 = (s[3], s[4], s[5], a[0], a[1], a[2])
+    if tangent:
+        _stage_tangent(Ys, K, A, s, a, p, W)
+        _tangent_update(Y, Ys, dY, K, 2.0, dt)
     for c in range(6):
         s[c] = state[c] + dt * k3[c]
     a = head_accelerations(s, F_end, p, W)
     k4 = (s[3], s[4], s[5], a[0], a[1], a[2])
+    if tangent:
+        _stage_tangent(Ys, K, A, s, a, p, W)
+        _tangent_update(Y, Ys, dY, K, 1.0, 0.0)
+        for r in range(4):
+            for c in range(Y.shape[1]):
+                Y[r, c] += dt / 6.0 * dY[r, c]
     for c in range(6):
         state[c] += dt / 6.0 * (k1[c] + 2.0 * k2[c] + 2.0 * k3[c] + k4[c])
 
@@ -395,27 +546,61 @@ TURNING_PER_CYCLE = 1e-3
 
 
 @njit(cache=True)
+def _abs_interval(a, b, c, d):
+    """int_0^1 |f| for the cubic f through (-1, a), (0, b), (1, c), (2, d), exact across a sign
+    change of f in (0, 1): |P| has a kink where P changes sign, where the trapezoid rule is
+    only second order (on a periodic stretch of one sign the rule sums to the trapezoid's)."""
+    a1 = -a / 3.0 - b / 2.0 + c - d / 6.0
+    a2 = 0.5 * a - b + 0.5 * c
+    a3 = (d - a) / 6.0 + 0.5 * (b - c)
+    whole = b + a1 / 2.0 + a2 / 3.0 + a3 / 4.0
+    if b * c >= 0.0:
+        return abs(whole)
+    r = b / (b - c)
+    for _ in range(3):   # Newton from the linear root; the cubic is nearly linear here
+        f = b + r * (a1 + r * (a2 + r * a3))
+        df = a1 + r * (2.0 * a2 + 3.0 * r * a3)
+        if df != 0.0:
+            r = min(max(r - f / df, 0.0), 1.0)
+    left = r * (b + r * (a1 / 2.0 + r * (a2 / 3.0 + r * a3 / 4.0)))
+    return abs(left) + abs(whole - left)
+
+
+@njit(cache=True)
+def _mean_abs(values, steps):
+    """(1/T) int_0^T |P| dt over one period from P at the steps + 1 nodes (the period's two
+    ends coincide on a closed orbit: the nodes beyond them wrap around), by _abs_interval."""
+    total = 0.0
+    for k in range(steps):
+        before = values[k - 1] if k > 0 else values[steps - 1]
+        after = values[k + 2] if k + 2 <= steps else values[k + 2 - steps]
+        total += _abs_interval(before, values[k], values[k + 1], after)
+    return total / steps
+
+
+@njit(cache=True)
 def cycle_metrics(rec, jpow, steps, period, status, cycles, residual, out):
-    """STEADY_COLUMNS of one recorded period (rec, jpow over steps + 1 nodes) into out, powers
-    by the trapezoid rule over the step nodes (on a periodic integrand its errors cancel but
-    for the kinks of |P_j|: O(h^2), a few 1e-4 at 64 steps)."""
+    """STEADY_COLUMNS of one recorded period (rec, jpow over steps + 1 nodes) into out: net
+    power by the trapezoid rule over the step nodes (spectrally accurate on a smooth periodic
+    integrand), the mean |P_j| by _mean_abs (fourth order across the kinks of |P_j| too: the
+    trapezoid rule's error there was a few 1e-4 at 64 steps, 2e-3 at worst)."""
     nj = jpow.shape[1]
     dx = rec[steps, R_COMX] - rec[0, R_COMX]
     dy = rec[steps, R_COMY] - rec[0, R_COMY]
     dist = math.sqrt(dx * dx + dy * dy)
     speed = dist / period
-    p_abs = 0.0
     p_net = 0.0
-    p_total = 0.0   # |sum_j P_j|: the sensitivity study's labelled experiment, not eq. 2.27
     peak = 0.0
     for k in range(steps):
         p_net += 0.5 * (rec[k, R_PJ] + rec[k + 1, R_PJ])
-        p_total += 0.5 * (abs(rec[k, R_PJ]) + abs(rec[k + 1, R_PJ]))
         for j in range(nj):
-            p_abs += 0.5 * (abs(jpow[k, j]) + abs(jpow[k + 1, j]))
             peak = max(peak, abs(jpow[k, j]))
-    p_abs /= steps
     p_net /= steps
+    p_abs = 0.0
+    for j in range(nj):
+        p_abs += _mean_abs(jpow[:, j], steps)
+    # |sum_j P_j|: the sensitivity study's labelled experiment, not eq. 2.27
+    p_total = _mean_abs(rec[:, R_PJ], steps)
     # Tail-tip excursion across the mean swimming direction over the cycle.
     ux, uy = (dx / dist, dy / dist) if dist > 0.0 else (math.cos(rec[0, R_TH]), math.sin(rec[0, R_TH]))
     lo = 1e300
@@ -442,7 +627,7 @@ def cycle_metrics(rec, jpow, steps, period, status, cycles, residual, out):
     out[11] = cycles
     out[12] = status
     out[13] = residual
-    out[14] = p_total / steps
+    out[14] = p_total
 
 
 @njit(cache=True)

@@ -4,17 +4,17 @@ The fluid is still and unbounded, so the dynamics do not change under a rigid mo
 whole swimmer: position and heading are cyclic. Once the start ramp is over the gait is
 T-periodic, so the head-link velocity in the head frame, z = (u, v, omega) at phase 0, fully
 determines the next period, and the limit cycle is a fixed point z* = P(z*) of the period map
-P: R^3 -> R^3. It is found by Newton's method on G(z) = P(z) - z with a forward-difference
-Jacobian (three extra periods, or none when a warm start supplies one), updated by Broyden's
-rule after every step. Since the limit cycle does not depend on how the swimmer got there,
-the ramp is not integrated at all: every period starts at phase 0 with the gait at full
-amplitude.
+P: R^3 -> R^3. It is found by Newton's method on G(z) = P(z) - z, its Jacobian from the
+monodromy dP/dz (the variational equations integrated along one period with the same RK4
+steps: exact for the discrete map, at TANGENT_COST periods) and updated by Broyden's rule after
+every step. Since the limit cycle does not depend on how the swimmer got there, the ramp is
+not integrated at all: every period starts at phase 0 with the gait at full amplitude.
 
-Cold, the orbit is first found roughly with a few steps per period (from rest in the head
-frame: two plain iterations z <- P(z), the Jacobian, Newton-Broyden), then polished at the full
-step count from there. A warm start (a nearby gait's z* and monodromy dP/dz, for instance the
-same particle's at the previous iteration of an optimizer) goes straight to the full step
-count and typically needs one to three periods.
+Cold, the orbit is first found with a few steps per period (from rest in the head frame: two
+plain iterations z <- P(z), the second with the tangent, then Newton-Broyden to COARSE_TOL),
+then polished at the full step count from there with that Jacobian. A warm start (a nearby
+gait's z* and monodromy, for instance the same particle's at the previous iteration of an
+optimizer) goes straight to the full step count and typically needs one to three periods.
 """
 from __future__ import annotations
 
@@ -43,13 +43,19 @@ from swimmer_ros.physics._kernel import (
     rk4_step,
 )
 
+NO_MONODROMY = np.empty((3, 0))   # _period_map's M when none is wanted
+
 # Layout of one row of the limit-cycle array: z* (3) then the monodromy dP/dz row by row (9).
 N_CYCLE = 12
-_FD_STEP = 1e-6      # relative forward-difference step of the Jacobian
 _VELOCITY_FLOOR = 1e-6   # [m/s] scale floor of the residual, for gaits that barely move
 PRE_ITERATIONS = 2       # plain iterations before a cold Jacobian, see _broyden
 MAX_HALVINGS = 3
-COARSE_TOL = 1e-2        # the coarse level only has to land within the fine level's reach
+# The coarse level closes well inside its gap to the fine level's orbit (~5e-3 on random gaits,
+# a few 1e-4 near an optimizer's optimum): a coarse step costs coarse/steps of a fine one.
+COARSE_TOL = 1e-4
+# Cost of a period with the tangent (three directions, a head_jacobian every stage) in plain
+# periods, measured by benchmarks/physics_bench.py: how the cycles column counts it.
+TANGENT_COST = 2.7
 
 
 @njit(cache=True)
@@ -72,11 +78,13 @@ def _gait_table(amp, phase, offset, omega, dt, steps):
 
 
 @njit(cache=True)
-def _period_map(z, frames, rates, dt, p, W, g, record, rec, jpow):
+def _period_map(z, frames, rates, dt, p, W, g, record, rec, jpow, M=NO_MONODROMY):
     """g = P(z) - z: one period from head-frame velocity z at phase 0. False if it diverged.
 
     With ``record`` the joint powers and the STEADY_COLUMNS inputs of every node go to rec
     (steps + 1, N_REC) and jpow (steps + 1, n - 1), at one extra right-hand side per period.
+    With M (3, 3) (not NO_MONODROMY), also the monodromy M = dP/dz, exact for the discrete
+    map: the variational equations ride along the same RK4 steps (rk4_step's tangent).
     """
     steps = rates.shape[0] - 1
     nj = rates.shape[1]
@@ -85,6 +93,9 @@ def _period_map(z, frames, rates, dt, p, W, g, record, rec, jpow):
     u0 = np.empty(3)
     q = np.zeros((3, nj))
     torque = np.empty(nj)
+    Y = np.zeros((4, M.shape[1]))   # d(theta, vx, vy, omega)/dz; z: world velocity at theta 0
+    for c in range(M.shape[1]):
+        Y[1 + c, c] = 1.0
     for k in range(steps + 1):
         if k == steps and not record:
             break
@@ -95,12 +106,19 @@ def _period_map(z, frames, rates, dt, p, W, g, record, rec, jpow):
             for j in range(nj):
                 jpow[k, j] = -torque[j] * rates[k, j]
         if k < steps:
-            rk4_step(state, dt, u0, frames[2 * k + 1], frames[2 * k + 2], p, W)
+            rk4_step(state, dt, u0, frames[2 * k + 1], frames[2 * k + 2], p, W, Y)
     c = math.cos(state[2])
     s = math.sin(state[2])
-    g[0] = c * state[3] + s * state[4] - z[0]
-    g[1] = -s * state[3] + c * state[4] - z[1]
+    p0 = c * state[3] + s * state[4]
+    p1 = -s * state[3] + c * state[4]
+    g[0] = p0 - z[0]
+    g[1] = p1 - z[1]
     g[2] = state[5] - z[2]
+    if M.shape[1] > 0:
+        for col in range(3):   # P = R(-theta) v: the rotation's derivative adds the theta row
+            M[0, col] = c * Y[1, col] + s * Y[2, col] + p1 * Y[0, col]
+            M[1, col] = -s * Y[1, col] + c * Y[2, col] - p0 * Y[0, col]
+            M[2, col] = Y[3, col]
     for i in range(3):
         if not math.isfinite(g[i]):
             return False
@@ -145,53 +163,44 @@ def _solve3(J, g, step):
 
 
 @njit(cache=True)
-def _fd_jacobian(z, g, frames, rates, dt, p, W, J, rec, jpow):
-    """J = dG/dz by forward differences (three periods); False if a perturbed period diverged."""
-    link = p[P_L]
-    zp = np.empty(3)
-    gp = np.empty(3)
-    scale = max(abs(z[0]), abs(z[1]), link * abs(z[2]), 1e-3)
-    for c in range(3):
-        h = _FD_STEP * scale / (link if c == 2 else 1.0)
-        zp[:] = z
-        zp[c] += h
-        if not _period_map(zp, frames, rates, dt, p, W, gp, False, rec, jpow):
-            return False
-        for r in range(3):
-            J[r, c] = (gp[r] - g[r]) / h
-    return True
-
-
-@njit(cache=True)
 def _broyden(z, J, frames, rates, dt, p, W, tol, max_evals, record, rec, jpow):
     """Newton-Broyden iteration on G(z) = P(z) - z from z with Jacobian J (both updated in
-    place); a forward-difference J first if J[0, 0] is NaN. Stops when the cycle-to-cycle change
-    |G(z)| relative to z is <= tol. With ``record`` the last period integrated (the one from the
-    returned z) is in rec/jpow. Returns (status, residual, periods integrated)."""
+    place); if J[0, 0] is NaN, J comes first from the tangent of a period. Stops when the
+    cycle-to-cycle change |G(z)| relative to z is <= tol. With ``record`` the last period
+    integrated (the one from the returned z) is in rec/jpow. Returns (status, residual, cost
+    in periods, a period with the tangent counted as TANGENT_COST)."""
     link = p[P_L]
     g = np.empty(3)
     step = np.empty(3)
     z_new = np.empty(3)
     g_new = np.empty(3)
-    if not _period_map(z, frames, rates, dt, p, W, g, record, rec, jpow):
-        return STATUS_DIVERGED, math.inf, 1
-    evals = 1
-    residual = _relative(g, z, link)
-    if math.isnan(J[0, 0]):
-        # From a poor guess (rest, where the quadratic drag has no slope) a few plain
-        # iterations z <- P(z) bring z near the orbit, where the Jacobian is worth taking.
-        for _ in range(PRE_ITERATIONS):
+    M = np.empty((3, 3))
+    plain = np.empty((3, 0))
+    cold = math.isnan(J[0, 0])
+    evals = 0.0
+    residual = math.inf
+    # From a poor guess (rest, where the quadratic drag has no slope) a few plain iterations
+    # z <- P(z) bring z near the orbit, where the Jacobian is worth taking: the last of them
+    # carries the tangent.
+    for it in range((PRE_ITERATIONS if cold else 0) + 1):
+        if it > 0:
             if residual <= tol:
                 break
             z += g
-            evals += 1
-            if not _period_map(z, frames, rates, dt, p, W, g, record, rec, jpow):
-                return STATUS_DIVERGED, math.inf, evals
-            residual = _relative(g, z, link)
-    if math.isnan(J[0, 0]) and (residual > tol or not record):
-        if not _fd_jacobian(z, g, frames, rates, dt, p, W, J, rec, jpow):
-            return STATUS_DIVERGED, math.inf, evals + 3
-        evals += 3
+        tangent = cold and it == PRE_ITERATIONS
+        ok = _period_map(z, frames, rates, dt, p, W, g, record, rec, jpow,
+                         M if tangent else plain)
+        evals += TANGENT_COST if tangent else 1.0
+        if not ok:
+            return STATUS_DIVERGED, math.inf, evals
+        if tangent:
+            J[:, :] = M - np.eye(3)
+        residual = _relative(g, z, link)
+    if math.isnan(J[0, 0]) and not record:   # closed early: the next level needs J
+        if not _period_map(z, frames, rates, dt, p, W, g, record, rec, jpow, M):
+            return STATUS_DIVERGED, math.inf, evals + TANGENT_COST
+        evals += TANGENT_COST
+        J[:, :] = M - np.eye(3)
     while residual > tol:
         if evals >= max_evals:
             return STATUS_NOT_CONVERGED, residual, evals
@@ -201,7 +210,7 @@ def _broyden(z, J, frames, rates, dt, p, W, tol, max_evals, record, rec, jpow):
         # the gait is called divergent.
         for _ in range(MAX_HALVINGS + 1):
             z_new[:] = z + step
-            evals += 1
+            evals += 1.0
             ok = _period_map(z_new, frames, rates, dt, p, W, g_new, record, rec, jpow)
             if ok:
                 break
@@ -225,9 +234,9 @@ def _broyden(z, J, frames, rates, dt, p, W, tol, max_evals, record, rec, jpow):
 @njit(cache=True)
 def _solve_cold(amp, phase, offset, omega, p, steps, coarse, tol, max_periods, z, J, W, rec,
                 jpow):
-    """From rest in the head frame: the orbit roughly (to COARSE_TOL, forward-difference
-    Jacobian included) with ``coarse`` steps per period, then to ``tol`` with ``steps``.
-    Returns (status, residual, periods in periods of ``steps``)."""
+    """From rest in the head frame: the orbit with ``coarse`` steps per period (to COARSE_TOL,
+    its Jacobian included), then to ``tol`` with ``steps``. Returns (status, residual, cost
+    in periods of ``steps``)."""
     period = 2.0 * math.pi / omega
     z[:] = 0.0
     J[:, :] = math.nan

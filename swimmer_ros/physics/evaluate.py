@@ -42,6 +42,9 @@ STEADY_COLUMNS = _kernel.STEADY_COLUMNS
 STATUS_NAMES = _kernel.STATUS_NAMES
 STEADY_MODES = ("periodic", "thesis")
 N_CYCLE = _periodic.N_CYCLE
+# RK4 steps per period of a recorded run from rest (trajectories, maneuvers): not a periodic
+# orbit, so the steady state's step count (SimSettings) and its accuracy table do not apply.
+TRAJECTORY_STEPS = 64
 
 
 @dataclass(frozen=True)
@@ -58,7 +61,7 @@ class SimSettings:
     max_cycles: give up after this many periods (the result then has converged = False).
     """
 
-    steps_per_cycle: int = 64
+    steps_per_cycle: int = 48
     tol: float = 0.01
     max_cycles: int = 120
     steady: str = "periodic"
@@ -230,7 +233,8 @@ class Trajectory:
 
 
 def simulate(gaits: Sequence[Gait | GaitCoefficients], duration: float,
-             params: SwimmerParams = SwimmerParams(), steps_per_cycle: int = 64) -> list[Trajectory]:
+             params: SwimmerParams = SwimmerParams(),
+             steps_per_cycle: int = TRAJECTORY_STEPS) -> list[Trajectory]:
     """Record each gait from rest for ``duration`` [s] with steps of T/steps_per_cycle
     (all gaits of one call must share the period), in one parallel compiled call."""
     coefs = _coefficients(gaits, params)
