@@ -2,21 +2,24 @@
 spline-A gait, one speed), its wall time and evaluations per second, and the best fitness
 PSO, GA and CMA-ES reach per evaluation budget on the same problem; and, side by side in the
 same run, PSO with each steady-state solver: the thesis's 1 % rule, the periodic orbit cold
-(the default), the periodic orbit cold at its previous defaults (closed to 1e-8 after a
-16-step pass), and the periodic orbit warm-started from the previous iteration's cycles.
+(the default), the periodic solver before the monodromy Jacobian ("today",
+baseline_solver.py: forward-difference Jacobian, 64 steps), and the periodic orbit
+warm-started from the previous iteration's cycles.
 
     .venv/bin/python benchmarks/optim_bench.py [--speed 0.5] [--population 200]
-        [--iterations 600] [--algorithms pso,ga,cmaes] [--solvers thesis,periodic,previous,warm]
+        [--iterations 600] [--algorithms pso,ga,cmaes] [--solvers thesis,periodic,today,warm]
         [--out benchmarks/results/optim.json]
 
 Prints a summary and writes JSON. The thesis took 10-15 hours per run; the target here is
 under 25 s for one PSO run, measured by the default (full) command: the ``pso periodic`` row.
 The machine's load average is recorded, since other work shares the cores. Every optimum is
-re-scored on the limit cycle (periodic, cold), so the solvers' optima compare on one footing.
+re-scored on the limit cycle (periodic, cold, today's default solver), so the solvers' optima
+compare on one footing. Periods are counted in periods of 64 steps.
 """
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import os
 import platform
@@ -25,20 +28,20 @@ from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
-from physics_bench import PREVIOUS  # the script's own directory is on sys.path
+from baseline_solver import BASELINE_SETTINGS, baseline  # the script's own directory is on sys.path
 
 from swimmer_ros import __version__
 from swimmer_ros.gait_optimization.runs import RunSpec
 from swimmer_ros.gait_optimization.studies import EFFICIENCY_SPEEDS
 from swimmer_ros.optimizers import run
-from swimmer_ros.physics.evaluate import STEADY_COLUMNS, SimSettings
+from swimmer_ros.physics.evaluate import STEADY_COLUMNS
 
 BUDGET_FRACTIONS = (0.05, 0.1, 0.25, 0.5, 0.75, 1.0)
 _CYCLES = STEADY_COLUMNS.index("cycles")
 TARGET_SECONDS = 25.0
-# name: (RunSpec.steady, warm start, settings other than the defaults)
-SOLVERS = {"thesis": ("thesis", False, None), "periodic": ("periodic", False, None),
-           "previous": ("periodic", False, PREVIOUS), "warm": ("periodic", True, None)}
+# name: (RunSpec.steady, warm start, the baseline solver)
+SOLVERS = {"thesis": ("thesis", False, False), "periodic": ("periodic", False, False),
+           "today": ("periodic", False, True), "warm": ("periodic", True, False)}
 
 
 class _Counted:
@@ -50,31 +53,32 @@ class _Counted:
 
     def __call__(self, x: np.ndarray) -> np.ndarray:
         rows = self.objective.details(x)
-        self.periods += float(rows[:, _CYCLES].sum())
+        self.periods += float(rows[:, _CYCLES].sum()) * self.objective.settings.steps_per_cycle / 64
         return self.objective.fitness_from(rows)
 
 
-def _one(spec: RunSpec, warm: bool = False, settings: SimSettings | None = None) -> dict:
+def _one(spec: RunSpec, warm: bool = False, today: bool = False) -> dict:
     objective = spec.objective_fn()
-    if warm or settings is not None:
-        objective = replace(objective, warm_start=warm, settings=settings or objective.settings)
+    if warm or today:
+        objective = replace(objective, warm_start=warm,
+                            settings=BASELINE_SETTINGS if today else objective.settings)
     optimizer = spec.optimizer()
-    objective(optimizer.ask()[:2])   # compile/load the kernel outside the timing
-    counted = _Counted(objective)
-    start, cpu_start = time.perf_counter(), time.process_time()
-    result = run(optimizer, counted, spec.iterations)
-    seconds, cpu_seconds = time.perf_counter() - start, time.process_time() - cpu_start
+    with baseline() if today else contextlib.nullcontext():
+        objective(optimizer.ask()[:2])   # compile/load the kernel outside the timing
+        counted = _Counted(objective)
+        start, cpu_start = time.perf_counter(), time.process_time()
+        result = run(optimizer, counted, spec.iterations)
+        seconds, cpu_seconds = time.perf_counter() - start, time.process_time() - cpu_start
+        steady = objective.details(result.best_x[None, :])[0]
     best = np.asarray(result.history.best_so_far)
     evals = np.asarray(result.history.evaluations)
     per_budget = {}
     for fraction in BUDGET_FRACTIONS:
         k = int(np.searchsorted(evals, fraction * evals[-1]))
         per_budget[str(int(evals[min(k, evals.size - 1)]))] = float(best[min(k, best.size - 1)])
-    steady = objective.details(result.best_x[None, :])[0]
     on_orbit = replace(spec, steady="periodic").objective_fn()
     return {"algorithm": spec.algorithm, "steady": spec.steady, "warm_start": warm,
-            "settings": None if settings is None else {"orbit_tol": settings.orbit_tol,
-                                                       "coarse_steps": settings.coarse_steps},
+            "solver": "today (baseline_solver.py)" if today else "default",
             "fitness_on_limit_cycle": float(on_orbit(result.best_x[None, :])[0]),
             "seconds": seconds, "cpu_seconds": cpu_seconds, "evaluations": result.evaluations,
             "periods_per_evaluation": counted.periods / result.evaluations,
@@ -89,22 +93,22 @@ def main() -> int:
     p.add_argument("--population", type=int, default=200)
     p.add_argument("--iterations", type=int, default=600)
     p.add_argument("--algorithms", default="pso,ga,cmaes")
-    p.add_argument("--solvers", default="thesis,periodic,previous,warm",
+    p.add_argument("--solvers", default="thesis,periodic,today,warm",
                    help="PSO runs with these steady-state solvers: " + ", ".join(SOLVERS))
     p.add_argument("--seed", type=int, default=1)
     p.add_argument("--out", default=str(Path(__file__).parent / "results" / "optim.json"))
     args = p.parse_args()
     load_before = os.getloadavg()
     runs = []
-    jobs = [(a, "periodic", False, None) for a in args.algorithms.split(",") if a]
+    jobs = [(a, "periodic", False, False) for a in args.algorithms.split(",") if a]
     jobs += [("pso", *SOLVERS[s]) for s in args.solvers.split(",") if s
              and ("pso", *SOLVERS[s]) not in jobs]
-    for algorithm, steady, warm, settings in jobs:
+    for algorithm, steady, warm, today in jobs:
         spec = RunSpec("efficiency", "spline-a", algorithm, args.speed, "absolute",
                        args.population, args.iterations, args.seed, steady)
-        row = _one(spec, warm, settings)
+        row = _one(spec, warm, today)
         runs.append(row)
-        label = f"{algorithm} {steady}{' warm' if warm else ''}{' previous' if settings else ''}"
+        label = f"{algorithm} {steady}{' warm' if warm else ''}{' today' if today else ''}"
         print(f"{label:22s} {row['seconds']:7.1f} s ({row['cpu_seconds']:.0f} s CPU, "
               f"{row['periods_per_evaluation']:.2f} periods an evaluation)  "
               f"{row['evaluations_per_second']:7.0f} evals/s  "
@@ -116,7 +120,7 @@ def main() -> int:
     print("  evaluations " + " ".join(f"{b:>10s}" for b in budgets))
     for row in runs:
         label = (f"{row['algorithm']} {row['steady'][:4]}{' warm' if row['warm_start'] else ''}"
-                 f"{' prev' if row['settings'] else ''}")
+                 f"{' today' if row['solver'] != 'default' else ''}")
         print(f"  {label:13s} " + " ".join(
             f"{v:10.5g}" for v in row["best_fitness_per_evaluations"].values()))
     doc = {"benchmark": "optim", "problem": {"objective": "efficiency", "parameterization": "spline-a",

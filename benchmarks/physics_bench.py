@@ -1,8 +1,9 @@
 """Physics benchmark: steady-state gait evaluations per second, side by side with the thesis's
 literal method (the 6n-3 system at every step, adaptive RK45), for both ways to the steady
 state: the periodic-orbit solver (cold, and warm-started from a nearby gait as within an
-optimization run; and cold at the previous defaults, orbit closed to 1e-8 after a 16-step
-pass, for comparison) and the thesis's 1 % rule from rest.
+optimization run; cold at 64 steps; and, for comparison, the solver before the monodromy
+Jacobian, "today" in the results: benchmarks/baseline_solver.py) and the thesis's 1 % rule
+from rest.
 
     .venv/bin/python benchmarks/physics_bench.py [--gaits 2000] [--out benchmarks/results/physics.json]
     .venv/bin/python benchmarks/physics_bench.py --quick     # 200 gaits, 2 literal: a smoke run
@@ -12,8 +13,10 @@ its own file and says so. Everything is measured in one run on the same random s
 so the ratios are fair on a noisy machine. A batch's cost is its marginal cost per gait,
 (t(N) - t(N/10)) / (0.9 N), each time the best of a few rounds that take every solver in
 turn, so fixed per-call costs do not flatter or hurt and a burst of load hits all of them.
-Periods per gait (integrated periods of 64 steps) are the machine-independent figure.
-Accuracy is judged against the literal method's own converged limit cycle (reference.py).
+Periods per gait (in periods of 64 steps: the cycles column times steps/64, a period with
+the tangent counted as TANGENT_COST, itself measured here) are the machine-independent figure.
+Accuracy is judged against the literal method's own converged limit cycle (reference.py), and
+how far the default moves each metric from today's solver over all the gaits is tabulated.
 """
 from __future__ import annotations
 
@@ -26,17 +29,56 @@ from pathlib import Path
 
 import numba
 import numpy as np
+from baseline_solver import BASELINE_COMMIT, BASELINE_SETTINGS, baseline  # the script's directory
 
 from swimmer_ros import __version__
 from swimmer_ros.gaits import SplineA
+from swimmer_ros.physics import _kernel, _periodic
 from swimmer_ros.physics.evaluate import STEADY_COLUMNS, SimSettings, limit_cycles
 from swimmer_ros.physics.params import SwimmerParams
 from swimmer_ros.physics.reference import limit_cycle_reference, steady_state_reference
 
 TARGETS = {"speedup": 3000, "speed_rel_diff": 1e-3, "power_rel_diff": 5e-3}
-# The solver's defaults before this benchmark's last change, timed beside the current ones.
-PREVIOUS = SimSettings(orbit_tol=1e-8, coarse_steps=16)
 _CYCLES = STEADY_COLUMNS.index("cycles")
+MOVING = 0.05   # [m/s] a slower crawl's relative speed is a small difference, reported apart
+_MOVED = ("speed", "power_abs", "power_net", "te_abs", "te_net")
+
+
+def _periods(rows: np.ndarray, settings: SimSettings) -> float:
+    """Mean cost a gait in periods of 64 steps."""
+    return float(rows[:, _CYCLES].mean() * settings.steps_per_cycle / 64)
+
+
+def _tangent_cost(coefs: list, params: SwimmerParams, steps: int, repeats: int = 200) -> float:
+    """Wall time of a period with the tangent over a plain one (the same gaits, interleaved)."""
+    p = params.as_kernel_array()
+    spent = np.zeros(2)
+    for c in coefs:
+        dt = c.period / steps
+        frames, rates = _periodic._gait_table(c.amplitude, c.phase, c.offset, c.omega, dt, steps)
+        W = np.empty((c.n_joints + 1, _kernel.N_WORK))
+        rec = np.empty((steps + 1, _kernel.N_REC))
+        jpow = np.empty((steps + 1, c.n_joints))
+        z, g = np.array([0.3, 0.0, 0.3]), np.empty(3)
+        for i, M in enumerate((_periodic.NO_MONODROMY, np.empty((3, 3)))):
+            _periodic._period_map(z, frames, rates, dt, p, W, g, False, rec, jpow, M)
+            t0 = time.perf_counter()
+            for _ in range(repeats):
+                _periodic._period_map(z, frames, rates, dt, p, W, g, False, rec, jpow, M)
+            spent[i] += time.perf_counter() - t0
+    return float(spent[1] / spent[0])
+
+
+def _moved(rows: np.ndarray, before: np.ndarray, moving: np.ndarray) -> dict:
+    """How far each metric moved from ``before``, relative: median, 99th percentile, worst, of
+    every gait and of those faster than MOVING."""
+    out = {}
+    for name in _MOVED:
+        i = STEADY_COLUMNS.index(name)
+        d = np.abs(rows[:, i] / before[:, i] - 1)
+        out[name] = {"median": float(np.median(d)), "p99": float(np.quantile(d, 0.99)),
+                     "max": float(d.max()), "max_moving": float(d[moving].max())}
+    return out
 
 
 def _gaits(n: int, seed: int) -> list[SplineA]:
@@ -91,31 +133,45 @@ def main() -> None:
     args.out = args.out or f"benchmarks/results/physics{'_quick' if args.quick else ''}.json"
 
     params = SwimmerParams()
-    modes = {"periodic": SimSettings(), "previous": PREVIOUS,
+    modes = {"periodic": SimSettings(), "periodic_64": SimSettings(steps_per_cycle=64),
              "thesis": SimSettings(steady="thesis")}
     gaits = _gaits(args.gaits, args.seed)
     coefs = [g.coefficients(params) for g in gaits]
     moved = [g.coefficients(params) for g in _neighbours(gaits, args.seed)]
     for settings in modes.values():
         limit_cycles(coefs[:2], params, settings)          # compile outside the timings
+    with baseline():
+        limit_cycles(coefs[:2], params, BASELINE_SETTINGS)
     load_before = os.getloadavg()
+    tangent_cost = _tangent_cost(coefs[:20], params, modes["periodic"].steps_per_cycle)
+
+    def today(k: int, gaits: list = coefs, start: np.ndarray | None = None):
+        with baseline():
+            return limit_cycles(gaits[:k], params, BASELINE_SETTINGS,
+                                None if start is None else start[:k])
 
     rows, cycles = limit_cycles(coefs, params, modes["periodic"])
-    previous_rows = limit_cycles(coefs, params, modes["previous"])[0]
+    rows_64 = limit_cycles(coefs, params, modes["periodic_64"])[0]
+    today_rows, today_cycles = today(len(coefs))
     thesis_rows = limit_cycles(coefs, params, modes["thesis"])[0]
     warm_rows = limit_cycles(moved, params, modes["periodic"], cycles)[0]
+    today_warm_rows = today(len(coefs), moved, today_cycles)[0]
     cost, cpu_cost = _marginal({
         "periodic_cold": lambda k: limit_cycles(coefs[:k], params, modes["periodic"]),
         "periodic_warm": lambda k: limit_cycles(moved[:k], params, modes["periodic"], cycles[:k]),
-        "periodic_previous_cold": lambda k: limit_cycles(coefs[:k], params, modes["previous"]),
+        "periodic_cold_64_steps": lambda k: limit_cycles(coefs[:k], params,
+                                                         modes["periodic_64"]),
+        "today_cold": today,
+        "today_warm": lambda k: today(k, moved, today_cycles),
         "thesis": lambda k: limit_cycles(coefs[:k], params, modes["thesis"]),
     }, len(coefs))
-    periods = {"periodic_cold": float(rows[:, _CYCLES].mean()),
-               "periodic_warm": float(warm_rows[:, _CYCLES].mean()),
-               "periodic_previous_cold": float(previous_rows[:, _CYCLES].mean()),
-               "thesis": float(thesis_rows[:, _CYCLES].mean())}
-    closure = np.abs(rows[:, :3] / previous_rows[:, :3] - 1)
-    moving = previous_rows[:, 0] > 0.05     # a crawl's relative speed difference is larger
+    periods = {"periodic_cold": _periods(rows, modes["periodic"]),
+               "periodic_warm": _periods(warm_rows, modes["periodic"]),
+               "periodic_cold_64_steps": _periods(rows_64, modes["periodic_64"]),
+               "today_cold": _periods(today_rows, BASELINE_SETTINGS),
+               "today_warm": _periods(today_warm_rows, BASELINE_SETTINGS),
+               "thesis": _periods(thesis_rows, modes["thesis"])}
+    moving = today_rows[:, 0] > MOVING
 
     base = []
     for g, c, row, cycle, thesis in zip(gaits, coefs, rows, cycles, thesis_rows):
@@ -147,21 +203,25 @@ def main() -> None:
         "settings": {"steps_per_cycle": modes["periodic"].steps_per_cycle,
                      "coarse_steps": modes["periodic"].coarse_steps,
                      "orbit_tol": modes["periodic"].orbit_tol, "thesis_tol": modes["thesis"].tol,
-                     "previous": {"coarse_steps": PREVIOUS.coarse_steps,
-                                  "orbit_tol": PREVIOUS.orbit_tol}},
+                     "coarse_tol": _periodic.COARSE_TOL,
+                     "today": {"commit": BASELINE_COMMIT,
+                               "steps_per_cycle": BASELINE_SETTINGS.steps_per_cycle,
+                               "jacobian": "forward differences of the coarse period map",
+                               "coarse_tol": 1e-2, "power_abs": "trapezoid rule"}},
+        "tangent_cost": {"assumed": _periodic.TANGENT_COST, "measured": tangent_cost},
         "gaits": len(coefs),
         "ms_per_gait": {k: 1e3 * v for k, v in cost.items()},
         "cpu_ms_per_gait": {k: 1e3 * v for k, v in cpu_cost.items()},
-        "periods_per_gait": periods,
+        "periods_per_gait_of_64_steps": periods,
         "status_counts": {k: np.bincount(r[:, STEADY_COLUMNS.index("status")].astype(int),
                                          minlength=4).tolist()
                           for k, r in (("periodic_cold", rows), ("periodic_warm", warm_rows),
-                                       ("periodic_previous_cold", previous_rows),
-                                       ("thesis", thesis_rows))},
-        "periodic_vs_previous_max_rel_diff": dict(zip(("speed", "power_abs", "power_net"),
-                                                      closure.max(axis=0).tolist())),
-        "periodic_vs_previous_max_rel_diff_moving": dict(zip(
-            ("speed", "power_abs", "power_net"), closure[moving].max(axis=0).tolist())),
+                                       ("periodic_cold_64_steps", rows_64),
+                                       ("today_cold", today_rows), ("thesis", thesis_rows))},
+        "moved_from_today": {"moving_means_faster_than_m_s": MOVING,
+                             "gaits_moving": int(moving.sum()),
+                             "default": _moved(rows, today_rows, moving),
+                             "at_64_steps": _moved(rows_64, today_rows, moving)},
         "thesis_rule_speed_vs_orbit": {"mean": float(thesis_gap.mean()),
                                        "min": float(thesis_gap.min())},
         "baseline": {"method": "6n-3 system + scipy RK45 rtol 1e-6 atol 1e-9, thesis 1 % rule",
@@ -188,10 +248,13 @@ def main() -> None:
           f"{result['max_power_abs_rel_diff']:.2e}, power_net {result['max_power_net_rel_diff']:.2e} "
           f"(targets {TARGETS['speed_rel_diff']:g} / {TARGETS['power_rel_diff']:g})")
     print(f"thesis rule vs the orbit, speed: mean {thesis_gap.mean():+.2%}, worst {thesis_gap.min():+.2%}")
-    print("periodic vs the previous defaults' orbit, largest difference: " + ", ".join(
-        f"{k} {v:.1e}" for k, v in result["periodic_vs_previous_max_rel_diff"].items())
-          + "; gaits faster than 0.05 m/s: " + ", ".join(
-        f"{k} {v:.1e}" for k, v in result["periodic_vs_previous_max_rel_diff_moving"].items()))
+    for label, table in result["moved_from_today"].items():
+        if isinstance(table, dict):
+            print(f"moved from today's solver ({label}): " + "; ".join(
+                f"{k} median {v['median']:.1e} p99 {v['p99']:.1e} worst {v['max']:.1e} "
+                f"(> {MOVING} m/s {v['max_moving']:.1e})" for k, v in table.items()))
+    print(f"a period with the tangent costs {tangent_cost:.2f} plain ones "
+          f"(counted as {_periodic.TANGENT_COST})")
     verdict = "met" if result["speedup_vs_literal"]["periodic_cold"] >= TARGETS["speedup"] else "missed"
     print(f"target >= {TARGETS['speedup']}x (cold, the default): {verdict}"
           + (" (quick run: not the target's methodology)" if args.quick else ""))
