@@ -24,7 +24,7 @@ SLOW = Exponential(period=2.0, amplitude=0.002, exponent=5.0, wavelength=1.3)
 SPLINE = SplineA(nodes=(0.12, 0.01, 0.02, 0.15, 0.48), wavelength=1.28, period=1.0)
 
 
-def _cycle_speeds(gait, z, periods, steps=64):
+def _cycle_speeds(gait, z, periods, steps=SimSettings().steps_per_cycle):
     """Cycle-mean speeds of ``periods`` periods from head-frame velocity z at phase 0."""
     c = gait.coefficients(PARAMS)
     n = periods * steps
@@ -76,16 +76,18 @@ def test_the_thesis_rule_approaches_the_limit_cycle_from_below():
 @pytest.mark.parametrize("gait", [SLOW, SPLINE])
 def test_integration_error_against_the_literal_limit_cycle(gait):
     """The literal method (6n-3 system, RK45 at rtol 1e-8), iterated period after period to
-    its own limit cycle, against the kernel's at 16, 32 and the default 64 steps."""
+    its own limit cycle, against the kernel's at 16, 32 and the default 48 steps (the
+    accuracy targets: 0.1 % in speed, 0.5 % in power; benchmarks/steps_bench.py for many
+    gaits)."""
     z = limit_cycles([gait], PARAMS)[1][0, :3]
     ref = reference.limit_cycle_reference(gait.coefficients(PARAMS), PARAMS, start=z)
     assert ref["converged"]
     err = {}
-    for steps in (16, 32, 64):
+    for steps in (16, 32, 48):
         row = steady_state([gait], PARAMS, SimSettings(steps_per_cycle=steps, coarse_steps=8))[0]
         err[steps] = np.abs(row[:3] / [ref["speed"], ref["power_abs"], ref["power_net"]] - 1)
-    assert err[64][0] < 1e-4 and err[64][1] < 2e-3 and err[64][2] < 1e-3
-    assert err[32][0] > err[64][0] and err[16][0] > err[32][0]    # shrinking with the step
+    assert err[48][0] < 1e-4 and err[48][1] < 5e-4 and err[48][2] < 1e-3
+    assert err[32][0] > err[48][0] and err[16][0] > err[32][0]    # shrinking with the step
     # The literal orbit's start and the kernel's agree to the integration error too.
     np.testing.assert_allclose(ref["z"], z, rtol=0, atol=1e-4 * np.abs(z).max())
 

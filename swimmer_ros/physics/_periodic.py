@@ -56,6 +56,7 @@ COARSE_TOL = 1e-4
 # Cost of a period with the tangent (three directions, a head_jacobian every stage) in plain
 # periods, measured by benchmarks/physics_bench.py: how the cycles column counts it.
 TANGENT_COST = 2.7
+RECORD_MARGIN = 30.0   # see _broyden
 
 
 @njit(cache=True)
@@ -163,12 +164,12 @@ def _solve3(J, g, step):
 
 
 @njit(cache=True)
-def _broyden(z, J, frames, rates, dt, p, W, tol, max_evals, record, rec, jpow):
+def _broyden(z, J, frames, rates, dt, p, W, tol, max_evals, record, rec, jpow, far=False):
     """Newton-Broyden iteration on G(z) = P(z) - z from z with Jacobian J (both updated in
     place); if J[0, 0] is NaN, J comes first from the tangent of a period. Stops when the
-    cycle-to-cycle change |G(z)| relative to z is <= tol. With ``record`` the last period
-    integrated (the one from the returned z) is in rec/jpow. Returns (status, residual, cost
-    in periods, a period with the tangent counted as TANGENT_COST)."""
+    cycle-to-cycle change |G(z)| relative to z is <= tol. With ``record`` the period from the
+    returned z is in rec/jpow; ``far``: z is known not to be closed yet. Returns (status,
+    residual, cost in periods, a period with the tangent counted as TANGENT_COST)."""
     link = p[P_L]
     g = np.empty(3)
     step = np.empty(3)
@@ -179,6 +180,9 @@ def _broyden(z, J, frames, rates, dt, p, W, tol, max_evals, record, rec, jpow):
     cold = math.isnan(J[0, 0])
     evals = 0.0
     residual = math.inf
+    # Recording costs ~20 % of a period, so only a period expected to close is recorded; one
+    # that closes unrecorded is integrated again.
+    recording = record and not far
     # From a poor guess (rest, where the quadratic drag has no slope) a few plain iterations
     # z <- P(z) bring z near the orbit, where the Jacobian is worth taking: the last of them
     # carries the tangent.
@@ -188,7 +192,7 @@ def _broyden(z, J, frames, rates, dt, p, W, tol, max_evals, record, rec, jpow):
                 break
             z += g
         tangent = cold and it == PRE_ITERATIONS
-        ok = _period_map(z, frames, rates, dt, p, W, g, record, rec, jpow,
+        ok = _period_map(z, frames, rates, dt, p, W, g, recording, rec, jpow,
                          M if tangent else plain)
         evals += TANGENT_COST if tangent else 1.0
         if not ok:
@@ -196,22 +200,30 @@ def _broyden(z, J, frames, rates, dt, p, W, tol, max_evals, record, rec, jpow):
         if tangent:
             J[:, :] = M - np.eye(3)
         residual = _relative(g, z, link)
+    recorded = recording   # whether rec holds the period from z
     if math.isnan(J[0, 0]) and not record:   # closed early: the next level needs J
-        if not _period_map(z, frames, rates, dt, p, W, g, record, rec, jpow, M):
+        if not _period_map(z, frames, rates, dt, p, W, g, False, rec, jpow, M):
             return STATUS_DIVERGED, math.inf, evals + TANGENT_COST
         evals += TANGENT_COST
         J[:, :] = M - np.eye(3)
+    previous = math.inf
     while residual > tol:
-        if evals >= max_evals:
-            return STATUS_NOT_CONVERGED, residual, evals
-        if not _solve3(J, g, step):
+        # Expected next residual: this one times the last contraction (an overestimate once
+        # Newton converges quadratically), with a margin: a period recorded in vain costs less
+        # than one integrated twice.
+        recording = record and residual * min(1.0, residual / previous) <= RECORD_MARGIN * tol
+        previous = residual
+        if evals >= max_evals or not _solve3(J, g, step):
+            if record and not recorded:   # the metrics of the last period, as for any gait
+                evals += 1.0
+                _period_map(z, frames, rates, dt, p, W, g, True, rec, jpow)
             return STATUS_NOT_CONVERGED, residual, evals
         # A step into a state the integrator cannot follow is halved (a few times) before
         # the gait is called divergent.
         for _ in range(MAX_HALVINGS + 1):
             z_new[:] = z + step
             evals += 1.0
-            ok = _period_map(z_new, frames, rates, dt, p, W, g_new, record, rec, jpow)
+            ok = _period_map(z_new, frames, rates, dt, p, W, g_new, recording, rec, jpow)
             if ok:
                 break
             step *= 0.5
@@ -228,6 +240,10 @@ def _broyden(z, J, frames, rates, dt, p, W, tol, max_evals, record, rec, jpow):
         z[:] = z_new
         g[:] = g_new
         residual = _relative(g, z, link)
+        recorded = recording
+    if record and not recorded:
+        evals += 1.0
+        _period_map(z, frames, rates, dt, p, W, g, True, rec, jpow)
     return STATUS_LIMIT_CYCLE, residual, evals
 
 
@@ -251,7 +267,8 @@ def _solve_cold(amp, phase, offset, omega, p, steps, coarse, tol, max_periods, z
             J[:, :] = math.nan
     frames, rates = _gait_table(amp, phase, offset, omega, period / steps, steps)
     status, residual, evals = _broyden(z, J, frames, rates, period / steps, p, W, tol,
-                                       max(1, max_periods - int(periods)), True, rec, jpow)
+                                       max(1, max_periods - int(periods)), True, rec, jpow,
+                                       coarse < steps)
     return status, residual, periods + evals
 
 
