@@ -1,12 +1,13 @@
 """Benchmark: what the periodic-orbit solver's closure tolerance and first pass cost and what they
-leave, in integrated periods a gait (of 64 steps; the same on any machine) and in the metrics'
-change against the orbit closed to 1e-11, over the physics benchmark's random spline-A gaits.
+leave, in integrated periods a gait (in periods of 64 steps; the same on any machine) and in the
+metrics' change against the orbit closed to 1e-11, over the physics benchmark's random spline-A
+gaits, at the default step count.
 
     .venv/bin/python benchmarks/orbit_tolerance_bench.py [--gaits 1000]
         [--out benchmarks/results/orbit_tolerance.json]
 
-The defaults (SimSettings: a 12-step first pass, closed to 1e-6) are chosen from this table:
-docs/physics.md, "Why 1e-6 and 12 steps".
+The defaults (SimSettings: a 12-step first pass, closed to 1e-6) are chosen with this table:
+docs/physics.md, "Why these defaults".
 """
 from __future__ import annotations
 
@@ -43,7 +44,7 @@ def main() -> int:
         err = np.abs(r[:, :3] / exact[:, :3] - 1)
         row = {"coarse_steps": coarse, "orbit_tol": tol,
                "default": (coarse, tol) == (default.coarse_steps, default.orbit_tol),
-               "periods": float(r[:, _CYCLES].mean()),
+               "periods": float(r[:, _CYCLES].mean() * default.steps_per_cycle / 64),
                "limit_cycles": int((r[:, STEADY_COLUMNS.index("status")] == 1).sum()),
                "speed_change_max": float(err[:, 0].max()),
                "speed_change_max_moving": float(err[moving, 0].max()),
@@ -55,6 +56,7 @@ def main() -> int:
               f"(> {MOVING} m/s; {row['speed_change_max']:.1e} all), power_abs "
               f"{row['power_abs_change_max']:.1e}; {row['limit_cycles']}/{len(coefs)} closed")
     Path(args.out).write_text(json.dumps({"benchmark": "orbit_tolerance", "gaits": len(coefs),
+                                          "steps_per_cycle": default.steps_per_cycle,
                                           "reference": "closed to 1e-11", "rows": rows},
                                          indent=1) + "\n")
     print(f"wrote {args.out}")
