@@ -51,9 +51,11 @@ TRAJECTORY_STEPS = 64
 class SimSettings:
     """Integration and steady-state settings.
 
-    steps_per_cycle: fixed RK4 steps per gait period; steady: "periodic" (the limit cycle,
-    closed to orbit_tol) or "thesis" (the 1 % rule, tol); tol: relative change of the
-    cycle-mean speed that counts as steady under the thesis rule (0.01); orbit_tol: relative
+    steps_per_cycle: fixed RK4 steps per gait period (48: the fewest that meet the accuracy
+    targets, docs/physics.md; trajectories from rest use TRAJECTORY_STEPS); steady:
+    "periodic" (the limit cycle, closed to orbit_tol) or "thesis" (the 1 % rule, tol); tol:
+    relative change of the cycle-mean speed that counts as steady under the thesis rule
+    (0.01); orbit_tol: relative
     change of the head-frame velocity over one period at which the periodic orbit counts as
     closed (1e-6: the metrics are then within ~1e-5 of the exactly closed orbit's, below the
     integration error; docs/physics.md); coarse_steps: steps per period of the periodic
@@ -139,10 +141,12 @@ def steady_state(gaits: Sequence[Gait | GaitCoefficients], params: SwimmerParams
     to the end of the steady cycle; periodic: NaN, nothing starts from rest), joint_power_peak
     [W] (largest |P_j| in the cycle), tail_amplitude [m], turn_rate [rad/s] (head heading
     change over the cycle / T), converged (1/0: a steady cycle, straight or turning), cycles
-    (periods integrated), status (an index into STATUS_NAMES: not_converged, limit_cycle,
-    turning = steady but the heading changes by more than TURNING_PER_CYCLE rad a period,
-    diverged) and residual (the last cycle-to-cycle change measured: of the speed, thesis; of
-    the head-frame velocity, periodic; relative).
+    (periods integrated, in periods of steps_per_cycle; periodic: a coarse period counts
+    coarse_steps / steps_per_cycle, one with the monodromy's tangent TANGENT_COST), status
+    (an index into STATUS_NAMES: not_converged, limit_cycle, turning = steady but the heading
+    changes by more than TURNING_PER_CYCLE rad a period, diverged) and residual (the last
+    cycle-to-cycle change measured: of the speed, thesis; of the head-frame velocity,
+    periodic; relative).
     Deterministic: each gait is integrated independently of the others. A gait beyond
     ``limits`` is not simulated: its row is NaN with converged 0 and cycles 0.
     """
