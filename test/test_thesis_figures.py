@@ -5,6 +5,12 @@ FILE`` on the code before link properties became per-link arrays; the kernel now
 link's own length, mass, inertia, added mass and diameter, and weighs the center of mass by
 link mass. On the thesis body those agree to rounding: within 1e-12 (relative, or absolute for
 the near-zero turn rate and solver residual).
+
+Since then (#11) the mean |P_j| is integrated by a fourth-order rule (power_abs and te_abs move
+by < 2e-3, the trapezoid rule's error) and the periodic solver reaches the same closure by
+another path (its metrics move by ~1e-8, within the closure, and a straight gait's near-zero
+turn rate by ~1e-9 rad/s; its cycles and residual differ):
+those columns are compared to what that change allows, every other figure still to 1e-12.
 """
 import json
 import sys
@@ -14,7 +20,13 @@ import numpy as np
 
 from swimmer_ros.gaits.families import Acceleration, Braking, Serpenoid, SplineA, SplineAP
 from swimmer_ros.physics import reference
-from swimmer_ros.physics.evaluate import SimSettings, maneuver_metrics, simulate, steady_state
+from swimmer_ros.physics.evaluate import (
+    STEADY_COLUMNS,
+    SimSettings,
+    maneuver_metrics,
+    simulate,
+    steady_state,
+)
 from swimmer_ros.physics.params import SwimmerParams
 from swimmer_ros.robot.description import default_robot
 
@@ -27,7 +39,8 @@ GAITS = [Serpenoid(period=1.0, wavelength=1.0, amplitude=0.3),
 
 def figures(params: SwimmerParams) -> dict:
     out = {}
-    closure = {"orbit_tol": 1e-8, "coarse_steps": 16}   # the baseline's (SimSettings then)
+    # the baseline's (SimSettings then)
+    closure = {"orbit_tol": 1e-8, "coarse_steps": 16, "steps_per_cycle": 64}
     for mode in ("periodic", "thesis"):
         settings = SimSettings(steady=mode, **closure)
         out[f"steady_{mode}"] = steady_state(GAITS, params, settings).tolist()
@@ -60,10 +73,21 @@ def test_thesis_robot_figures_unchanged():
     assert default_robot().params == SwimmerParams()
     for key, values in before.items():
         current = now[key]
-        if key.startswith("steady_"):   # columns appended since (power_abs_total) are new
-            current = [row[:len(old)] for row, old in zip(current, values)]
-        np.testing.assert_allclose(_flat(current), _flat(values), rtol=1e-12, atol=1e-12,
-                                   err_msg=key)
+        if not key.startswith("steady_"):
+            np.testing.assert_allclose(_flat(current), _flat(values), rtol=1e-12, atol=1e-12,
+                                       err_msg=key)
+            continue
+        # Columns appended since (power_abs_total) are new.
+        current = np.array([row[:len(old)] for row, old in zip(current, values)])
+        values = np.array(values)
+        for j in range(values.shape[1]):
+            name, periodic = STEADY_COLUMNS[j], key != "steady_thesis"
+            if periodic and name in ("cycles", "residual"):
+                continue
+            rtol = (2e-3 if name in ("power_abs", "te_abs") else 1e-7 if periodic else 1e-12)
+            # (absolute: the near-zero turn rate of a straight gait moves with the closure too)
+            np.testing.assert_allclose(current[:, j], values[:, j], rtol=rtol,
+                                       atol=1e-8 if periodic else 1e-12, err_msg=f"{key} {name}")
     # The baseline is not vacuous: the gaits swim.
     assert min(row[0] for row in before["steady_thesis"]) > 0.05
 
