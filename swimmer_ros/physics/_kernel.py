@@ -311,7 +311,7 @@ def head_jacobian(state, a, p, W, A):
                                                        db[0, d], db[1, d], db[2, d])
     # d/dphi of u(theta + phi, R(phi) v, omega) = R(phi) u at phi = 0.
     for r in range(3):
-        A[r, 0] = -A[r, 1] * -state[4] - A[r, 2] * state[3]
+        A[r, 0] = A[r, 1] * state[4] - A[r, 2] * state[3]
     A[0, 0] += -a[1]
     A[1, 0] += a[0]
 

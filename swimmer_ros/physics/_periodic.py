@@ -56,7 +56,7 @@ COARSE_TOL = 1e-4
 # Cost of a period with the tangent (three directions, a head_jacobian every stage) in plain
 # periods, measured by benchmarks/physics_bench.py: how the cycles column counts it.
 TANGENT_COST = 2.7
-RECORD_MARGIN = 30.0   # see _broyden
+RECORD_MARGIN = 30.0   # of orbit_tol; see _broyden
 
 
 @njit(cache=True)
