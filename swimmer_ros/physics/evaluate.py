@@ -42,15 +42,20 @@ STEADY_COLUMNS = _kernel.STEADY_COLUMNS
 STATUS_NAMES = _kernel.STATUS_NAMES
 STEADY_MODES = ("periodic", "thesis")
 N_CYCLE = _periodic.N_CYCLE
+# RK4 steps per period of a recorded run from rest (trajectories, maneuvers): not a periodic
+# orbit, so the steady state's step count (SimSettings) and its accuracy table do not apply.
+TRAJECTORY_STEPS = 64
 
 
 @dataclass(frozen=True)
 class SimSettings:
     """Integration and steady-state settings.
 
-    steps_per_cycle: fixed RK4 steps per gait period; steady: "periodic" (the limit cycle,
-    closed to orbit_tol) or "thesis" (the 1 % rule, tol); tol: relative change of the
-    cycle-mean speed that counts as steady under the thesis rule (0.01); orbit_tol: relative
+    steps_per_cycle: fixed RK4 steps per gait period (48: the fewest that meet the accuracy
+    targets, docs/physics.md; trajectories from rest use TRAJECTORY_STEPS); steady:
+    "periodic" (the limit cycle, closed to orbit_tol) or "thesis" (the 1 % rule, tol); tol:
+    relative change of the cycle-mean speed that counts as steady under the thesis rule
+    (0.01); orbit_tol: relative
     change of the head-frame velocity over one period at which the periodic orbit counts as
     closed (1e-6: the metrics are then within ~1e-5 of the exactly closed orbit's, below the
     integration error; docs/physics.md); coarse_steps: steps per period of the periodic
@@ -58,7 +63,7 @@ class SimSettings:
     max_cycles: give up after this many periods (the result then has converged = False).
     """
 
-    steps_per_cycle: int = 64
+    steps_per_cycle: int = 48
     tol: float = 0.01
     max_cycles: int = 120
     steady: str = "periodic"
@@ -136,10 +141,12 @@ def steady_state(gaits: Sequence[Gait | GaitCoefficients], params: SwimmerParams
     to the end of the steady cycle; periodic: NaN, nothing starts from rest), joint_power_peak
     [W] (largest |P_j| in the cycle), tail_amplitude [m], turn_rate [rad/s] (head heading
     change over the cycle / T), converged (1/0: a steady cycle, straight or turning), cycles
-    (periods integrated), status (an index into STATUS_NAMES: not_converged, limit_cycle,
-    turning = steady but the heading changes by more than TURNING_PER_CYCLE rad a period,
-    diverged) and residual (the last cycle-to-cycle change measured: of the speed, thesis; of
-    the head-frame velocity, periodic; relative).
+    (periods integrated, in periods of steps_per_cycle; periodic: a coarse period counts
+    coarse_steps / steps_per_cycle, one with the monodromy's tangent TANGENT_COST), status
+    (an index into STATUS_NAMES: not_converged, limit_cycle, turning = steady but the heading
+    changes by more than TURNING_PER_CYCLE rad a period, diverged) and residual (the last
+    cycle-to-cycle change measured: of the speed, thesis; of the head-frame velocity,
+    periodic; relative).
     Deterministic: each gait is integrated independently of the others. A gait beyond
     ``limits`` is not simulated: its row is NaN with converged 0 and cycles 0.
     """
@@ -230,7 +237,8 @@ class Trajectory:
 
 
 def simulate(gaits: Sequence[Gait | GaitCoefficients], duration: float,
-             params: SwimmerParams = SwimmerParams(), steps_per_cycle: int = 64) -> list[Trajectory]:
+             params: SwimmerParams = SwimmerParams(),
+             steps_per_cycle: int = TRAJECTORY_STEPS) -> list[Trajectory]:
     """Record each gait from rest for ``duration`` [s] with steps of T/steps_per_cycle
     (all gaits of one call must share the period), in one parallel compiled call."""
     coefs = _coefficients(gaits, params)
