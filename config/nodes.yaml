@@ -63,8 +63,10 @@ speed_controller:
     feedforward.pid.integral_limit: 0.1  # bound on the integral term's magnitude [output units] (inf: none); in (0, inf]
     feedforward.brake_onset: 0.3  # negative effort beyond which the braking gait is blended in; in [0, inf)
     feedforward.brake_span: 1.5  # further negative effort over which the braking blend goes from 0 to 1; in (0, inf)
-    feedforward.brake_damping: 2.0  # effort given back per m/s^2 of deceleration while the effort is negative [s^2/m]; in [0, inf)
+    feedforward.brake_damping: 3.0  # effort given back per m/s^2 of deceleration while the effort is negative [s^2/m]; in [0, inf)
     feedforward.shrink_gain: 0.15  # largest set-point change per unit of negative effort; in (0, 1]
+    feedforward.rise_gain: 0.22  # smallest set-point change per unit of positive effort; in [0, 1]
+    feedforward.rise_boost: 4.0  # largest factor rise_gain may raise the upward gain 1 - s_ff by; in [1, inf)
     feedforward.prediction: 0.6  # fraction of the measurement's half-period lag the speed slope extrapolates over; in [0, 1]
     feedforward.slope_time_constant: 0.1  # low-pass time constant of the cycle-mean acceleration estimate [s]; in [0, 5]
     max_speed: 1.5  # largest speed goal accepted (the speed controller's goals, the navigator's waypoint speeds) [m/s]; in (0, 10]

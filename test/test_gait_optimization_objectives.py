@@ -111,7 +111,8 @@ def test_the_acceleration_power_penalty_is_the_robot_s_limit():
 def test_the_braking_power_penalty_is_the_robot_s_limit_and_its_table_must_be_the_robot_s(tmp_path):
     five = thesis_with_limits("thesis_5w", max_joint_power=5.0)
     rows = [{"decel_avg": 0.3, "joint_power_peak": 7.0, "min_forward_velocity": 0.1,
-             "heading_change": 0.0, "hold_power_peak": 6.0}]
+             "heading_change": 0.0, "hold_power_peak": 6.0, "joint_torque_peak": 2.0,
+             "hold_torque_peak": 1.0}]
     assert BrakingObjective().fitness_from(rows)[0] == pytest.approx(0.3)
     with pytest.raises(GaitTableError, match=r"made for robot thesis \(.*not for robot thesis_5w"):
         BrakingObjective(robot=five)   # the default table is the thesis robot's
@@ -119,18 +120,21 @@ def test_the_braking_power_penalty_is_the_robot_s_limit_and_its_table_must_be_th
     assert objective.fitness_from(rows)[0] == pytest.approx(0.3 - 1e10 * 2.0 ** 2)
 
 
-def test_braking_is_penalized_for_the_power_its_gait_needs_when_held():
-    """Within the limit over the 1 s window but 12 W on its own limit cycle: penalized, as
-    the speed controller may hold the braking gait longer than the window; NaN (no steady
-    state held) is infeasible."""
+def test_braking_is_penalized_for_the_power_and_torque_its_gait_needs_when_held():
+    """Within the limits over the 1 s window but beyond them on its own limit cycle (12 W,
+    or 12 N m against 10 N m): penalized, as the speed controller may hold the braking gait
+    longer than the window; NaN (no steady state held) is infeasible."""
     objective = BrakingObjective()
     row = {"decel_avg": 0.3, "joint_power_peak": 7.0, "min_forward_velocity": 0.1,
-           "heading_change": 0.0}
-    held = [row | {"hold_power_peak": p} for p in (9.0, 12.0, math.nan)]
+           "heading_change": 0.0, "joint_torque_peak": 3.0, "hold_torque_peak": 2.0,
+           "hold_power_peak": 9.0}
+    held = [row, row | {"hold_power_peak": 12.0}, row | {"hold_torque_peak": 12.0},
+            row | {"joint_torque_peak": 11.0}, row | {"hold_power_peak": math.nan}]
     fitness = objective.fitness_from(held)
     assert fitness[0] == pytest.approx(0.3)
-    assert fitness[1] == pytest.approx(0.3 - 1e10 * 2.0 ** 2)
-    assert fitness[2] < -1e9
+    assert fitness[1] == fitness[2] == pytest.approx(0.3 - 1e10 * 2.0 ** 2)
+    assert fitness[3] == pytest.approx(0.3 - 1e10 * 1.0 ** 2)
+    assert fitness[4] < -1e9
 
 
 def test_the_held_braking_gait_is_the_one_the_gait_generator_runs():

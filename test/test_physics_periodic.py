@@ -132,3 +132,22 @@ def test_bad_settings_and_starts_are_refused_by_name():
         limit_cycles([SLOW], start=np.zeros((1, 3)))
     with pytest.raises(ParameterError, match="warm start needs steady='periodic'"):
         limit_cycles([SLOW], settings=SimSettings(steady="thesis"), start=np.zeros((1, 12)))
+
+
+def test_the_torque_peak_is_the_largest_joint_torque_swimming_the_cycle():
+    """joint_torque_peak against the simulator's torques over a period once it has settled
+    (from rest, 40 s), sampled finer than the orbit's nodes."""
+    from swimmer_ros.physics.simulator import Swimmer
+
+    c = SPLINE.coefficients(PARAMS)
+    swimmer = Swimmer(PARAMS)
+
+    def joints(times):
+        return np.array([c.joints(t) for t in times])
+
+    dt = c.period / 200
+    swimmer.advance(dt, int(round(40.0 / c.period)) * 200, joints)
+    peak = max(float(np.abs(swimmer.advance(dt, 1, joints).torque).max()) for _ in range(200))
+    row = dict(zip(STEADY_COLUMNS, steady_state([SPLINE], PARAMS)[0]))
+    assert row["joint_torque_peak"] == pytest.approx(peak, rel=2e-2)
+    assert row["joint_torque_peak"] <= peak * (1 + 1e-3)   # the nodes are a subset of the period

@@ -210,7 +210,8 @@ def test_every_gait_of_the_committed_table_runs_steady_within_the_default_limits
     steady = end - 2.0 / frequency
     core = _core(THESIS_LIMITS)
     core.accept(trajectory, max_lead=10.0)
-    samples = [s for s in _run(core, end) if s.t > steady]
+    # not the sample at the trajectory's end, where the plant stops the joints and holds them
+    samples = [s for s in _run(core, end) if steady < s.t < end - 1e-9]
     stages = steady + 0.5 * (PERIOD / STEPS) * np.arange(int(2 * (end - steady) / (PERIOD / STEPS)))
     q = generator.joints_at(stages)
     assert np.abs(q[:, 0]).max() <= limits.max_joint_angle

@@ -114,7 +114,11 @@ class FeedforwardParams:
     (|I| <= integral_limit <= brake_onset). ``brake_damping`` eases braking off as the
     swimmer slows, before the lagging speed shows it. ``shrink_gain``: above s_ff = 0.5 a
     full gain (s_ff) would make the loop far stiffer downwards than upwards (1 - s_ff) and
-    cycle near the table's top. ``prediction``: 1 works on the predicted speed now, 0 on the
+    cycle near the table's top. ``rise_gain``, ``rise_boost``: the upward gain is
+    max(1 - s_ff, min(rise_gain, rise_boost (1 - s_ff))): near the table's top 1 - s_ff
+    alone left the 0 -> 0.9 m/s step creeping up through the cheap 1.0 m/s gait (2.45 s to
+    90 %); the boost's cap keeps it small right at the top, where a gain of 0.25 at
+    s_ff = 0.984 made the 1.0 m/s steady state cycle (4.6 % speed ripple). ``prediction``: 1 works on the predicted speed now, 0 on the
     lagging cycle mean.
     """
 
@@ -124,11 +128,15 @@ class FeedforwardParams:
                                low=0.0, high=math.inf, high_open=True)
     brake_span: float = param(1.5, "further negative effort over which the braking blend goes "
                               "from 0 to 1", low=0.0, high=math.inf, low_open=True, high_open=True)
-    brake_damping: float = param(2.0, "effort given back per m/s^2 of deceleration while the "
+    brake_damping: float = param(3.0, "effort given back per m/s^2 of deceleration while the "
                                  "effort is negative", "s^2/m", low=0.0, high=math.inf,
                                  high_open=True)
     shrink_gain: float = param(0.15, "largest set-point change per unit of negative effort",
                                low=0.0, high=1.0, low_open=True)
+    rise_gain: float = param(0.22, "smallest set-point change per unit of positive effort",
+                             low=0.0, high=1.0)
+    rise_boost: float = param(4.0, "largest factor rise_gain may raise the upward gain "
+                              "1 - s_ff by", low=1.0, high=math.inf, high_open=True)
     prediction: float = param(0.6, "fraction of the measurement's half-period lag the speed "
                               "slope extrapolates over", low=0.0, high=1.0)
     slope_time_constant: float = param(0.1, "low-pass time constant of the cycle-mean "
@@ -262,7 +270,8 @@ class FeedforwardSpeedController:
       and beyond ``brake_onset`` the table's braking gait, when it has one, is blended in
       over ``brake_span``, its frequency with it. The integral is clamped below the onset,
       so the swimmer never brakes in steady state. The effort moves the set point by
-      (1 - s_ff) u upwards and by min(s_ff, ``shrink_gain``) u downwards.
+      max(1 - s_ff, min(``rise_gain``, ``rise_boost`` (1 - s_ff))) u upwards and by
+      min(s_ff, ``shrink_gain``) u downwards.
     * Prediction: the cycle-mean speed m lags the true mean by half a period (a
       trailing mean over T of a ramp lags by T/2), so the PID works on
       v_hat = m + p (T/2) dm/dt, p = ``prediction``. dm/dt = (v(t) - v(t - T))/T is
@@ -319,7 +328,10 @@ class FeedforwardSpeedController:
         u = pid.value + p.brake_damping * max(-slope, 0.0) if pid.value < 0.0 else pid.value
         base = table.efficient_set_point(desired_speed)
         feedforward = self.frequency_map.frequency(desired_speed)
-        gain = (1.0 - base) if u >= 0.0 else min(base, self.params.feedforward.shrink_gain)
+        if u >= 0.0:
+            gain = max(1.0 - base, min(p.rise_gain, p.rise_boost * (1.0 - base)))
+        else:
+            gain = min(base, p.shrink_gain)
         set_point = min(max(base + gain * u, 0.0), 1.0)
         frequency = feedforward + max(u, 0.0) * (table.frequency_limit - feedforward)
         brake = 0.0
@@ -332,7 +344,7 @@ class FeedforwardSpeedController:
             self._brake_free_at = t + 1.0 / frequency
         self._braking = brake > 0.0
         self._frequency = frequency
-        burst = u >= 1.0
+        burst = base + gain * u >= 1.0
         return SpeedCommand(
             set_point=set_point,
             frequency=frequency,

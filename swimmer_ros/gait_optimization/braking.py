@@ -12,10 +12,11 @@ through the same blend the robot will use. d_avg [m/s^2] = (v_0 - v_W) / W over
 W = ``BRAKE_WINDOW``, with v_0 the cycle-mean forward speed before t0 and v_W the mean
 forward center-of-mass velocity over the window's last ``END_AVERAGE`` seconds.
 The penalties keep the per-joint power limit of the acceleration study (eq. 5.4: P_lim is
-the robot's ``max_joint_power``, the thesis's 10 W) over the window and over the braking
-gait's own limit cycle (P_max is the larger of the two: the speed controller may hold the
-braking gait for longer than the window, and a gait optimized on the window alone needed
-14.8 W held), forbid
+the robot's ``max_joint_power``, the thesis's 10 W) and the robot's joint torque limit
+(``max_joint_effort``, 10 N m; a term H(tau_max - tau_lim)(tau_max - tau_lim)^2 not shown
+above) over the window and over the braking gait's own limit cycle (each peak is the
+larger of the two: the speed controller may hold the braking gait for longer than the
+window, and a gait optimized on the window's power alone needed 14.8 N m held), forbid
 swimming backwards (v_min: the lowest forward center-of-mass velocity in the window) and
 turning (dpsi: the change of the body's mean link angle, averaged over the last period
 before t0 and over the window's last part; the head angle alone swings with the gait).
@@ -54,7 +55,7 @@ WARM_UP = 60.0            # [s] of the efficient gait before braking (steady to 
 STEP = 0.01               # [s] RK4 step, as the in-process loop's
 MANEUVER_COLUMNS = ("decel_avg", "start_speed", "end_speed", "min_forward_velocity",
                     "heading_change", "joint_power_peak", "power_avg", "stop_distance",
-                    "hold_power_peak")
+                    "joint_torque_peak", "hold_power_peak", "hold_torque_peak")
 
 
 def held_brake(table: GaitTable, params: SwimmerParams) -> GaitCoefficients:
@@ -150,7 +151,7 @@ class BrakingObjective:
         swimmer = Swimmer(self.params, head=start.head, t0=start.t0)
         n = int(round(BRAKE_WINDOW / STEP))
         forward, heading, power = np.empty(n), np.empty(n), np.empty(n)
-        peak = 0.0
+        peak = torque = 0.0
         x0 = swimmer.sample(generator.joints_at).com
         for i in range(n):
             sample = swimmer.advance(STEP, 1, generator.joints_at)
@@ -158,6 +159,7 @@ class BrakingObjective:
             heading[i] = _body_angle(sample)
             power[i] = float(np.abs(sample.joint_power).sum())
             peak = max(peak, float(np.abs(sample.joint_power).max()))
+            torque = max(torque, float(np.abs(sample.torque).max()))
         tail = max(1, int(round(END_AVERAGE / STEP)))
         end_speed = float(forward[-tail:].mean())
         return {"decel_avg": (start.speed - end_speed) / BRAKE_WINDOW,
@@ -165,7 +167,8 @@ class BrakingObjective:
                 "min_forward_velocity": float(forward.min()),
                 "heading_change": float(heading[-tail:].mean() - start.heading),
                 "joint_power_peak": peak, "power_avg": float(power.mean()),
-                "stop_distance": float((sample.com - x0) @ start.forward)}
+                "stop_distance": float((sample.com - x0) @ start.forward),
+                "joint_torque_peak": torque}
 
     def details(self, x: np.ndarray) -> list[dict]:
         start = _start(self.table, self.start_speed, self.params)
@@ -178,20 +181,24 @@ class BrakingObjective:
                 rows.append({name: math.nan for name in MANEUVER_COLUMNS})
         held = [held_brake(with_brake(start.table, self.space.gait(row), self.params),
                            self.params) for row in x]
-        peaks = steady_state(held, self.params)[:, STEADY_COLUMNS.index("joint_power_peak")]
-        for row, peak in zip(rows, peaks):
-            row["hold_power_peak"] = float(peak)   # NaN (no steady state): infeasible
+        steady = steady_state(held, self.params)
+        for row, values in zip(rows, steady):   # NaN (no steady state): infeasible
+            row["hold_power_peak"] = float(values[STEADY_COLUMNS.index("joint_power_peak")])
+            row["hold_torque_peak"] = float(values[STEADY_COLUMNS.index("joint_torque_peak")])
         return rows
 
     def fitness_from(self, rows: list[dict]) -> np.ndarray:
         decel = np.array([r["decel_avg"] for r in rows])
-        peak = np.maximum([r["joint_power_peak"] for r in rows],
-                          [r["hold_power_peak"] for r in rows])
-        over = power_excess(peak, self.robot.limits)
+        limits = self.robot.limits
+        over = power_excess(np.maximum([r["joint_power_peak"] for r in rows],
+                                       [r["hold_power_peak"] for r in rows]), limits)
+        torque = np.maximum([r["joint_torque_peak"] for r in rows],
+                            [r["hold_torque_peak"] for r in rows])
+        over_torque = np.maximum(torque - limits.max_joint_effort, 0.0)
         back = np.maximum(-np.array([r["min_forward_velocity"] for r in rows]), 0.0)
         turn = np.maximum(np.abs([r["heading_change"] for r in rows]) - HEADING_LIMIT, 0.0)
-        with np.errstate(invalid="ignore"):
-            fitness = decel - PENALTY * (over ** 2 + back ** 2 + turn ** 2)
+        with np.errstate(invalid="ignore", over="ignore"):   # a held gait can need 1e200 W
+            fitness = decel - PENALTY * (over ** 2 + over_torque ** 2 + back ** 2 + turn ** 2)
         return np.where(np.isfinite(fitness), fitness, INFEASIBLE_FITNESS["diverged"])
 
     def __call__(self, x: np.ndarray) -> np.ndarray:

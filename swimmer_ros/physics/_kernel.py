@@ -39,8 +39,8 @@ N_WORK = 16
 # Quantities recorded at every step node by simulate_span (columns of `rec`).
 R_T, R_X, R_Y, R_TH, R_VX, R_VY, R_OM = range(7)        # time and head state
 R_COMX, R_COMY, R_COMVX, R_COMVY, R_COMAX, R_COMAY = range(7, 13)
-R_TAILX, R_TAILY, R_PJ, R_PFL, R_DKE, R_KE, R_RESF, R_REST = range(13, 21)
-N_REC = 21
+R_TAILX, R_TAILY, R_PJ, R_PFL, R_DKE, R_KE, R_RESF, R_REST, R_TQ = range(13, 22)
+N_REC = 22
 
 
 @njit(cache=True)
@@ -322,7 +322,7 @@ def loads(state, q, p, W, u, torque, rec, row):
 
     torque[j] is the moment link j+1 exerts on link j; joint power is -torque[j] * phi_dot[j]
     (eq. 2.23; positive when the actuator delivers energy). Writes center-of-mass,
-    tail-tip, power and residual columns of rec[row].
+    tail-tip, power, residual and largest-|torque| columns of rec[row].
     """
     n = W.shape[0]
     length, mass, inertias, added, _ = link_arrays(p, n)
@@ -372,8 +372,11 @@ def loads(state, q, p, W, u, torque, rec, row):
         comay += m * ay
         fx_next, fy_next, t_next = fx_prev, fy_prev, t_prev
     pj = 0.0
+    tq = 0.0
     for j in range(n - 1):
         pj += -torque[j] * q[1, j]
+        tq = max(tq, abs(torque[j]))
+    rec[row, R_TQ] = tq
     rec[row, R_X] = state[0]
     rec[row, R_Y] = state[1]
     rec[row, R_TH] = state[2]
@@ -536,7 +539,8 @@ def simulate_span(state, t0, dt, n_steps, amp, phase, offset, omega, t_ramp, p, 
 # Columns of the steady-state output (steady_batch and _periodic.periodic_batch).
 STEADY_COLUMNS = ("speed", "power_abs", "power_net", "te_abs", "te_net", "strouhal",
                   "t_steady", "joint_power_peak", "tail_amplitude", "turn_rate",
-                  "converged", "cycles", "status", "residual", "power_abs_total")
+                  "converged", "cycles", "status", "residual", "power_abs_total",
+                  "joint_torque_peak")
 # Codes of the status column: why a gait has, or has no, steady state.
 STATUS_NOT_CONVERGED, STATUS_LIMIT_CYCLE, STATUS_TURNING, STATUS_DIVERGED = range(4)
 STATUS_NAMES = ("not_converged", "limit_cycle", "turning", "diverged")
@@ -591,8 +595,10 @@ def cycle_metrics(rec, jpow, steps, period, status, cycles, residual, out):
     speed = dist / period
     p_net = 0.0
     peak = 0.0
+    torque_peak = 0.0
     for k in range(steps):
         p_net += 0.5 * (rec[k, R_PJ] + rec[k + 1, R_PJ])
+        torque_peak = max(torque_peak, rec[k, R_TQ])
         for j in range(nj):
             peak = max(peak, abs(jpow[k, j]))
     p_net /= steps
@@ -628,6 +634,7 @@ def cycle_metrics(rec, jpow, steps, period, status, cycles, residual, out):
     out[12] = status
     out[13] = residual
     out[14] = p_total
+    out[15] = torque_peak
 
 
 @njit(cache=True)

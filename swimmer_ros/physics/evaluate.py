@@ -146,7 +146,8 @@ def steady_state(gaits: Sequence[Gait | GaitCoefficients], params: SwimmerParams
     (an index into STATUS_NAMES: not_converged, limit_cycle, turning = steady but the heading
     changes by more than TURNING_PER_CYCLE rad a period, diverged) and residual (the last
     cycle-to-cycle change measured: of the speed, thesis; of the head-frame velocity,
-    periodic; relative).
+    periodic; relative), power_abs_total [W] (cycle mean of |sum_j P_j|, an experiment) and
+    joint_torque_peak [N m] (largest joint |torque| in the cycle).
     Deterministic: each gait is integrated independently of the others. A gait beyond
     ``limits`` is not simulated: its row is NaN with converged 0 and cycles 0.
     """
@@ -178,7 +179,7 @@ def steady_state_dicts(gaits: Sequence[Gait | GaitCoefficients],
         row: dict = dict(zip(STEADY_COLUMNS, (float(v) for v in row_values)))
         if code in (DIVERGED, JOINT_LIMIT):
             row.update(dict.fromkeys((*STEADY_COLUMNS[:STEADY_COLUMNS.index("converged")],
-                                      "power_abs_total")))
+                                      "power_abs_total", "joint_torque_peak")))
         row["converged"] = bool(row["converged"])
         kernel_status = STATUS_NAMES[int(row_values[STEADY_COLUMNS.index("status")])]
         row["status"] = kernel_status if code in (STEADY, NO_STEADY_STATE) else STATUSES[code]
