@@ -118,8 +118,8 @@ class FeedforwardParams:
     max(1 - s_ff, min(rise_gain, rise_boost (1 - s_ff))): near the table's top 1 - s_ff
     alone left the 0 -> 0.9 m/s step creeping up through the cheap 1.0 m/s gait (2.45 s to
     90 %); the boost's cap keeps it small right at the top, where a gain of 0.25 at
-    s_ff = 0.984 made the 1.0 m/s steady state cycle (4.6 % speed ripple). ``prediction``: 1 works on the predicted speed now, 0 on the
-    lagging cycle mean.
+    s_ff = 0.984 made the 1.0 m/s steady state cycle (4.6 % speed ripple). ``prediction``:
+    1 works on the predicted speed now, 0 on the lagging cycle mean.
     """
 
     pid: PidGains = field(default_factory=lambda: PidGains(
