@@ -119,6 +119,15 @@ def test_two_claims_never_share_a_domain(tmp_path):
         pass
 
 
+def test_the_test_run_holds_its_own_domain_so_isolated_graphs_never_land_on_it():
+    """conftest claims the run's ROS_DOMAIN_ID (a process-id-derived one, unclaimed, was
+    picked by a test's `swimmer launch --isolated` once: the test failed on 73 == 73)."""
+    import os
+
+    with pytest.raises(OSError):   # the lock is held, whether or not DDS is up on it yet
+        DomainClaim(int(os.environ["ROS_DOMAIN_ID"]))
+
+
 def test_graph_environment_is_local_unless_asked_and_keeps_the_users_profile():
     env = graph_environment(base={})
     assert env["ROS_AUTOMATIC_DISCOVERY_RANGE"] == "LOCALHOST" and "ROS_DOMAIN_ID" not in env
