@@ -183,11 +183,13 @@ def test_losing_every_dask_worker_ends_within_the_timeout_and_resumes(tmp_path, 
     out, reference = tmp_path / "run", tmp_path / "reference"
     with dask_cluster() as (address, _, workers):
         fired = when_run_reaches(out, 10, lambda: [w.kill() for w in workers])
-        code = main([*RUN, "--out", str(out), "--scheduler", address, "--timeout", "4"])
+        # 8 s: with 4 s, a loaded machine (a study beside the suite) once timed out on live
+        # workers before the kill
+        code = main([*RUN, "--out", str(out), "--scheduler", address, "--timeout", "8"])
         took = time.monotonic() - fired["at"]
-    assert code == exit_codes.CLUSTER and took < 4.0 + 4.0
+    assert code == exit_codes.CLUSTER and took < 8.0 + 4.0
     # killed while tasks run ("no task finished") or between their end and the gather
-    _one_line_error(capsys.readouterr().err, "within 4 s (--timeout)")
+    _one_line_error(capsys.readouterr().err, "within 8 s (--timeout)")
     assert (out / "checkpoint.pkl").is_file() and not (out / "gait.yaml").exists()
     resumed = main([*RUN, "--out", str(out), "--resume"])
     assert resumed == main([*RUN, "--out", str(reference)])
