@@ -1,4 +1,4 @@
-# Gait table for robot thesis (340b7c9d11d7) built by `swimmer table --studies /work/rerun/studies` from 20 efficiency, 10 acceleration and 3 braking runs.
+# Gait table for robot thesis (340b7c9d11d7) built by `swimmer table --studies studies` from 20 efficiency, 10 acceleration and 3 braking runs.
 # Generated: do not edit by hand; provenance of every anchor is in gait_table.provenance_*.
 /**:
   ros__parameters:
@@ -206,7 +206,7 @@
       run efficiency/absolute_v0.90","seed":8001,"algorithm":"pso","budget":{"population":200,"iterations":600,"evaluations":120000},"fitness":0.1393627552583355,"swimmer_ros_version":"0.1.0"}'
     - '{"run":"absolute_v1.00","command":"swimmer study efficiency --out /work/rerun/studies --no-progress  #
       run efficiency/absolute_v1.00","seed":9001,"algorithm":"pso","budget":{"population":200,"iterations":600,"evaluations":120000},"fitness":0.08418750306122089,"swimmer_ros_version":"0.1.0"}'
-    - swimmer table --studies /work/rerun/studies
+    - swimmer table --studies studies
     - 0.1.0
     - '1'
     - none

@@ -1,38 +1,42 @@
 gait:
   gait: exponential
-  period: 1.4567462740603598
+  period: 1.348378163822273
   ramp_time: 1.0
-  wavelength: 1.2500712707698372
+  wavelength: 1.4400425494794429
   offset: 0.0
-  amplitude: 0.00016233416364699234
-  exponent: 9.008403399794355
+  amplitude: 8.250393714049137e-05
+  exponent: 9.614996699569744
 metrics:
   steady:
-    speed: 0.300007430522986
-    power_abs: 0.11093448478121638
-    power_net: 0.04968831321947584
-    te_abs: 2.7043658346154213
-    te_net: 6.037786575644815
-    strouhal: 0.3781067562590915
-    t_steady: 16.02420901466396
-    joint_power_peak: 0.06687510902451367
-    tail_amplitude: 0.16524577528697793
-    turn_rate: -2.563966196679802e-05
+    speed: 0.30000323592592
+    power_abs: 0.10309829768226537
+    power_net: 0.04241891956798352
+    te_abs: 2.9098757464501332
+    te_net: 7.072392200963861
+    strouhal: 0.35399059402833705
+    t_steady: .nan
+    joint_power_peak: 0.06343228977432395
+    tail_amplitude: 0.1431955007059998
+    turn_rate: 1.0052617077684725e-07
     converged: true
-    cycles: 11
-    frequency: 0.6864613404589118
+    cycles: 5.6875
+    status: limit_cycle
+    residual: 2.618522627885385e-07
+    power_abs_total: 0.08048890281679927
+    frequency: 0.7416317075065063
+problem: null
 provenance:
-  command: 'swimmer study algorithms --budget algorithms=100x300x10 --out studies  # run algorithms/cmaes_v0.30_r06'
+  command: 'swimmer study algorithms --out /work/rerun/studies --no-progress  # run algorithms/cmaes_v0.30_r06'
   seed: 4006
   algorithm: cmaes
   budget:
     population: 100
     iterations: 300
     evaluations: 30000
-  fitness: 2.7043658346154213
+  fitness: 2.9098757464501332
   objective: efficiency
   parameterization: exponential
   desired_speed: 0.3
   work: absolute
   swimmer_ros_version: 0.1.0
-  compute_seconds: 66.53
+  compute_seconds: 15.87

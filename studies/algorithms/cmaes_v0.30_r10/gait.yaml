@@ -1,38 +1,42 @@
 gait:
   gait: exponential
-  period: 1.4441720206685245
+  period: 1.3592911281415732
   ramp_time: 1.0
-  wavelength: 1.2490773723159805
+  wavelength: 1.4024208055556928
   offset: 0.0
-  amplitude: 0.0001447206034646023
-  exponent: 9.133146467715022
+  amplitude: 8.282334722770235e-05
+  exponent: 9.63261364485837
 metrics:
   steady:
-    speed: 0.3000005458250196
-    power_abs: 0.11055640707827048
-    power_net: 0.04919223821904255
-    te_abs: 2.7135518759453587
-    te_net: 6.098534172996584
-    strouhal: 0.3769430188360268
-    t_steady: 15.885892227353766
-    joint_power_peak: 0.06719800317395114
-    tail_amplitude: 0.16331146548786776
-    turn_rate: -2.708397813645508e-05
+    speed: 0.30000454471031024
+    power_abs: 0.10309501984015984
+    power_net: 0.04282937756333201
+    te_abs: 2.9099809590748618
+    te_net: 7.004644049909249
+    strouhal: 0.35591575852961566
+    t_steady: .nan
+    joint_power_peak: 0.06365912371619224
+    tail_amplitude: 0.14514013858016478
+    turn_rate: 9.148376625208827e-08
     converged: true
-    cycles: 11
-    frequency: 0.6924382869134164
+    cycles: 5.6875
+    status: limit_cycle
+    residual: 2.394262811598247e-07
+    power_abs_total: 0.07960198013964848
+    frequency: 0.7356775743598084
+problem: null
 provenance:
-  command: 'swimmer study algorithms --budget algorithms=100x300x10 --out studies  # run algorithms/cmaes_v0.30_r10'
+  command: 'swimmer study algorithms --out /work/rerun/studies --no-progress  # run algorithms/cmaes_v0.30_r10'
   seed: 4010
   algorithm: cmaes
   budget:
     population: 100
     iterations: 300
     evaluations: 30000
-  fitness: 2.7135518759453587
+  fitness: 2.9099809590748618
   objective: efficiency
   parameterization: exponential
   desired_speed: 0.3
   work: absolute
   swimmer_ros_version: 0.1.0
-  compute_seconds: 67.04
+  compute_seconds: 16.08

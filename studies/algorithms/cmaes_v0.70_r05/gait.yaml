@@ -1,38 +1,42 @@
 gait:
   gait: exponential
-  period: 1.0000000000000004
+  period: 1.0000000000000266
   ramp_time: 1.0
-  wavelength: 1.4922749258475756
+  wavelength: 1.4933333333096013
   offset: 0.0
-  amplitude: 0.040836010759097076
-  exponent: 2.716535432349836
+  amplitude: 0.04073912863896105
+  exponent: 2.702339791606121
 metrics:
   steady:
-    speed: 0.6999999999150487
-    power_abs: 2.638212025480446
-    power_net: 1.4714214284368232
-    te_abs: 0.2653312141534839
-    te_net: 0.4757304646967793
-    strouhal: 0.4883838086934262
-    t_steady: 7.0000000000000036
-    joint_power_peak: 1.0222772050171853
-    tail_amplitude: 0.34186866604390964
-    turn_rate: 0.00019137254959411535
+    speed: 0.6999999999068056
+    power_abs: 2.5871440689694474
+    power_net: 1.424144496026078
+    te_abs: 0.2705686197775761
+    te_net: 0.49152315783972783
+    strouhal: 0.4824250510719943
+    t_steady: .nan
+    joint_power_peak: 1.0048431593671887
+    tail_amplitude: 0.3376975357054457
+    turn_rate: 1.8438805959516476e-09
     converged: true
-    cycles: 7
-    frequency: 0.9999999999999996
+    cycles: 4.3125
+    status: limit_cycle
+    residual: 3.972706182557865e-08
+    power_abs_total: 1.4516553580563114
+    frequency: 0.9999999999999734
+problem: null
 provenance:
-  command: 'swimmer study algorithms --budget algorithms=100x300x10 --out studies  # run algorithms/cmaes_v0.70_r05'
+  command: 'swimmer study algorithms --out /work/rerun/studies --no-progress  # run algorithms/cmaes_v0.70_r05'
   seed: 5005
   algorithm: cmaes
   budget:
     population: 100
     iterations: 300
     evaluations: 30000
-  fitness: 0.2653312140813167
+  fitness: 0.27056861969072427
   objective: efficiency
   parameterization: exponential
   desired_speed: 0.7
   work: absolute
   swimmer_ros_version: 0.1.0
-  compute_seconds: 57.14
+  compute_seconds: 10.72

@@ -1,38 +1,42 @@
 gait:
   gait: exponential
-  period: 1.0000000000000002
+  period: 1.0000000000000895
   ramp_time: 1.0
-  wavelength: 1.492274923914579
+  wavelength: 1.4933333333246857
   offset: 0.0
-  amplitude: 0.040836011040681734
-  exponent: 2.7165354216355153
+  amplitude: 0.04073912862812808
+  exponent: 2.702339792049686
 metrics:
   steady:
-    speed: 0.6999999999149906
-    power_abs: 2.63821202547925
-    power_net: 1.471421420944454
-    te_abs: 0.26533121415358213
-    te_net: 0.4757304671191242
-    strouhal: 0.4883838079517719
-    t_steady: 7.000000000000002
-    joint_power_peak: 1.0222772069210249
-    tail_amplitude: 0.34186866552472317
-    turn_rate: 0.00019137255059989417
+    speed: 0.69999999990575
+    power_abs: 2.5871440689460545
+    power_net: 1.4241444962377388
+    te_abs: 0.2705686197796146
+    te_net: 0.49152315776593497
+    strouhal: 0.48242505110106415
+    t_steady: .nan
+    joint_power_peak: 1.0048431593148914
+    tail_amplitude: 0.33769753572530653
+    turn_rate: 1.8438720567752213e-09
     converged: true
-    cycles: 7
-    frequency: 0.9999999999999998
+    cycles: 4.3125
+    status: limit_cycle
+    residual: 3.9727063364543174e-08
+    power_abs_total: 1.4516553582321159
+    frequency: 0.9999999999999105
+problem: null
 provenance:
-  command: 'swimmer study algorithms --budget algorithms=100x300x10 --out studies  # run algorithms/cmaes_v0.70_r10'
+  command: 'swimmer study algorithms --out /work/rerun/studies --no-progress  # run algorithms/cmaes_v0.70_r10'
   seed: 5010
   algorithm: cmaes
   budget:
     population: 100
     iterations: 300
     evaluations: 30000
-  fitness: 0.26533121408131627
+  fitness: 0.2705686196907841
   objective: efficiency
   parameterization: exponential
   desired_speed: 0.7
   work: absolute
   swimmer_ros_version: 0.1.0
-  compute_seconds: 64.48
+  compute_seconds: 15.03

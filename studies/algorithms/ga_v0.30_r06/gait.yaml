@@ -1,38 +1,42 @@
 gait:
   gait: exponential
-  period: 1.8888888888888888
+  period: 2.079365079365079
   ramp_time: 1.0
-  wavelength: 1.3555555555555554
+  wavelength: 1.5333333333333332
   offset: 0.0
-  amplitude: 0.007936507936507936
-  exponent: 4.488188976377953
+  amplitude: 0.03968253968253968
+  exponent: 2.3622047244094486
 metrics:
   steady:
-    speed: 0.3003712457460303
-    power_abs: 0.14723768371393706
-    power_net: 0.05972452439553842
-    te_abs: 2.040043269966207
-    te_net: 5.029278153087625
-    strouhal: 0.3987021556952526
-    t_steady: 17.0
-    joint_power_peak: 0.061199115599326184
-    tail_amplitude: 0.2262108082436425
-    turn_rate: 6.315959071576443e-06
+    speed: 0.30081594325651967
+    power_abs: 0.20667291600466595
+    power_net: 0.07931837805813967
+    te_abs: 1.4555170027684146
+    te_net: 3.792512537712562
+    strouhal: 0.4057744440525946
+    t_steady: .nan
+    joint_power_peak: 0.07898585182032537
+    tail_amplitude: 0.253814417459624
+    turn_rate: -4.602950470715287e-08
     converged: true
-    cycles: 9
-    frequency: 0.5294117647058824
+    cycles: 4.5
+    status: limit_cycle
+    residual: 2.2069598625756952e-07
+    power_abs_total: 0.10924870829956246
+    frequency: 0.4809160305343512
+problem: null
 provenance:
-  command: 'swimmer study algorithms --budget algorithms=100x300x10 --out studies  # run algorithms/ga_v0.30_r06'
+  command: 'swimmer study algorithms --out /work/rerun/studies --no-progress  # run algorithms/ga_v0.30_r06'
   seed: 2006
   algorithm: ga
   budget:
     population: 100
     iterations: 300
     evaluations: 30000
-  fitness: 2.040043269966207
+  fitness: 1.4555170027684146
   objective: efficiency
   parameterization: exponential
   desired_speed: 0.3
   work: absolute
   swimmer_ros_version: 0.1.0
-  compute_seconds: 119.46
+  compute_seconds: 12.85

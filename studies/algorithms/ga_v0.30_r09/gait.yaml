@@ -1,38 +1,42 @@
 gait:
   gait: exponential
-  period: 1.8888888888888888
+  period: 1.9523809523809523
   ramp_time: 1.0
-  wavelength: 1.7555555555555555
+  wavelength: 1.7999999999999998
   offset: 0.0
-  amplitude: 0.031746031746031744
-  exponent: 2.440944881889764
+  amplitude: 0.007936507936507936
+  exponent: 4.488188976377953
 metrics:
   steady:
-    speed: 0.30036085665880685
-    power_abs: 0.21735482014119342
-    power_net: 0.08517063669950183
-    te_abs: 1.381891859880047
-    te_net: 3.5265775659108547
-    strouhal: 0.39537019080042635
-    t_steady: 17.0
-    joint_power_peak: 0.07953151213063825
-    tail_amplitude: 0.22431259961165817
-    turn_rate: 0.00010529748340524487
+    speed: 0.3002073023204725
+    power_abs: 0.1550255127908035
+    power_net: 0.09282843450649321
+    te_abs: 1.936502559585673
+    te_net: 3.23400156338383
+    strouhal: 0.4324215120033195
+    t_steady: .nan
+    joint_power_peak: 0.06323038057282636
+    tail_amplitude: 0.25345047233038626
+    turn_rate: -3.176678844707302e-09
     converged: true
-    cycles: 9
-    frequency: 0.5294117647058824
+    cycles: 4.5
+    status: limit_cycle
+    residual: 1.0037096526870315e-08
+    power_abs_total: 0.11011122991455427
+    frequency: 0.5121951219512195
+problem: null
 provenance:
-  command: 'swimmer study algorithms --budget algorithms=100x300x10 --out studies  # run algorithms/ga_v0.30_r09'
+  command: 'swimmer study algorithms --out /work/rerun/studies --no-progress  # run algorithms/ga_v0.30_r09'
   seed: 2009
   algorithm: ga
   budget:
     population: 100
     iterations: 300
     evaluations: 30000
-  fitness: 1.381891859880047
+  fitness: 1.936502559585673
   objective: efficiency
   parameterization: exponential
   desired_speed: 0.3
   work: absolute
   swimmer_ros_version: 0.1.0
-  compute_seconds: 91.34
+  compute_seconds: 12.87

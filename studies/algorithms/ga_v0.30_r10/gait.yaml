@@ -1,38 +1,42 @@
 gait:
   gait: exponential
-  period: 1.8888888888888888
+  period: 2.142857142857143
   ramp_time: 1.0
-  wavelength: 1.3555555555555554
+  wavelength: 1.622222222222222
   offset: 0.0
-  amplitude: 0.007936507936507936
-  exponent: 4.488188976377953
+  amplitude: 0.03968253968253968
+  exponent: 2.440944881889764
 metrics:
   steady:
-    speed: 0.3003712457460303
-    power_abs: 0.14723768371393706
-    power_net: 0.05972452439553842
-    te_abs: 2.040043269966207
-    te_net: 5.029278153087625
-    strouhal: 0.3987021556952526
-    t_steady: 17.0
-    joint_power_peak: 0.061199115599326184
-    tail_amplitude: 0.2262108082436425
-    turn_rate: 6.315959071576443e-06
+    speed: 0.3043149280751257
+    power_abs: 0.2080209946240119
+    power_net: 0.09678195023713845
+    te_abs: 1.4629048795058428
+    te_net: 3.144335563909209
+    strouhal: 0.4280824329998237
+    t_steady: .nan
+    joint_power_peak: 0.07975532442938331
+    tail_amplitude: 0.27915401744692747
+    turn_rate: -1.3060766609144144e-09
     converged: true
-    cycles: 9
-    frequency: 0.5294117647058824
+    cycles: 5.3125
+    status: limit_cycle
+    residual: 1.1526387708024418e-08
+    power_abs_total: 0.11790926014685106
+    frequency: 0.4666666666666667
+problem: null
 provenance:
-  command: 'swimmer study algorithms --budget algorithms=100x300x10 --out studies  # run algorithms/ga_v0.30_r10'
+  command: 'swimmer study algorithms --out /work/rerun/studies --no-progress  # run algorithms/ga_v0.30_r10'
   seed: 2010
   algorithm: ga
   budget:
     population: 100
     iterations: 300
     evaluations: 30000
-  fitness: 2.040043269966207
+  fitness: 1.4629048795058428
   objective: efficiency
   parameterization: exponential
   desired_speed: 0.3
   work: absolute
   swimmer_ros_version: 0.1.0
-  compute_seconds: 107.85
+  compute_seconds: 13.31

@@ -2,37 +2,41 @@ gait:
   gait: exponential
   period: 1.0
   ramp_time: 1.0
-  wavelength: 1.5777777777777775
+  wavelength: 1.622222222222222
   offset: 0.0
-  amplitude: 0.047619047619047616
-  exponent: 2.440944881889764
+  amplitude: 0.06349206349206349
+  exponent: 1.968503937007874
 metrics:
   steady:
-    speed: 0.7034684511609707
-    power_abs: 2.7639884972040054
-    power_net: 1.5349895775248226
-    te_abs: 0.2545120762523379
-    te_net: 0.4582887476638875
-    strouhal: 0.4797094447696887
-    t_steady: 7.0
-    joint_power_peak: 1.0692365790160971
-    tail_amplitude: 0.3374604601194221
-    turn_rate: 0.00028764585784479824
+    speed: 0.7048025812831386
+    power_abs: 2.97683878274167
+    power_net: 1.5333914980950047
+    te_abs: 0.23676209318732908
+    te_net: 0.4596364217218784
+    strouhal: 0.4653709771331572
+    t_steady: .nan
+    joint_power_peak: 1.1602833983328342
+    tail_amplitude: 0.32799466593770565
+    turn_rate: 3.8483812413148653e-08
     converged: true
-    cycles: 7
+    cycles: 4.3125
+    status: limit_cycle
+    residual: 1.323055150451239e-07
+    power_abs_total: 1.683585919662993
     frequency: 1.0
+problem: null
 provenance:
-  command: 'swimmer study algorithms --budget algorithms=100x300x10 --out studies  # run algorithms/ga_v0.70_r03'
+  command: 'swimmer study algorithms --out /work/rerun/studies --no-progress  # run algorithms/ga_v0.70_r03'
   seed: 3003
   algorithm: ga
   budget:
     population: 100
     iterations: 300
     evaluations: 30000
-  fitness: 0.2545120762523379
+  fitness: 0.23676209318732908
   objective: efficiency
   parameterization: exponential
   desired_speed: 0.7
   work: absolute
   swimmer_ros_version: 0.1.0
-  compute_seconds: 90.44
+  compute_seconds: 12.78

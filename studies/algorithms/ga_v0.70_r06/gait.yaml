@@ -1,38 +1,42 @@
 gait:
   gait: exponential
-  period: 1.0634920634920635
+  period: 1.0
   ramp_time: 1.0
-  wavelength: 1.7111111111111108
+  wavelength: 1.7555555555555555
   offset: 0.0
-  amplitude: 0.12698412698412698
-  exponent: 1.1023622047244095
+  amplitude: 0.047619047619047616
+  exponent: 2.3622047244094486
 metrics:
   steady:
-    speed: 0.7016299233529878
-    power_abs: 4.1800690705824834
-    power_net: 2.288727527940277
-    te_abs: 0.16785127506403075
-    te_net: 0.30655895679483275
-    strouhal: 0.5125630980550333
-    t_steady: 7.444444444444445
-    joint_power_peak: 1.5729046039941041
-    tail_amplitude: 0.3824632330560133
-    turn_rate: 0.0002939836712356004
+    speed: 0.7016958913545822
+    power_abs: 2.7911051135515756
+    power_net: 1.6737114825232604
+    te_abs: 0.2514043229499518
+    te_net: 0.41924543069795805
+    strouhal: 0.47725495738756757
+    t_steady: .nan
+    joint_power_peak: 1.038993328861386
+    tail_amplitude: 0.33488784272746236
+    turn_rate: 2.5475063500325287e-08
     converged: true
-    cycles: 7
-    frequency: 0.9402985074626866
+    cycles: 4.3125
+    status: limit_cycle
+    residual: 6.078659674101538e-08
+    power_abs_total: 1.8063221963592389
+    frequency: 1.0
+problem: null
 provenance:
-  command: 'swimmer study algorithms --budget algorithms=100x300x10 --out studies  # run algorithms/ga_v0.70_r06'
+  command: 'swimmer study algorithms --out /work/rerun/studies --no-progress  # run algorithms/ga_v0.70_r06'
   seed: 3006
   algorithm: ga
   budget:
     population: 100
     iterations: 300
     evaluations: 30000
-  fitness: 0.16785127506403075
+  fitness: 0.2514043229499518
   objective: efficiency
   parameterization: exponential
   desired_speed: 0.7
   work: absolute
   swimmer_ros_version: 0.1.0
-  compute_seconds: 74.47
+  compute_seconds: 17.55

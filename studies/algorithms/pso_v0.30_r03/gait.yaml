@@ -1,39 +1,42 @@
 gait:
   gait: exponential
-  period: 1.4246069494080456
+  period: 1.5198480233136866
   ramp_time: 1.0
-  wavelength: 1.2747950509712624
+  wavelength: 1.3601390897938395
   offset: 0.0
-  amplitude: 7.657291728149795e-05
-  exponent: 9.912195437900019
+  amplitude: 0.00034535590145461694
+  exponent: 8.103703699110502
 metrics:
   steady:
-    speed: 0.3014581531667206
-    power_abs: 0.11129600365754687
-    power_net: 0.05526572601068834
-    te_abs: 2.7086161520614405
-    te_net: 5.4547035735750375
-    strouhal: 0.38625278068758523
-    t_steady: 15.670676443488501
-    joint_power_peak: 0.0715380746440638
-    tail_amplitude: 0.16587987970076717
-    turn_rate: -2.2886944672654335e-05
+    speed: 0.3001466615063342
+    power_abs: 0.11086307679882416
+    power_net: 0.05028241591286162
+    te_abs: 2.7073636252310616
+    te_net: 5.9692171916815235
+    strouhal: 0.3755770800362313
+    t_steady: .nan
+    joint_power_peak: 0.0612993884827651
+    tail_amplitude: 0.17132974214167157
+    turn_rate: -1.018271031837925e-09
     converged: true
-    cycles: 11
-    frequency: 0.7019480007559427
+    cycles: 6.5
+    status: limit_cycle
+    residual: 5.249604046341582e-09
+    power_abs_total: 0.07815804505264103
+    frequency: 0.6579605228026187
+problem: null
 provenance:
-  command: 'swimmer study algorithms --budget algorithms=100x300x3 --out out/studies --no-progress  #
-    run algorithms/pso_v0.30_r03'
+  command: 'swimmer study algorithms --out /work/rerun/studies --no-progress  # run algorithms/pso_v0.30_r03'
   seed: 3
   algorithm: pso
   budget:
     population: 100
     iterations: 300
     evaluations: 30000
-  fitness: 2.7086161520614405
+  fitness: 2.7073636252310616
   objective: efficiency
   parameterization: exponential
   desired_speed: 0.3
   work: absolute
   swimmer_ros_version: 0.1.0
-  compute_seconds: 208.66
+  compute_seconds: 29.0

@@ -1,38 +1,42 @@
 gait:
   gait: exponential
-  period: 1.523476288803488
+  period: 1.3135420034594056
   ramp_time: 1.0
-  wavelength: 1.5050499257173326
+  wavelength: 1.4406899807465123
   offset: 0.0
-  amplitude: 0.0005765182000651043
-  exponent: 7.453066760289979
+  amplitude: 5.787952870596524e-05
+  exponent: 9.999889060346964
 metrics:
   steady:
-    speed: 0.30119435903800235
-    power_abs: 0.11884937044338882
-    power_net: 0.053839827449888585
-    te_abs: 2.5342528775233975
-    te_net: 5.594266796607752
-    strouhal: 0.37718990308333433
-    t_steady: 16.758239176838373
-    joint_power_peak: 0.06060609933962977
-    tail_amplitude: 0.17307828844384193
-    turn_rate: 1.0588953944051845e-05
+    speed: 0.30034470712625233
+    power_abs: 0.10219818889356636
+    power_net: 0.041098446672887014
+    te_abs: 2.9388456916691976
+    te_net: 7.307933302608058
+    strouhal: 0.3505329178770884
+    t_steady: .nan
+    joint_power_peak: 0.0639966272440631
+    tail_amplitude: 0.13829063021769203
+    turn_rate: 2.1562534576561983e-07
     converged: true
-    cycles: 11
-    frequency: 0.6563935437323956
+    cycles: 5.6875
+    status: limit_cycle
+    residual: 5.402641154485462e-07
+    power_abs_total: 0.08099556011341227
+    frequency: 0.7613003599171958
+problem: null
 provenance:
-  command: 'swimmer study algorithms --budget algorithms=100x300x10 --out studies  # run algorithms/pso_v0.30_r04'
+  command: 'swimmer study algorithms --out /work/rerun/studies --no-progress  # run algorithms/pso_v0.30_r04'
   seed: 4
   algorithm: pso
   budget:
     population: 100
     iterations: 300
     evaluations: 30000
-  fitness: 2.5342528775233975
+  fitness: 2.9388456916691976
   objective: efficiency
   parameterization: exponential
   desired_speed: 0.3
   work: absolute
   swimmer_ros_version: 0.1.0
-  compute_seconds: 101.03
+  compute_seconds: 26.08

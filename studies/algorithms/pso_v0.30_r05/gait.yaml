@@ -1,38 +1,42 @@
 gait:
   gait: exponential
-  period: 1.3040125552640442
+  period: 1.3043140170327745
   ramp_time: 1.0
-  wavelength: 1.598112179546478
+  wavelength: 1.220524576438427
   offset: 0.0
-  amplitude: 8.847751759118066e-05
-  exponent: 9.474901845251807
+  amplitude: 6.9788159149981e-05
+  exponent: 9.782954435698677
 metrics:
   steady:
-    speed: 0.3004428062053413
-    power_abs: 0.10899344790831048
-    power_net: 0.0441132162548195
-    te_abs: 2.756521717324563
-    te_net: 6.810720951966793
-    strouhal: 0.3550210810168287
-    t_steady: 16.952163218432574
-    joint_power_peak: 0.06601013206892513
-    tail_amplitude: 0.13909058210372688
-    turn_rate: 1.1053599817182138e-05
+    speed: 0.3002892918158665
+    power_abs: 0.10404168139116723
+    power_net: 0.035893284649083375
+    te_abs: 2.8862402817853727
+    te_net: 8.366169180438467
+    strouhal: 0.3422285370487631
+    t_steady: .nan
+    joint_power_peak: 0.065074457434466
+    tail_amplitude: 0.13404117556437328
+    turn_rate: 1.7629383802385658e-07
     converged: true
-    cycles: 13
-    frequency: 0.7668637820726458
+    cycles: 5.6875
+    status: limit_cycle
+    residual: 4.4942731207508234e-07
+    power_abs_total: 0.07547651513630865
+    frequency: 0.7666865393925091
+problem: null
 provenance:
-  command: 'swimmer study algorithms --budget algorithms=100x300x10 --out studies  # run algorithms/pso_v0.30_r05'
+  command: 'swimmer study algorithms --out /work/rerun/studies --no-progress  # run algorithms/pso_v0.30_r05'
   seed: 5
   algorithm: pso
   budget:
     population: 100
     iterations: 300
     evaluations: 30000
-  fitness: 2.756521717324563
+  fitness: 2.8862402817853727
   objective: efficiency
   parameterization: exponential
   desired_speed: 0.3
   work: absolute
   swimmer_ros_version: 0.1.0
-  compute_seconds: 661.82
+  compute_seconds: 20.64

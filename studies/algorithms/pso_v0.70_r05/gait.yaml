@@ -1,38 +1,42 @@
 gait:
   gait: exponential
-  period: 1.0000197253991683
+  period: 1.0000051066372249
   ramp_time: 1.0
-  wavelength: 1.4843259106662074
+  wavelength: 1.4841395308282528
   offset: 0.0
-  amplitude: 0.04179466139117785
-  exponent: 2.68188138907454
+  amplitude: 0.041304233490807286
+  exponent: 2.684392633366534
 metrics:
   steady:
-    speed: 0.7000135927580019
-    power_abs: 2.639626833091699
-    power_net: 1.4465957506466247
-    te_abs: 0.2651941494086501
-    te_net: 0.48390408477634306
-    strouhal: 0.48605684828633305
-    t_steady: 7.000138077794178
-    joint_power_peak: 1.0295148714536713
-    tail_amplitude: 0.3402531121496155
-    turn_rate: 0.00019312777443817388
+    speed: 0.7000033118051987
+    power_abs: 2.5877611521254864
+    power_net: 1.4059949458789145
+    te_abs: 0.27050537922723017
+    te_net: 0.4978704325054406
+    strouhal: 0.48113053282859614
+    t_steady: .nan
+    joint_power_peak: 1.010603569908021
+    tail_amplitude: 0.33679468627011644
+    turn_rate: 1.5954342550192208e-09
     converged: true
-    cycles: 7
-    frequency: 0.9999802749899154
+    cycles: 4.3125
+    status: limit_cycle
+    residual: 4.181526015334074e-08
+    power_abs_total: 1.4337151456102657
+    frequency: 0.9999948933888527
+problem: null
 provenance:
-  command: 'swimmer study algorithms --budget algorithms=100x300x10 --out studies  # run algorithms/pso_v0.70_r05'
+  command: 'swimmer study algorithms --out /work/rerun/studies --no-progress  # run algorithms/pso_v0.70_r05'
   seed: 1005
   algorithm: pso
   budget:
     population: 100
     iterations: 300
     evaluations: 30000
-  fitness: 0.2651941494086501
+  fitness: 0.27050537922723017
   objective: efficiency
   parameterization: exponential
   desired_speed: 0.7
   work: absolute
   swimmer_ros_version: 0.1.0
-  compute_seconds: 113.43
+  compute_seconds: 18.47

@@ -1,38 +1,42 @@
 gait:
   gait: exponential
-  period: 1.0003073238728095
+  period: 1.0000177334013602
   ramp_time: 1.0
-  wavelength: 1.493596748708502
+  wavelength: 1.482957030416221
   offset: 0.0
-  amplitude: 0.0416632256456309
-  exponent: 2.6829452741800313
+  amplitude: 0.04114121871730071
+  exponent: 2.6921116754161223
 metrics:
   steady:
-    speed: 0.7000122877155189
-    power_abs: 2.641355645227638
-    power_net: 1.459711775210844
-    te_abs: 0.2650200812527047
-    te_net: 0.4795551420515243
-    strouhal: 0.48647822034757077
-    t_steady: 7.002151267109666
-    joint_power_peak: 1.0255761021443464
-    tail_amplitude: 0.3406453882458694
-    turn_rate: 0.00019841803473934948
+    speed: 0.7000099856253664
+    power_abs: 2.5878317703806353
+    power_net: 1.4086377063084174
+    te_abs: 0.27050057644295955
+    te_net: 0.49694111018784637
+    strouhal: 0.48166487373857564
+    t_steady: .nan
+    joint_power_peak: 1.0104862041355973
+    tail_amplitude: 0.33717620051684605
+    turn_rate: 1.0051856098863208e-09
     converged: true
-    cycles: 7
-    frequency: 0.999692770546136
+    cycles: 4.3125
+    status: limit_cycle
+    residual: 4.043288050647053e-08
+    power_abs_total: 1.435286542020484
+    frequency: 0.9999822669131077
+problem: null
 provenance:
-  command: 'swimmer study algorithms --budget algorithms=100x300x10 --out studies  # run algorithms/pso_v0.70_r07'
+  command: 'swimmer study algorithms --out /work/rerun/studies --no-progress  # run algorithms/pso_v0.70_r07'
   seed: 1007
   algorithm: pso
   budget:
     population: 100
     iterations: 300
     evaluations: 30000
-  fitness: 0.2650200812527047
+  fitness: 0.27050057644295955
   objective: efficiency
   parameterization: exponential
   desired_speed: 0.7
   work: absolute
   swimmer_ros_version: 0.1.0
-  compute_seconds: 63.03
+  compute_seconds: 14.61

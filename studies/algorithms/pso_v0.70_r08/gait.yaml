@@ -1,38 +1,42 @@
 gait:
   gait: exponential
-  period: 1.0000002375180044
+  period: 1.0000197054079805
   ramp_time: 1.0
-  wavelength: 1.476802674056622
+  wavelength: 1.485560242027774
   offset: 0.0
-  amplitude: 0.04232002284918263
-  exponent: 2.665315933647545
+  amplitude: 0.04157691101020935
+  exponent: 2.6725907855817566
 metrics:
   steady:
-    speed: 0.7000121149152351
-    power_abs: 2.640633070319211
-    power_net: 1.430856558320034
-    te_abs: 0.265092535113413
-    te_net: 0.48922591914951835
-    strouhal: 0.48483368430242946
-    t_steady: 7.000001662626031
-    joint_power_peak: 1.0344830116937556
-    tail_amplitude: 0.33938953334179456
-    turn_rate: 0.0001913007346468283
+    speed: 0.7000481241464711
+    power_abs: 2.5892491744953476
+    power_net: 1.403055284871779
+    te_abs: 0.270367228863909
+    te_net: 0.49894550250059916
+    strouhal: 0.4804564327465971
+    t_steady: .nan
+    joint_power_peak: 1.0114702482089233
+    tail_amplitude: 0.336349252246997
+    turn_rate: 2.566121952792151e-09
     converged: true
-    cycles: 7
-    frequency: 0.999999762482052
+    cycles: 4.3125
+    status: limit_cycle
+    residual: 4.3953761701308146e-08
+    power_abs_total: 1.4320426003210438
+    frequency: 0.999980294980315
+problem: null
 provenance:
-  command: 'swimmer study algorithms --budget algorithms=100x300x10 --out studies  # run algorithms/pso_v0.70_r08'
+  command: 'swimmer study algorithms --out /work/rerun/studies --no-progress  # run algorithms/pso_v0.70_r08'
   seed: 1008
   algorithm: pso
   budget:
     population: 100
     iterations: 300
     evaluations: 30000
-  fitness: 0.265092535113413
+  fitness: 0.270367228863909
   objective: efficiency
   parameterization: exponential
   desired_speed: 0.7
   work: absolute
   swimmer_ros_version: 0.1.0
-  compute_seconds: 63.32
+  compute_seconds: 14.55

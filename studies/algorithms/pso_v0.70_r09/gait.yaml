@@ -1,38 +1,42 @@
 gait:
   gait: exponential
-  period: 1.0000001756197263
+  period: 1.0000107146323431
   ramp_time: 1.0
-  wavelength: 1.4792144546406323
+  wavelength: 1.4792785981691494
   offset: 0.0
-  amplitude: 0.04168671752890323
-  exponent: 2.689526082110508
+  amplitude: 0.04152718476923312
+  exponent: 2.678420290733295
 metrics:
   steady:
-    speed: 0.7000172678923633
-    power_abs: 2.639571617108892
-    power_net: 1.4445163511494683
-    te_abs: 0.26520108920518254
-    te_net: 0.48460321500364273
-    strouhal: 0.4864715042047274
-    t_steady: 7.000001229338084
-    joint_power_peak: 1.0309099911173683
-    tail_amplitude: 0.3405385130861516
-    turn_rate: 0.00018806029379973594
+    speed: 0.7000199094347421
+    power_abs: 2.5884166599554477
+    power_net: 1.3985066805974045
+    te_abs: 0.27044328691918984
+    te_net: 0.5005481340537554
+    strouhal: 0.480667405363658
+    t_steady: .nan
+    joint_power_peak: 1.0133130212362942
+    tail_amplitude: 0.3364803587956069
+    turn_rate: 1.4082287991671766e-09
     converged: true
-    cycles: 7
-    frequency: 0.9999998243803045
+    cycles: 4.3125
+    status: limit_cycle
+    residual: 4.2131542996240186e-08
+    power_abs_total: 1.4257767129885193
+    frequency: 0.999989285482459
+problem: null
 provenance:
-  command: 'swimmer study algorithms --budget algorithms=100x300x10 --out studies  # run algorithms/pso_v0.70_r09'
+  command: 'swimmer study algorithms --out /work/rerun/studies --no-progress  # run algorithms/pso_v0.70_r09'
   seed: 1009
   algorithm: pso
   budget:
     population: 100
     iterations: 300
     evaluations: 30000
-  fitness: 0.26520108920518254
+  fitness: 0.27044328691918984
   objective: efficiency
   parameterization: exponential
   desired_speed: 0.7
   work: absolute
   swimmer_ros_version: 0.1.0
-  compute_seconds: 88.04
+  compute_seconds: 13.94

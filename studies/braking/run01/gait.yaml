@@ -1,37 +1,39 @@
 gait:
   gait: braking
-  period: 1.225004385787185
+  period: 1.2225961526419817
   ramp_time: 1.0
   nodes:
-  - 0.9283761963011333
-  - 0.6906858577668146
-  - 0.6894134677654192
-  - 1.1784445789991767
-  - 0.7735935807582984
-  wavenumber: -1.7220659001617398
+  - 1.217192288624361
+  - 0.9439715349241666
+  - 0.11463792342316323
+  - 0.029644274917858482
+  - 1.4389735719875794
+  wavenumber: -1.3916982301380298
   spline_bc: not-a-knot
 metrics:
   maneuver:
-    decel_avg: 0.7960099424603873
-    start_speed: 0.801523398153545
-    end_speed: 0.00551345569315779
-    min_forward_velocity: 0.0012270289562645658
-    heading_change: 0.1435601319371367
-    joint_power_peak: 9.067447789176779
-    power_avg: 10.926535728463413
-    stop_distance: 0.26018580915074196
+    decel_avg: 0.7961546187261243
+    start_speed: 0.7999993426881081
+    end_speed: 0.0038447239619839235
+    min_forward_velocity: 0.00016134199967621958
+    heading_change: 0.19293952257165342
+    joint_power_peak: 5.298674629933228
+    power_avg: 8.373488902792849
+    stop_distance: 0.2569224305643746
+    hold_power_peak: 4.253958029090699
+problem: null
 provenance:
-  command: 'swimmer study braking --out studies --no-progress  # run braking/run01'
+  command: 'swimmer study braking --out /work/rerun/studies --no-progress  # run braking/run01'
   seed: 1
   algorithm: pso
   budget:
     population: 100
     iterations: 100
     evaluations: 10000
-  fitness: 0.7960099424603873
+  fitness: 0.7961546187261243
   objective: braking
   parameterization: braking
   desired_speed: 0.8
   work: absolute
   swimmer_ros_version: 0.1.0
-  compute_seconds: 108.91
+  compute_seconds: 151.8

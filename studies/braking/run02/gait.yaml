@@ -1,37 +1,39 @@
 gait:
   gait: braking
-  period: 1.0079937984536635
+  period: 1.0032171049709646
   ramp_time: 1.0
   nodes:
-  - 0.9017764546427409
-  - 0.8089786945368908
-  - 0.6706731561401008
-  - 1.0884546056208646
-  - 1.477600882851819
-  wavenumber: -2.002465839542269
+  - 1.145222654718163
+  - 0.8366001689440271
+  - 0.6351248559747373
+  - 1.0138478407352722
+  - 1.5700472003683814
+  wavenumber: -1.9890866884106337
   spline_bc: not-a-knot
 metrics:
   maneuver:
-    decel_avg: 0.7968387208770275
-    start_speed: 0.801523398153545
-    end_speed: 0.004684677276517578
-    min_forward_velocity: 1.4670158835681092e-05
-    heading_change: -0.11891445815572677
-    joint_power_peak: 9.767299509652991
-    power_avg: 15.165246310484179
-    stop_distance: 0.27367145856840286
+    decel_avg: 0.7943022787426358
+    start_speed: 0.7999993426881081
+    end_speed: 0.005697063945472321
+    min_forward_velocity: 0.00027051427435870645
+    heading_change: -0.10576758190916351
+    joint_power_peak: 9.120371655216449
+    power_avg: 15.246962716515881
+    stop_distance: 0.26800427241151903
+    hold_power_peak: 4.915307555497544
+problem: null
 provenance:
-  command: 'swimmer study braking --out studies --no-progress  # run braking/run02'
+  command: 'swimmer study braking --out /work/rerun/studies --no-progress  # run braking/run02'
   seed: 2
   algorithm: pso
   budget:
     population: 100
     iterations: 100
     evaluations: 10000
-  fitness: 0.7968387208770275
+  fitness: 0.7943022787426358
   objective: braking
   parameterization: braking
   desired_speed: 0.8
   work: absolute
   swimmer_ros_version: 0.1.0
-  compute_seconds: 195.07
+  compute_seconds: 156.47

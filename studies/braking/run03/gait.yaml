@@ -1,37 +1,39 @@
 gait:
   gait: braking
-  period: 1.104167130870713
+  period: 1.2054674130969594
   ramp_time: 1.0
   nodes:
-  - 0.037948204328245326
-  - 0.05706253707784929
-  - 1.4068852720744984
-  - 1.252187767137267
-  - 1.4772307278376628
-  wavenumber: -2.2516934175041126
+  - 1.0930912623881932
+  - 0.7241985051977634
+  - 0.6268957067344085
+  - 1.1149455914549324
+  - 0.8000659813075788
+  wavenumber: -1.6979416536225442
   spline_bc: not-a-knot
 metrics:
   maneuver:
-    decel_avg: 0.797166437772426
-    start_speed: 0.801523398153545
-    end_speed: 0.004356960381119006
-    min_forward_velocity: 0.00021865328371464192
-    heading_change: 0.17564679030818775
-    joint_power_peak: 9.875843059637832
-    power_avg: 14.108521169388219
-    stop_distance: 0.25361640597948204
+    decel_avg: 0.7956958878672907
+    start_speed: 0.7999993426881081
+    end_speed: 0.004303454820817395
+    min_forward_velocity: 0.000639475143869742
+    heading_change: 0.13059291530717576
+    joint_power_peak: 8.78747364215625
+    power_avg: 10.703597307803454
+    stop_distance: 0.2629201815681188
+    hold_power_peak: 4.511919814514449
+problem: null
 provenance:
-  command: 'swimmer study braking --out studies --no-progress  # run braking/run03'
+  command: 'swimmer study braking --out /work/rerun/studies --no-progress  # run braking/run03'
   seed: 3
   algorithm: pso
   budget:
     population: 100
     iterations: 100
     evaluations: 10000
-  fitness: 0.797166437772426
+  fitness: 0.7956958878672907
   objective: braking
   parameterization: braking
   desired_speed: 0.8
   work: absolute
   swimmer_ros_version: 0.1.0
-  compute_seconds: 145.08
+  compute_seconds: 153.57

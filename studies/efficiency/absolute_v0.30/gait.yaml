@@ -1,43 +1,47 @@
 gait:
   gait: spline
-  period: 1.237104921733613
+  period: 1.2005647875430907
   ramp_time: 1.0
-  wavelength: 1.4774873894403804
+  wavelength: 1.5059386098498944
   offset: 0.0
   nodes:
-  - 0.07555697825609053
-  - 5.4241904424012975e-05
-  - 0.0035442752484802454
-  - 0.03961390673516489
-  - 0.4965445064316269
+  - 0.07718609183489467
+  - 5.642433225031523e-06
+  - 0.0019039376940436445
+  - 0.037759564357204456
+  - 0.4552414759584962
   spline_bc: not-a-knot
 metrics:
   steady:
-    speed: 0.3000003880794426
-    power_abs: 0.09933367858027954
-    power_net: 0.045407165039706876
-    te_abs: 3.0201276381503193
-    te_net: 6.606895361494237
-    strouhal: 0.3579346156785335
-    t_steady: 16.082363982536968
-    joint_power_peak: 0.08256408924111294
-    tail_amplitude: 0.1328409742570381
-    turn_rate: -2.3114766253520913e-06
+    speed: 0.3000006871340358
+    power_abs: 0.09385123024250488
+    power_net: 0.03870772197563577
+    te_abs: 3.196555722912267
+    te_net: 7.750409267764933
+    strouhal: 0.34062705884426747
+    t_steady: .nan
+    joint_power_peak: 0.0779890115417416
+    tail_amplitude: 0.12268373675976571
+    turn_rate: -3.4496305381937573e-07
     converged: true
-    cycles: 13
-    frequency: 0.8083388744413474
+    cycles: 6.6875
+    status: limit_cycle
+    residual: 7.890658741807671e-07
+    power_abs_total: 0.08259427444141804
+    frequency: 0.8329413042726842
+problem: null
 provenance:
-  command: 'swimmer study efficiency --work absolute --out out/studies --no-progress  # run efficiency/absolute_v0.30'
+  command: 'swimmer study efficiency --out /work/rerun/studies --no-progress  # run efficiency/absolute_v0.30'
   seed: 2001
   algorithm: pso
   budget:
     population: 200
     iterations: 600
     evaluations: 120000
-  fitness: 3.020127638150323
+  fitness: 3.1965557229121546
   objective: efficiency
   parameterization: spline-a
   desired_speed: 0.3
   work: absolute
   swimmer_ros_version: 0.1.0
-  compute_seconds: 217.43
+  compute_seconds: 55.74

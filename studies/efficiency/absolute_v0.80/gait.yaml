@@ -1,43 +1,47 @@
 gait:
   gait: spline
-  period: 1.0000321220490362
+  period: 1.0000037116367728
   ramp_time: 1.0
-  wavelength: 1.1372593625078797
+  wavelength: 1.131033076541502
   offset: 0.0
   nodes:
-  - 0.2859208407554078
-  - 0.054736753485147754
-  - 0.19557398474008847
-  - 0.4045896486166619
-  - 0.22764272031262311
+  - 0.28398850570394124
+  - 0.057522119173158026
+  - 0.19558885850974772
+  - 0.40303017522510126
+  - 0.21791535706187412
   spline_bc: not-a-knot
 metrics:
   steady:
-    speed: 0.8000033259138247
-    power_abs: 3.6476873305389703
-    power_net: 1.9583151023008811
-    te_abs: 0.2193179550275815
-    te_net: 0.4085161397028893
-    strouhal: 0.44141665695345655
-    t_steady: 7.000224854343253
-    joint_power_peak: 1.8945480326645492
-    tail_amplitude: 0.35314613708968595
-    turn_rate: -5.319786219689596e-06
+    speed: 0.8000010036195688
+    power_abs: 3.612169446010018
+    power_net: 1.9051775031660338
+    te_abs: 0.22147383049907735
+    te_net: 0.41990890732759706
+    strouhal: 0.4364172298611659
+    t_steady: .nan
+    joint_power_peak: 1.8683611225982462
+    tail_amplitude: 0.3491355177452214
+    turn_rate: -6.163084906800112e-09
     converged: true
-    cycles: 7
-    frequency: 0.9999678789827566
+    cycles: 4.3125
+    status: limit_cycle
+    residual: 1.0633123299130822e-07
+    power_abs_total: 2.114235518772222
+    frequency: 0.9999962883770034
+problem: null
 provenance:
-  command: 'swimmer study efficiency --work absolute --out out/studies --no-progress  # run efficiency/absolute_v0.80'
+  command: 'swimmer study efficiency --out /work/rerun/studies --no-progress  # run efficiency/absolute_v0.80'
   seed: 7001
   algorithm: pso
   budget:
     population: 200
     iterations: 600
     evaluations: 120000
-  fitness: 0.21931795502758125
+  fitness: 0.2214738304990832
   objective: efficiency
   parameterization: spline-a
   desired_speed: 0.8
   work: absolute
   swimmer_ros_version: 0.1.0
-  compute_seconds: 111.43
+  compute_seconds: 77.84

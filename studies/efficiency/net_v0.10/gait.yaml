@@ -1,43 +1,47 @@
 gait:
   gait: spline
-  period: 4.999999635151015
+  period: 4.996624601082374
   ramp_time: 1.0
-  wavelength: 0.5489811435711885
+  wavelength: 0.5517169394462287
   offset: 0.0
   nodes:
-  - 1.1161454125423528e-06
-  - 0.12575295662966124
-  - 0.2821825678413867
-  - 0.5767065131012861
-  - 0.8784024506429698
+  - 0.00047286241687663727
+  - 0.11938129934295748
+  - 0.26305706024697323
+  - 0.5393867708489828
+  - 0.8281246908155702
   spline_bc: not-a-knot
 metrics:
   steady:
-    speed: 0.10000025186570571
-    power_abs: 0.02385645104509865
-    power_net: 0.0003606978378891819
-    te_abs: 4.1917488765057085
-    te_net: 277.2410626326766
-    strouhal: 0.37953101842179016
-    t_steady: 39.99999708120812
-    joint_power_peak: 0.010749855017431692
-    tail_amplitude: 0.1897659733179485
-    turn_rate: 6.61424046559197e-06
+    speed: 0.10004770497873407
+    power_abs: 0.021626456529333427
+    power_net: 0.000348921433101085
+    te_abs: 4.626171876240225
+    te_net: 286.7341913895829
+    strouhal: 0.3628391126809783
+    t_steady: .nan
+    joint_power_peak: 0.009784551466354437
+    tail_amplitude: 0.18138357140087574
+    turn_rate: -3.3509108778989335e-08
     converged: true
-    cycles: 8
-    frequency: 0.20000001459396047
+    cycles: 5.5
+    status: limit_cycle
+    residual: 2.725018368263215e-07
+    power_abs_total: 0.0017441126617443747
+    frequency: 0.20013510716482064
+problem: null
 provenance:
-  command: 'swimmer study efficiency --work net --out out/studies --no-progress  # run efficiency/net_v0.10'
+  command: 'swimmer study efficiency --out /work/rerun/studies --no-progress  # run efficiency/net_v0.10'
   seed: 10001
   algorithm: pso
   budget:
     population: 200
     iterations: 600
     evaluations: 120000
-  fitness: 277.2410626326771
+  fitness: 286.7341913895763
   objective: efficiency
   parameterization: spline-a
   desired_speed: 0.1
   work: net
   swimmer_ros_version: 0.1.0
-  compute_seconds: 389.64
+  compute_seconds: 68.4

@@ -1,43 +1,47 @@
 gait:
   gait: spline
-  period: 1.0000063607089253
+  period: 1.000006559915651
   ramp_time: 1.0
-  wavelength: 0.8007405346224694
+  wavelength: 0.8191412511111038
   offset: 0.0
   nodes:
-  - 0.3367127783347373
-  - 0.21213398715534443
-  - 0.40606914531838767
-  - 0.5538460427730175
-  - 0.20374533360183267
+  - 0.3402304186670437
+  - 0.1924321766752953
+  - 0.38362991787175216
+  - 0.5266886058620159
+  - 0.21007823659586716
   spline_bc: not-a-knot
 metrics:
   steady:
-    speed: 0.800009481759228
-    power_abs: 6.501601946336289
-    power_net: 1.2385916655297047
-    te_abs: 0.12304805621175263
-    te_net: 0.6459025230216533
-    strouhal: 0.4192016846762359
-    t_steady: 6.000038164253552
-    joint_power_peak: 3.2100197259894423
-    tail_amplitude: 0.33536745567163095
-    turn_rate: -0.0004419971895362959
+    speed: 0.8000218760362969
+    power_abs: 6.088979467962059
+    power_net: 1.204139469408278
+    te_abs: 0.13138849954178922
+    te_net: 0.6643930344957738
+    strouhal: 0.413755392548388
+    t_steady: .nan
+    joint_power_peak: 3.005291177980909
+    tail_amplitude: 0.33101553678645196
+    turn_rate: -1.2590618316942387e-07
     converged: true
-    cycles: 6
-    frequency: 0.9999936393315331
+    cycles: 4.3125
+    status: limit_cycle
+    residual: 2.3470527573637318e-07
+    power_abs_total: 1.3990593439925252
+    frequency: 0.9999934401273813
+problem: null
 provenance:
-  command: 'swimmer study efficiency --work net --out out/studies --no-progress  # run efficiency/net_v0.80'
+  command: 'swimmer study efficiency --out /work/rerun/studies --no-progress  # run efficiency/net_v0.80'
   seed: 17001
   algorithm: pso
   budget:
     population: 200
     iterations: 600
     evaluations: 120000
-  fitness: 0.6459025230216532
+  fitness: 0.6643930344957676
   objective: efficiency
   parameterization: spline-a
   desired_speed: 0.8
   work: net
   swimmer_ros_version: 0.1.0
-  compute_seconds: 262.61
+  compute_seconds: 90.51

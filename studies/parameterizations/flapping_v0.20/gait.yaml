@@ -1,52 +1,56 @@
 gait:
   gait: flapping
-  period: 2.3598028928746055
+  period: 1.8331085110238834
   ramp_time: 1.0
   amplitudes:
-  - 0.63824258636998
-  - 0.23368828224031007
-  - 0.00028896081027724775
-  - 0.15442970390767222
-  - 0.023292624288307827
+  - 0.7470711298109632
+  - 0.2568566650094706
+  - 0.002944629678440905
+  - 0.011387732497428558
+  - 0.37988259738493146
   phases:
-  - 0.8904951983391837
-  - 1.7495787525575746
-  - 2.0080860230423996
-  - 2.422339879917467
-  - 2.964625900143256
+  - 4.25938755903764
+  - 5.430850143255247
+  - 6.180889944620217
+  - 0.04200273530465007
+  - 5.742089802491762
   offsets:
-  - 0.041807626967767554
-  - -0.10613360086324278
-  - 0.1553919095960771
-  - 0.6882911891104961
-  - 1.5697531414522956
+  - 0.02484679788830562
+  - -0.0749588424573411
+  - -0.6427900437795394
+  - -1.561040511983344
+  - 1.3718421072921956
 metrics:
   steady:
-    speed: 0.20012065961304096
-    power_abs: 0.1770028843688881
-    power_net: 0.08988772475151426
-    te_abs: 1.1306067713335877
-    te_net: 2.2263402501982865
-    strouhal: 0.551830591097552
-    t_steady: 9.439211571498422
-    joint_power_peak: 0.08962062951387444
-    tail_amplitude: 0.26059940937640935
-    turn_rate: 9.695431552981437e-07
+    speed: 0.20011754550329422
+    power_abs: 0.411218679190902
+    power_net: 0.21650821408640863
+    te_abs: 0.486645076281646
+    te_net: 0.9242953961249115
+    strouhal: 0.740511026164063
+    t_steady: .nan
+    joint_power_peak: 0.3798843855589448
+    tail_amplitude: 0.2716469735366196
+    turn_rate: -2.766835367468201e-06
     converged: true
-    cycles: 4
-    frequency: 0.42376420633243866
+    cycles: 4.125
+    status: limit_cycle
+    residual: 1.893220067811864e-09
+    power_abs_total: 0.2792947179347345
+    frequency: 0.545521442940358
+problem: null
 provenance:
-  command: 'swimmer study parameterizations --out studies  # run parameterizations/flapping_v0.20'
+  command: 'swimmer study parameterizations --out /work/rerun/studies --no-progress  # run parameterizations/flapping_v0.20'
   seed: 3001
   algorithm: pso
   budget:
     population: 200
     iterations: 300
     evaluations: 60000
-  fitness: 1.1306067713335877
+  fitness: 0.486645076281646
   objective: efficiency
   parameterization: flapping
   desired_speed: 0.2
   work: absolute
   swimmer_ros_version: 0.1.0
-  compute_seconds: 135.9
+  compute_seconds: 30.03

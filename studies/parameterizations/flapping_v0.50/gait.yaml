@@ -1,52 +1,56 @@
 gait:
   gait: flapping
-  period: 1.4284562476501306
+  period: 1.0114565932764645
   ramp_time: 1.0
   amplitudes:
-  - 0.5863837019658391
-  - 0.2987088452593104
-  - 0.0041776841455604475
-  - 0.7056649955119841
-  - 1.362212918884066
+  - 0.5437723156867956
+  - 0.3995776331157649
+  - 0.02952174768757917
+  - 0.032015746624311246
+  - 0.19066703084723854
   phases:
-  - 6.139018918866475
-  - 0.026264358953674266
-  - 5.8744502942586365
-  - 2.1823026846184037
-  - 1.6708730623211594
+  - 1.1496546809461536
+  - 2.0055183565843824
+  - 2.8086487872881785
+  - 3.0734332629539787
+  - 3.088559832959608
   offsets:
-  - -0.03334876600331037
-  - 0.2055900400399393
-  - 1.0909367297795476
-  - 0.5149696183583988
-  - -1.5698231578669615
+  - 0.04243671405487944
+  - -0.05565849131711022
+  - -0.04547468944604061
+  - 0.8292102071114636
+  - 1.5707002054665535
 metrics:
   steady:
-    speed: 0.5007090106371562
-    power_abs: 13.442626738426105
-    power_net: 7.879056393236315
-    te_abs: 0.03724785493045539
-    te_net: 0.06354936246769145
-    strouhal: 0.5939692718846091
-    t_steady: 4.285368742950391
-    joint_power_peak: 15.402984509663568
-    tail_amplitude: 0.4248311252072677
-    turn_rate: 1.4265177916823213e-06
+    speed: 0.5000029585034548
+    power_abs: 2.7861187950337905
+    power_net: 1.391924708292981
+    te_abs: 0.179462182084519
+    te_net: 0.3592169572998276
+    strouhal: 0.5525599118748957
+    t_steady: .nan
+    joint_power_peak: 2.051775546226506
+    tail_amplitude: 0.2794468365021415
+    turn_rate: 6.4317653173771e-07
     converged: true
-    cycles: 3
-    frequency: 0.700056443202262
+    cycles: 3.125
+    status: limit_cycle
+    residual: 7.402420327912965e-07
+    power_abs_total: 1.658446108772562
+    frequency: 0.9886731735670904
+problem: null
 provenance:
-  command: 'swimmer study parameterizations --out studies  # run parameterizations/flapping_v0.50'
+  command: 'swimmer study parameterizations --out /work/rerun/studies --no-progress  # run parameterizations/flapping_v0.50'
   seed: 4001
   algorithm: pso
   budget:
     population: 200
     iterations: 300
     evaluations: 60000
-  fitness: 0.03724785493045539
+  fitness: 0.179462182084519
   objective: efficiency
   parameterization: flapping
   desired_speed: 0.5
   work: absolute
   swimmer_ros_version: 0.1.0
-  compute_seconds: 53.02
+  compute_seconds: 25.77

@@ -1,54 +1,58 @@
 gait:
   gait: fourier-wave
-  period: 1.0002764251435263
+  period: 1.0019597146167885
   ramp_time: 1.0
   amplitudes:
-  - 0.3895256507732988
-  - 0.016024840695022788
-  - 0.307217997727939
-  - 0.19856119641705228
-  - 0.12768244599167242
-  - 0.15954509178815382
-  - 0.5575777225568934
-  - 0.34115510853226316
-  - 0.22736604110976608
+  - 0.40797725851108996
+  - 0.17081153396613458
+  - 0.24454945385851667
+  - 0.22589147509605484
+  - 0.14286547382287115
+  - 0.23685282696138438
+  - 0.39526114292441505
+  - 0.395422691350991
+  - 0.22000197025905377
   phases:
-  - 3.083418478410138
-  - 1.1732144996374028
-  - 1.7926827906780232
-  - 0.30849510839700056
-  - 6.245399863905424
-  - 6.1340326849500855
-  - 5.680626011464586
-  - 5.128598449848135
-  - 4.548735775371463
+  - 3.5481908917585936
+  - 1.9849298085599256
+  - 1.6544103595723247
+  - 0.24894601194430777
+  - 6.2214845741127345
+  - 5.955754587224563
+  - 5.586930375097926
+  - 5.095011331887409
+  - 4.422657945690777
 metrics:
   steady:
-    speed: 0.8000918149230438
-    power_abs: 3.6822672010373463
-    power_net: 2.1765195072368044
-    te_abs: 0.21728238914808973
-    te_net: 0.3676014904818375
-    strouhal: 0.44795449458112163
-    t_steady: 7.0019349760046845
-    joint_power_peak: 1.920697681554958
-    tail_amplitude: 0.35850379664977483
-    turn_rate: 1.3212057794326696e-05
+    speed: 0.8008472853453377
+    power_abs: 3.6027479638548656
+    power_net: 1.9350116585608326
+    te_abs: 0.22228790172944757
+    te_net: 0.4138720724509582
+    strouhal: 0.4369745245913124
+    t_steady: .nan
+    joint_power_peak: 1.2174350558490605
+    tail_amplitude: 0.3506356636433033
+    turn_rate: -1.0146897031479061e-07
     converged: true
-    cycles: 7
-    frequency: 0.9997236512462176
+    cycles: 4.3125
+    status: limit_cycle
+    residual: 2.693438473641647e-07
+    power_abs_total: 2.083834314168203
+    frequency: 0.9980441183530637
+problem: null
 provenance:
-  command: 'swimmer study parameterizations --out studies  # run parameterizations/fourier-wave_v0.80'
+  command: 'swimmer study parameterizations --out /work/rerun/studies --no-progress  # run parameterizations/fourier-wave_v0.80'
   seed: 2001
   algorithm: pso
   budget:
     population: 200
     iterations: 300
     evaluations: 60000
-  fitness: 0.21728238914808973
+  fitness: 0.22228790172944757
   objective: efficiency
   parameterization: fourier-wave
   desired_speed: 0.8
   work: absolute
   swimmer_ros_version: 0.1.0
-  compute_seconds: 307.04
+  compute_seconds: 44.28

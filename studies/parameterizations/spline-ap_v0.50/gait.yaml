@@ -1,47 +1,51 @@
 gait:
   gait: spline-ap
-  period: 1.0000379476414505
+  period: 1.0015247302341461
   ramp_time: 1.0
   nodes:
-  - 0.5185072953092462
-  - 0.13747251843718147
-  - 0.014121631638566438
-  - 0.015738527412959488
-  - 0.16392999243764694
+  - 0.4893613670032673
+  - 0.14284060941831528
+  - 0.010744463669770816
+  - 0.02148573391002164
+  - 0.16318191966569112
   phase_nodes:
-  - 2.6523301829037256
-  - 3.7130975328641407
-  - 4.529734552915358
-  - 6.2441891330718855
-  - 0.6120052659502332
+  - 2.3584028406693034
+  - 3.441048893990866
+  - 4.308544906743179
+  - 6.177450143790769
+  - 0.38878934929039916
   spline_bc: not-a-knot
 metrics:
   steady:
-    speed: 0.5000074400916441
-    power_abs: 0.5255716611817227
-    power_net: 0.24224071452412968
-    te_abs: 0.9513592094509078
-    te_net: 2.0640933175658964
-    strouhal: 0.028580386298658986
-    t_steady: 10.000379476414505
-    joint_power_peak: 0.34836580762566244
-    tail_amplitude: 0.014290948077217881
-    turn_rate: 5.196538322047119e-05
+    speed: 0.5000473973019325
+    power_abs: 0.510862307514307
+    power_net: 0.2211049559957005
+    te_abs: 0.9788300877686663
+    te_net: 2.2615838484943604
+    strouhal: 0.023218925721848478
+    t_steady: .nan
+    joint_power_peak: 0.3385632618268005
+    tail_amplitude: 0.011628266352371103
+    turn_rate: -1.0863319831409101e-07
     converged: true
-    cycles: 10
-    frequency: 0.9999620537985183
+    cycles: 6.5
+    status: limit_cycle
+    residual: 2.3310844577161377e-08
+    power_abs_total: 0.3474847775612644
+    frequency: 0.9984775910288409
+problem: null
 provenance:
-  command: 'swimmer study parameterizations --out studies  # run parameterizations/spline-ap_v0.50'
+  command: 'swimmer study parameterizations --out /work/rerun/studies --no-progress  # run parameterizations/spline-ap_v0.50'
   seed: 7001
   algorithm: pso
   budget:
     population: 200
     iterations: 300
     evaluations: 60000
-  fitness: 0.9513592094509346
+  fitness: 0.9788300877686232
   objective: efficiency
   parameterization: spline-ap
   desired_speed: 0.5
   work: absolute
   swimmer_ros_version: 0.1.0
-  compute_seconds: 159.74
+  compute_seconds: 62.08
