@@ -1,6 +1,7 @@
 """Study plans and the known start of the efficiency runs (studies.py), model readings
 (readings.py) and the power measure of the efficiency objective."""
 import json
+import math
 import re
 from pathlib import Path
 
@@ -168,3 +169,18 @@ def test_the_committed_report_links_only_committed_figures():
     root = Path(__file__).resolve().parents[1] / "docs"
     names = re.findall(r"\]\(figures/([^)]+)\)", (root / "reproduction.md").read_text())
     assert names and [n for n in names if not (root / "figures" / n).is_file()] == []
+
+
+def test_a_periodic_run_reports_its_gait_s_time_from_rest_by_the_thesis_rule():
+    """The periodic solver starts nothing from rest (t_steady NaN); the report's "time from
+    rest to steady state" row then comes from the gait under the thesis's 1 % rule."""
+    import json
+
+    from swimmer_ros.gait_optimization.summary import efficiency_rows
+    from swimmer_ros.resources import config_path
+
+    run = config_path("gait_table.yaml").parents[1] / "studies" / "efficiency" / "absolute_v0.30"
+    doc = json.loads((run / "history.json").read_text())
+    assert doc["spec"]["steady"] == "periodic" and math.isnan(doc["metrics"]["steady"]["t_steady"])
+    (row,) = efficiency_rows({"absolute_v0.30": doc}, "absolute")
+    assert 5.0 < row.t_steady < 120.0

@@ -11,15 +11,20 @@ from dataclasses import dataclass
 import numpy as np
 
 from swimmer_ros.gait_optimization.objectives import MANEUVER_TIME
-from swimmer_ros.gait_optimization.readings import reading_power
-from swimmer_ros.gait_optimization.runs import flat_fraction
+from swimmer_ros.gait_optimization.readings import reading_params, reading_power
+from swimmer_ros.gait_optimization.runs import RunSpec, flat_fraction
 from swimmer_ros.gait_optimization.table_builder import (
     FREQUENCY_LIMIT,
     best_per_speed,
     dominated_by_acceleration,
 )
 from swimmer_ros.gaits.families import gait_from_dict
-from swimmer_ros.physics.evaluate import TRAJECTORY_STEPS, simulate
+from swimmer_ros.physics.evaluate import (
+    TRAJECTORY_STEPS,
+    SimSettings,
+    simulate,
+    steady_state_dicts,
+)
 from swimmer_ros.physics.params import SwimmerParams
 
 _AT_LIMIT = 0.99
@@ -90,9 +95,22 @@ def efficiency_rows(docs: dict[str, dict], work: str,
             name, work, spec["desired_speed"], steady["speed"], steady["frequency"],
             doc["gait"]["wavelength"], te, steady["te_abs"], steady["te_net"], steady["strouhal"],
             doc["best_fitness"], amplitudes(doc), len(doc["history"]["best_so_far"]),
-            flat_fraction(doc["history"]["best_so_far"]), steady["t_steady"],
+            flat_fraction(doc["history"]["best_so_far"]), _time_from_rest(doc),
             failure(doc, accel)))
     return rows
+
+
+def _time_from_rest(doc: dict) -> float:
+    """The run's t_steady, or for a periodic-orbit run (which starts nothing from rest) its
+    gait's time from rest to steady state by the thesis's 1 % rule, what the thesis reports."""
+    t = doc["metrics"]["steady"]["t_steady"]
+    if t is not None and math.isfinite(t):
+        return t
+    spec = RunSpec.from_dict(doc["spec"])
+    params = reading_params(spec.reading, spec.robot.params)
+    t = steady_state_dicts([gait_from_dict(doc["gait"])], params,
+                           SimSettings(steady="thesis"))[0]["t_steady"]
+    return math.nan if t is None else t
 
 
 def limit_speed(rows: list[EfficiencyRow]) -> float:
