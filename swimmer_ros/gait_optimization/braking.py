@@ -39,7 +39,7 @@ from swimmer_ros.gait_optimization.objectives import (
 )
 from swimmer_ros.gait_optimization.parameterizations import Parameterization
 from swimmer_ros.gaits.coefficients import GaitCoefficients
-from swimmer_ros.gaits.families import JOINT_AMPLITUDE_RANGE, Braking, joint_positions
+from swimmer_ros.gaits.families import JOINT_AMPLITUDE_RANGE, Braking, braking_phase
 from swimmer_ros.gaits.table import GaitTable
 from swimmer_ros.physics.errors import SimulationError
 from swimmer_ros.physics.evaluate import STEADY_COLUMNS, steady_state
@@ -61,9 +61,9 @@ MANEUVER_COLUMNS = ("decel_avg", "start_speed", "end_speed", "min_forward_veloci
 def held_brake(table: GaitTable, params: SwimmerParams) -> GaitCoefficients:
     """The table's braking gait held on its own (brake command 1, the gait generator's phase
     convention, _gait_kernel.joint_motion), as sinusoids whose limit cycle can be solved."""
-    phase = math.pi - 2.0 * math.pi * table.brake_wavenumber * joint_positions(params)
-    return GaitCoefficients(np.array(table.brake_profile), phase, np.zeros(table.n_joints),
-                            2.0 * math.pi * table.brake_frequency, 1.0)
+    return GaitCoefficients(np.array(table.brake_profile),
+                            braking_phase(table.brake_wavenumber, params),
+                            np.zeros(table.n_joints), 2.0 * math.pi * table.brake_frequency, 1.0)
 
 
 def with_brake(table: GaitTable, gait: Braking, params: SwimmerParams) -> GaitTable:
@@ -142,8 +142,8 @@ class BrakingObjective:
     def space(self) -> Parameterization:
         return _space(self.parameterization, self.params)
 
-    def _one(self, start: _Start, row: np.ndarray) -> dict:
-        table = with_brake(start.table, self.space.gait(row), self.params)
+    def _one(self, start: _Start, table: GaitTable) -> dict:
+        """The maneuver with ``table``'s braking gait (a candidate's, ``with_brake``)."""
         frequency = table.brake_frequency
         generator = start.generator.with_table(table)
         generator.command(start.t0, table.efficient_set_point(self.start_speed), frequency, 0.0,
@@ -172,16 +172,15 @@ class BrakingObjective:
 
     def details(self, x: np.ndarray) -> list[dict]:
         start = _start(self.table, self.start_speed, self.params)
-        x = np.atleast_2d(np.asarray(x, dtype=np.float64))
+        tables = [with_brake(start.table, self.space.gait(row), self.params)
+                  for row in np.atleast_2d(np.asarray(x, dtype=np.float64))]
         rows = []
-        for row in x:
+        for table in tables:
             try:
-                rows.append(self._one(start, row))
+                rows.append(self._one(start, table))
             except SimulationError:
                 rows.append({name: math.nan for name in MANEUVER_COLUMNS})
-        held = [held_brake(with_brake(start.table, self.space.gait(row), self.params),
-                           self.params) for row in x]
-        steady = steady_state(held, self.params)
+        steady = steady_state([held_brake(t, self.params) for t in tables], self.params)
         for row, values in zip(rows, steady):   # NaN (no steady state): infeasible
             row["hold_power_peak"] = float(values[STEADY_COLUMNS.index("joint_power_peak")])
             row["hold_torque_peak"] = float(values[STEADY_COLUMNS.index("joint_torque_peak")])

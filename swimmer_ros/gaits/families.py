@@ -304,6 +304,12 @@ class SplineAP(Gait):
         return amp, spline_profile(self.phase_nodes, params, self.spline_bc), np.zeros_like(amp)
 
 
+def braking_phase(wavenumber: float, params: SwimmerParams) -> np.ndarray:
+    """(n-1,) joint phases [rad] pi - 2 pi k s_j of a wave of signed wavenumber k [1/m] (the
+    braking gait's convention, also the gait generator's, control/_gait_kernel.py)."""
+    return math.pi - 2.0 * math.pi * wavenumber * joint_positions(params)
+
+
 @dataclass(frozen=True)
 class Braking(Gait):
     """The braking maneuver's gait (beyond the thesis): phi_j = A(s_j) sin(omega t + pi -
@@ -322,8 +328,7 @@ class Braking(Gait):
 
     def joint_sinusoids(self, params):
         amp = spline_profile(self.nodes, params, self.spline_bc)
-        phase = math.pi - 2.0 * math.pi * self.wavenumber * joint_positions(params)
-        return amp, phase, np.zeros_like(amp)
+        return amp, braking_phase(self.wavenumber, params), np.zeros_like(amp)
 
 
 GAIT_FAMILIES: dict[str, type[Gait]] = {
