@@ -55,16 +55,16 @@ def _tangent_cost(coefs: list, params: SwimmerParams, steps: int, repeats: int =
     spent = np.zeros(2)
     for c in coefs:
         dt = c.period / steps
-        frames, rates = _periodic._gait_table(c.amplitude, c.phase, c.offset, c.omega, dt, steps)
+        table = _periodic._gait_table(c.amplitude, c.phase, c.offset, c.omega, p, dt, steps)
         W = np.empty((c.n_joints + 1, _kernel.N_WORK))
         rec = np.empty((steps + 1, _kernel.N_REC))
         jpow = np.empty((steps + 1, c.n_joints))
         z, g = np.array([0.3, 0.0, 0.3]), np.empty(3)
         for i, M in enumerate((_periodic.NO_MONODROMY, np.empty((3, 3)))):
-            _periodic._period_map(z, frames, rates, dt, p, W, g, False, rec, jpow, M)
+            _periodic._period_map(z, table, dt, p, W, g, False, rec, jpow, M)
             t0 = time.perf_counter()
             for _ in range(repeats):
-                _periodic._period_map(z, frames, rates, dt, p, W, g, False, rec, jpow, M)
+                _periodic._period_map(z, table, dt, p, W, g, False, rec, jpow, M)
             spent[i] += time.perf_counter() - t0
     return float(spent[1] / spent[0])
 

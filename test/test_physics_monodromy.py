@@ -1,4 +1,4 @@
-"""The periodic solver's Jacobian and quadrature: head_jacobian and the monodromy are the
+"""The periodic solver's Jacobian and quadrature: stage_jacobian and the monodromy are the
 derivatives they claim to be (against central differences, every model option), Newton on the
 full step count converges quadratically with the monodromy, a cold solve near an optimizer's
 optimum stays cheap, and the mean |P| rule is fourth order across sign changes."""
@@ -18,11 +18,12 @@ OPTIMUM = SplineA(nodes=(0.0747, 0.0254, 0.0055, 0.157, 0.4498), wavelength=1.24
 
 
 def _accelerations(state, F, p, n):
-    return np.array(_kernel.head_accelerations(state, F, p, np.empty((n, _kernel.N_WORK))))
+    G = np.empty((n + _kernel.GEOM_EXTRA_ROWS, _kernel.N_GEOM))
+    return np.array(_kernel.head_accelerations(state, F, p, G))
 
 
 @pytest.mark.parametrize("accel_perp,lateral", MODES)
-def test_head_jacobian_is_the_derivative_of_the_head_accelerations(accel_perp, lateral):
+def test_stage_jacobian_is_the_derivative_of_the_head_accelerations(accel_perp, lateral):
     params = SwimmerParams(accel_perp=accel_perp, lateral_drag=lateral)
     p, n = params.as_kernel_array(), params.n_links
     rng = np.random.default_rng(7)
@@ -30,10 +31,10 @@ def test_head_jacobian_is_the_derivative_of_the_head_accelerations(accel_perp, l
         state = np.concatenate([rng.normal(size=3), rng.normal(scale=0.5, size=3)])
         F = np.empty((n, _kernel.N_FRAME))
         _kernel.joint_frames(rng.normal(scale=0.5, size=(3, n - 1)), F)
-        W = np.empty((n, _kernel.N_WORK))
-        a = _kernel.head_accelerations(state, F, p, W)
+        G = np.empty((n + _kernel.GEOM_EXTRA_ROWS, _kernel.N_GEOM))
+        a = _kernel.head_accelerations(state, F, p, G)
         A = np.empty((3, 4))
-        _kernel.head_jacobian(state, a, p, W, A)
+        _kernel.stage_jacobian(state[2], state[3], state[4], state[5], a, G, p, A)
         fd = np.empty((3, 4))
         for col, i in enumerate((2, 3, 4, 5)):          # theta, vx, vy, omega
             h = 1e-6
@@ -47,7 +48,8 @@ def test_head_jacobian_is_the_derivative_of_the_head_accelerations(accel_perp, l
 def _period(gait, steps, params=SwimmerParams()):
     c = gait.coefficients(params)
     dt = c.period / steps
-    frames, rates = _periodic._gait_table(c.amplitude, c.phase, c.offset, c.omega, dt, steps)
+    table = _periodic._gait_table(c.amplitude, c.phase, c.offset, c.omega,
+                                  params.as_kernel_array(), dt, steps)
     W = np.empty((params.n_links, _kernel.N_WORK))
     rec = np.empty((steps + 1, _kernel.N_REC))
     jpow = np.empty((steps + 1, params.n_joints))
@@ -55,8 +57,8 @@ def _period(gait, steps, params=SwimmerParams()):
 
     def G(z, M=_periodic.NO_MONODROMY):
         g = np.empty(3)
-        assert _periodic._period_map(np.asarray(z, float), frames, rates, dt, p, W, g, False,
-                                     rec, jpow, M)
+        assert _periodic._period_map(np.asarray(z, float), table, dt, p, W, g, False, rec, jpow,
+                                     M)
         return g
     return G
 

@@ -14,10 +14,12 @@ MODES = list(itertools.product(("projected", "link_frame"), ("center", "strip"),
 
 def _kernel_solution(state, q, params):
     W = np.empty((params.n_links, _kernel.N_WORK))
+    G = np.empty((params.n_links + _kernel.GEOM_EXTRA_ROWS, _kernel.N_GEOM))
     pa = params.as_kernel_array()
     F = np.empty((params.n_links, _kernel.N_FRAME))
     _kernel.joint_frames(q, F)
-    u = np.array(_kernel.head_accelerations(state, F, pa, W))
+    u = np.array(_kernel.head_accelerations(state, F, pa, G))
+    _kernel.link_state(state, G, pa, W)
     torque = np.empty(params.n_joints)
     rec = np.empty((1, _kernel.N_REC))
     _kernel.loads(state, q, pa, W, u, torque, rec, 0)
@@ -103,3 +105,8 @@ def test_strip_integrals_against_quadrature():
         i0, i1 = _kernel._strip_drag(u, w, h)
         assert i0 == pytest.approx(quad(f, -h, h, points=points)[0], abs=1e-13)
         assert i1 == pytest.approx(quad(xf, -h, h, points=points)[0], abs=1e-13)
+        moments = _kernel._abs_moments(u, w, h)
+        for k in range(3):
+            exact = quad(lambda x, k=k, u=u, w=w: abs(u + w * x) * x ** k, -h, h,
+                         points=points)[0]
+            assert moments[k] == pytest.approx(exact, abs=1e-13)

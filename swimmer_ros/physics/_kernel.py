@@ -15,6 +15,11 @@ all links' force and moment balances (about c_0) eliminate the joint forces.
 Added-mass forces and moments are linear in u and sit on the left-hand side.
 Joint forces and torques are then recovered by recursion from the tail
 (eq. 2.8-2.15 read backwards); the residual left at the head is a check.
+
+In the head's own frame the joint motion alone fixes the kinematics, the mass matrix and the
+velocity-independent loads, so these are computed once per stage time (stage_geometry) and
+each right-hand side is then the fluid loads and a 3x3 product (stage_accelerations):
+periodic gaits revisit the same stage times period after period.
 """
 from __future__ import annotations
 
@@ -24,6 +29,11 @@ import numpy as np
 from numba import njit, prange
 
 from swimmer_ros.gaits.kernel import gait_joints_sincos as _gait_joints
+
+# How every physics kernel is compiled. error_model="numpy": a division by zero gives inf or
+# NaN, which the solvers report as a diverged gait, instead of an exception that would end a
+# whole parallel batch; it also drops a zero check from every division (~5 % faster).
+KERNEL = {"cache": True, "error_model": "numpy"}
 
 # Layout of SwimmerParams.as_kernel_array(): these scalars (P_L is the mean link length, a
 # length scale), then one block of n values per link property, head first.
@@ -43,37 +53,31 @@ R_TAILX, R_TAILY, R_PJ, R_PFL, R_DKE, R_KE, R_RESF, R_REST, R_TQ = range(13, 22)
 N_REC = 22
 
 
-@njit(cache=True)
-def _square_integrals(u, w, a, b):
-    """int_a^b (u + w x)^2 dx and int_a^b x (u + w x)^2 dx."""
-    i0 = u * u * (b - a) + u * w * (b * b - a * a) + w * w * (b ** 3 - a ** 3) / 3.0
-    i1 = (u * u * (b * b - a * a) / 2.0 + 2.0 * u * w * (b ** 3 - a ** 3) / 3.0
-          + w * w * (b ** 4 - a ** 4) / 4.0)
-    return i0, i1
-
-
-@njit(cache=True)
+@njit(**KERNEL)
 def _strip_drag(u, w, h):
     """Exact int_-h^h v|v| dx and int_-h^h x v|v| dx for v(x) = u + w x.
 
     v|v| is +-v^2 on either side of the zero crossing x0 = -u/w, so with a crossing
-    inside the link the integral is s (2 P[-h, x0] - P[-h, h]), s the sign left of x0.
+    inside the link the integral is s (2 P[-h, x0] - P[-h, h]), s the sign left of x0; on
+    [-h, x0] the substitution x = (v - u) / w gives P in powers of a = v(-h) alone.
     """
-    full0 = 2.0 * h * u * u + 2.0 * h ** 3 * w * w / 3.0
-    full1 = 4.0 * u * w * h ** 3 / 3.0
+    h3 = h * h * h
+    full0 = 2.0 * h * u * u + 2.0 * h3 * w * w / 3.0
+    full1 = 4.0 * u * w * h3 / 3.0
     if abs(u) >= abs(w) * h:          # no sign change inside the link
         sign = 1.0 if u >= 0.0 else -1.0
         return sign * full0, sign * full1
-    x0 = -u / w
-    left0, left1 = _square_integrals(u, w, -h, x0)
+    a = u - w * h
+    c = a * a * a / w                 # int_-h^x0 v^2 = -c / 3, int_-h^x0 x v^2 = c (u/3 - a/4) / w
     sign = 1.0 if w < 0.0 else -1.0   # v < 0 left of the root when w > 0
-    return sign * (2.0 * left0 - full0), sign * (2.0 * left1 - full1)
+    return (sign * (-2.0 * c / 3.0 - full0),
+            sign * (2.0 * c * (u / 3.0 - a / 4.0) / w - full1))
 
 
 N_FRAME = 5
 
 
-@njit(cache=True)
+@njit(**KERNEL)
 def link_arrays(p, n):
     """Views (n,) of the per-link blocks of p: length, mass, inertia, added mass, major
     diameter."""
@@ -83,7 +87,32 @@ def link_arrays(p, n):
             p[b + LINK_D * n:b + (LINK_D + 1) * n])
 
 
-@njit(cache=True)
+@njit(**KERNEL)
+def _link_constants(p, n, i):
+    """Link i's half length and fluid coefficients: lateral drag per unit length over v^2,
+    axial friction over v^2 (eq. 2.21), added mass times C_A."""
+    length = p[N_SCALARS + LINK_L * n + i]   # indexed, not link_arrays: no views per link
+    diameter = p[N_SCALARS + LINK_D * n + i]
+    return (0.5 * length, 0.5 * p[P_CD] * p[P_RHO] * diameter,
+            0.5 * p[P_RHO] * diameter * length * p[P_CF], p[P_CA] * p[N_SCALARS + LINK_MA * n + i])
+
+
+@njit(**KERNEL)
+def _link_fluid(vperp, vpar, w, h, lat, fric, ca_ma, strip, link_frame):
+    """Velocity-dependent fluid loads on one link from its center's velocity across and along
+    it and its rate w: (lateral force, axial force, moment), Jordan's model (eqs. 2.18-2.22)."""
+    i0, i1 = _strip_drag(vperp, w, h)
+    if strip:
+        fperp = -lat * i0
+    else:
+        fperp = -lat * 2.0 * h * vperp * abs(vperp)
+    if link_frame:
+        # a_perp = d/dt (v . n) = a . n - w v_par: the known part moves to the right.
+        fperp += ca_ma * w * vpar
+    return fperp, -fric * vpar * math.sqrt(vperp * vperp + vpar * vpar), -lat * i1
+
+
+@njit(**KERNEL)
 def joint_frames(q, F):
     """Each link's orientation relative to the head from joint motion q (3, n-1).
 
@@ -101,95 +130,77 @@ def joint_frames(q, F):
         F[i, 4] = F[i - 1, 4] + q[2, i - 1]
 
 
-@njit(cache=True)
-def _kinematics_and_fluid(state, F, p, W):
-    """Fill W with every link's kinematics (affine in u) and velocity-dependent fluid loads,
-    for head state and joint frames F (see joint_frames)."""
-    n = W.shape[0]
-    length, _, _, added, diameter = link_arrays(p, n)
-    link_frame = p[P_APERP] == 1.0
-    strip = p[P_LAT] == 1.0
-    c0 = math.cos(state[2])
-    s0 = math.sin(state[2])
-    for i in range(n):
-        h = 0.5 * length[i]
-        lat = 0.5 * p[P_CD] * p[P_RHO] * diameter[i]          # lateral drag per unit length / v^2
-        fric = 0.5 * p[P_RHO] * diameter[i] * length[i] * p[P_CF]  # eq. 2.21
-        ca_ma = p[P_CA] * added[i]
-        W[i, _TH] = state[2] + F[i, 0]
-        W[i, _W] = state[5] + F[i, 3]
-        W[i, _AL0] = F[i, 4]
-        W[i, _EX] = c0 * F[i, 1] - s0 * F[i, 2]
-        W[i, _EY] = s0 * F[i, 1] + c0 * F[i, 2]
-        ex, ey, wi = W[i, _EX], W[i, _EY], W[i, _W]
-        if i == 0:
-            W[0, _RX] = 0.0
-            W[0, _RY] = 0.0
-            W[0, _VX] = state[3]
-            W[0, _VY] = state[4]
-            W[0, _DX] = 0.0
-            W[0, _DY] = 0.0
-            W[0, _BX] = 0.0
-            W[0, _BY] = 0.0
-        else:
-            k = i - 1
-            pex, pey, pw, pal = W[k, _EX], W[k, _EY], W[k, _W], W[k, _AL0]
-            al = W[i, _AL0]
-            hk = 0.5 * length[k]
-            # c_i = c_k - h_k e_k - h_i e_i; d/dt e = w n, n = (-ey, ex).
-            W[i, _RX] = W[k, _RX] - (hk * pex + h * ex)
-            W[i, _RY] = W[k, _RY] - (hk * pey + h * ey)
-            W[i, _VX] = W[k, _VX] + (hk * pw * pey + h * wi * ey)
-            W[i, _VY] = W[k, _VY] - (hk * pw * pex + h * wi * ex)
-            # d^2/dt^2 e = theta_dd n - w^2 e with theta_dd = u2 + al: the u2 part goes to D.
-            W[i, _DX] = W[k, _DX] + (hk * pey + h * ey)
-            W[i, _DY] = W[k, _DY] - (hk * pex + h * ex)
-            W[i, _BX] = W[k, _BX] - (hk * (-pal * pey - pw * pw * pex) + h * (-al * ey - wi * wi * ex))
-            W[i, _BY] = W[k, _BY] - (hk * (pal * pex - pw * pw * pey) + h * (al * ex - wi * wi * ey))
-        vx, vy = W[i, _VX], W[i, _VY]
-        nx, ny = -ey, ex
-        vperp = vx * nx + vy * ny
-        vpar = vx * ex + vy * ey
-        i0, i1 = _strip_drag(vperp, wi, h)
-        if strip:
-            fperp = -lat * i0
-        else:
-            fperp = -lat * 2.0 * h * vperp * abs(vperp)
-        if link_frame:
-            # a_perp = d/dt (v . n) = a . n - w v_par: the known part moves to the right.
-            fperp += ca_ma * wi * vpar
-        fpar = -fric * vpar * math.sqrt(vx * vx + vy * vy)
-        W[i, _FX] = fperp * nx + fpar * ex
-        W[i, _FY] = fperp * ny + fpar * ey
-        W[i, _TD] = -lat * i1
+# Head-frame geometry of one stage time (stage_geometry), a row per link: what the fast
+# right-hand side reads first, then what link_state needs to rebuild every link's kinematics.
+(_G_EX, _G_EY, _G_DN, _G_DE, _G_SN, _G_SE, _G_RN, _G_RE, _G_RATE, _G_H, _G_LAT, _G_FRIC,
+ _G_CAMA, _G_RX, _G_RY, _G_DX, _G_DY, _G_SX, _G_SY, _G_B0X, _G_B0Y, _G_B1X, _G_B1Y, _G_PHI,
+ _G_AL) = range(25)
+N_GEOM = 25
+# After the n link rows: a row with H^-1 (row by row), then a row with the velocity-independent
+# part of b as a quadratic in omega, (b0, b1, b2) + omega (...) + omega^2 (...).
+GEOM_EXTRA_ROWS = 2
 
 
-@njit(cache=True)
+@njit(**KERNEL)
 def _det3(a, b, c, d, e, f, g, h, i):
     return a * (e * i - f * h) - b * (d * i - f * g) + c * (d * h - e * g)
 
 
-@njit(cache=True)
-def _assemble(p, W):
-    """The 3x3 system H u = b from the sums of every link's balances, for the kinematics and
-    loads in W: (h00, h01, h11, h02, h12, h20, h21, h22, b0, b1, b2), H's row 1 being
-    (h01, h11, h12). No allocation: this is the innermost call."""
-    n = W.shape[0]
+@njit(**KERNEL)
+def stage_geometry(F, p, G):
+    """G (n + GEOM_EXTRA_ROWS, N_GEOM): everything the head accelerations need that the joint
+    frames F (n, N_FRAME) fix, computed once per stage time and read by every period (and
+    every RK4 stage) that passes it.
+
+    In the head frame only the head's own velocity (U, V, omega) is not fixed by the joint
+    motion: link i's center is at r_i, its velocity is affine, (U, V) + omega D_i + S_i, its
+    acceleration (ax, ay) + theta_dd D_i + B_i with centripetal part B_i = B0_i + omega B1_i
+    - omega^2 r_i, and H, the mass matrix with added mass, does not depend on velocity at all.
+    The velocity-independent part of b is summed here, so the right-hand side is the fluid
+    loads alone.
+    """
+    n = F.shape[0]
     length, mass, inertia, added, _ = link_arrays(p, n)
     h00 = h01 = h11 = h02 = h12 = h20 = h21 = h22 = 0.0
-    b0 = b1 = b2 = 0.0
+    bm = G[n + 1]
+    bm[:] = 0.0
     for i in range(n):
-        m = mass[i]
-        ca_ma = p[P_CA] * added[i]
-        J = inertia[i] + p[P_CM] * added[i] * length[i] ** 2 / 12.0
-        nx, ny = -W[i, _EY], W[i, _EX]
-        rx, ry = W[i, _RX], W[i, _RY]
-        dx, dy = W[i, _DX], W[i, _DY]
-        bx, by = W[i, _BX], W[i, _BY]
-        fx, fy = W[i, _FX], W[i, _FY]
+        g = G[i]
+        h, lat, fric, ca_ma = _link_constants(p, n, i)
+        ex, ey, rate, al = F[i, 1], F[i, 2], F[i, 3], F[i, 4]
+        if i == 0:
+            rx = ry = dx = dy = sx = sy = b0x = b0y = b1x = b1y = 0.0
+        else:
+            k = i - 1
+            pex, pey, prate, pal = F[k, 1], F[k, 2], F[k, 3], F[k, 4]
+            hk = 0.5 * length[k]
+            # c_i = c_k - h_k e_k - h_i e_i; d/dt e = w n, n = (-ey, ex); d^2/dt^2 e =
+            # theta_dd n - w^2 e, each link's w = omega + its rate.
+            rx = G[k, _G_RX] - (hk * pex + h * ex)
+            ry = G[k, _G_RY] - (hk * pey + h * ey)
+            dx = G[k, _G_DX] + (hk * pey + h * ey)
+            dy = G[k, _G_DY] - (hk * pex + h * ex)
+            sx = G[k, _G_SX] + (hk * prate * pey + h * rate * ey)
+            sy = G[k, _G_SY] - (hk * prate * pex + h * rate * ex)
+            b0x = G[k, _G_B0X] + hk * (pal * pey + prate * prate * pex) + h * (al * ey + rate * rate * ex)
+            b0y = G[k, _G_B0Y] - hk * (pal * pex - prate * prate * pey) - h * (al * ex - rate * rate * ey)
+            b1x = G[k, _G_B1X] + 2.0 * (hk * prate * pex + h * rate * ex)
+            b1y = G[k, _G_B1Y] + 2.0 * (hk * prate * pey + h * rate * ey)
+        nx, ny = -ey, ex
         rn = rx * ny - ry * nx
         nd = nx * dx + ny * dy
-        nb = nx * bx + ny * by
+        g[_G_EX], g[_G_EY], g[_G_RATE], g[_G_AL], g[_G_PHI] = ex, ey, rate, al, F[i, 0]
+        g[_G_RX], g[_G_RY], g[_G_DX], g[_G_DY], g[_G_SX], g[_G_SY] = rx, ry, dx, dy, sx, sy
+        g[_G_B0X], g[_G_B0Y], g[_G_B1X], g[_G_B1Y] = b0x, b0y, b1x, b1y
+        g[_G_DN] = nd
+        g[_G_DE] = ex * dx + ey * dy
+        g[_G_SN] = nx * sx + ny * sy
+        g[_G_SE] = ex * sx + ey * sy
+        g[_G_RN] = rn
+        g[_G_RE] = rx * ey - ry * ex
+        g[_G_H], g[_G_LAT], g[_G_FRIC], g[_G_CAMA] = h, lat, fric, ca_ma
+        m = mass[i]
+        J = inertia[i] + p[P_CM] * added[i] * length[i] ** 2 / 12.0
         # K a = m a + C_A m_a (n . a) n, and r x (K a).
         h00 += m + ca_ma * nx * nx
         h01 += ca_ma * nx * ny
@@ -199,95 +210,174 @@ def _assemble(p, W):
         h20 += -m * ry + ca_ma * nx * rn
         h21 += m * rx + ca_ma * ny * rn
         h22 += J + m * (rx * dy - ry * dx) + ca_ma * nd * rn
-        b0 += fx - (m * bx + ca_ma * nb * nx)
-        b1 += fy - (m * by + ca_ma * nb * ny)
-        b2 += (W[i, _TD] + rx * fy - ry * fx - J * W[i, _AL0]
-               - m * (rx * by - ry * bx) - ca_ma * nb * rn)
-    return h00, h01, h11, h02, h12, h20, h21, h22, b0, b1, b2
-
-
-@njit(cache=True)
-def _cramer(h00, h01, h11, h02, h12, h20, h21, h22, b0, b1, b2):
-    """H^-1 b by Cramer's rule; H is a mass matrix, positive definite up to the moment-arm
-    coupling."""
+        # -(m B + C_A m_a (n . B) n) and its moment, for B = B0, B1 and -r (omega's powers;
+        # r x r = 0).
+        nb = nx * b0x + ny * b0y
+        bm[0] -= m * b0x + ca_ma * nb * nx
+        bm[1] -= m * b0y + ca_ma * nb * ny
+        bm[2] -= m * (rx * b0y - ry * b0x) + ca_ma * nb * rn + J * al
+        nb = nx * b1x + ny * b1y
+        bm[3] -= m * b1x + ca_ma * nb * nx
+        bm[4] -= m * b1y + ca_ma * nb * ny
+        bm[5] -= m * (rx * b1y - ry * b1x) + ca_ma * nb * rn
+        nb = -(nx * rx + ny * ry)
+        bm[6] += m * rx - ca_ma * nb * nx
+        bm[7] += m * ry - ca_ma * nb * ny
+        bm[8] -= ca_ma * nb * rn
+    # H's rows are (h00, h01, h02), (h01, h11, h12), (h20, h21, h22); its inverse by cofactors.
     det = _det3(h00, h01, h02, h01, h11, h12, h20, h21, h22)
-    return (_det3(b0, h01, h02, b1, h11, h12, b2, h21, h22) / det,
-            _det3(h00, b0, h02, h01, b1, h12, h20, b2, h22) / det,
-            _det3(h00, h01, b0, h01, h11, b1, h20, h21, b2) / det)
+    hi = G[n]
+    hi[0] = (h11 * h22 - h12 * h21) / det
+    hi[1] = (h02 * h21 - h01 * h22) / det
+    hi[2] = (h01 * h12 - h02 * h11) / det
+    hi[3] = (h12 * h20 - h01 * h22) / det
+    hi[4] = (h00 * h22 - h02 * h20) / det
+    hi[5] = (h02 * h01 - h00 * h12) / det
+    hi[6] = (h01 * h21 - h11 * h20) / det
+    hi[7] = (h01 * h20 - h00 * h21) / det
+    hi[8] = (h00 * h11 - h01 * h01) / det
 
 
-@njit(cache=True)
-def head_accelerations(state, F, p, W):
-    """Head accelerations (ax, ay, theta_dd) for head state and joint frames F (n, 5)."""
-    _kinematics_and_fluid(state, F, p, W)
-    return _cramer(*_assemble(p, W))
+@njit(**KERNEL)
+def _head_frame(th, vx, vy):
+    """cos, sin of the heading and the head's velocity (U, V) in its own frame."""
+    c = math.cos(th)
+    s = math.sin(th)
+    return c, s, c * vx + s * vy, -s * vx + c * vy
 
 
-@njit(cache=True)
+@njit(**KERNEL)
+def _link_velocity(g, U, V, om):
+    """Link (row g of a stage geometry) velocity across and along it, and its rate."""
+    ex, ey = g[_G_EX], g[_G_EY]
+    return (ex * V - ey * U + om * g[_G_DN] + g[_G_SN], ex * U + ey * V + om * g[_G_DE] + g[_G_SE],
+            om + g[_G_RATE])
+
+
+@njit(**KERNEL)
+def stage_accelerations(th, vx, vy, om, G, p):
+    """Head accelerations (ax, ay, theta_dd), world frame, at heading th, velocity (vx, vy) and
+    yaw rate om, for the stage geometry G: H^-1 b with b the fluid loads plus the quadratic in
+    omega that stage_geometry summed. No allocation: the innermost call."""
+    n = G.shape[0] - GEOM_EXTRA_ROWS
+    link_frame = p[P_APERP] == 1.0
+    strip = p[P_LAT] == 1.0
+    c, s, U, V = _head_frame(th, vx, vy)
+    bm = G[n + 1]
+    b0 = bm[0] + om * (bm[3] + om * bm[6])
+    b1 = bm[1] + om * (bm[4] + om * bm[7])
+    b2 = bm[2] + om * (bm[5] + om * bm[8])
+    for i in range(n):
+        g = G[i]
+        vperp, vpar, w = _link_velocity(g, U, V, om)
+        fperp, fpar, td = _link_fluid(vperp, vpar, w, g[_G_H], g[_G_LAT], g[_G_FRIC],
+                                      g[_G_CAMA], strip, link_frame)
+        ex, ey = g[_G_EX], g[_G_EY]
+        b0 += ex * fpar - ey * fperp
+        b1 += ey * fpar + ex * fperp
+        b2 += td + fperp * g[_G_RN] + fpar * g[_G_RE]
+    hi = G[n]
+    a0 = hi[0] * b0 + hi[1] * b1 + hi[2] * b2
+    a1 = hi[3] * b0 + hi[4] * b1 + hi[5] * b2
+    return c * a0 - s * a1, s * a0 + c * a1, hi[6] * b0 + hi[7] * b1 + hi[8] * b2
+
+
+@njit(**KERNEL)
+def head_accelerations(state, F, p, G):
+    """Head accelerations (ax, ay, theta_dd) for head state (x, y, theta, vx, vy, omega) and
+    joint frames F, once: G (n + GEOM_EXTRA_ROWS, N_GEOM) receives the stage geometry (for
+    link_state, or for more states at the same instant)."""
+    stage_geometry(F, p, G)
+    return stage_accelerations(state[2], state[3], state[4], state[5], G, p)
+
+
+@njit(**KERNEL)
+def link_state(state, G, p, W):
+    """Fill W (n, N_WORK) with every link's kinematics, world frame (theta_dd's and the head
+    acceleration's parts apart: a_i = a_head + theta_dd D_i + B_i), and velocity-dependent
+    fluid loads, for the head state (x, y, theta, vx, vy, omega) and stage geometry G."""
+    n = W.shape[0]
+    link_frame = p[P_APERP] == 1.0
+    strip = p[P_LAT] == 1.0
+    th, om = state[2], state[5]
+    c, s, U, V = _head_frame(th, state[3], state[4])
+    for i in range(n):
+        g = G[i]
+        vperp, vpar, w = _link_velocity(g, U, V, om)
+        fperp, fpar, W[i, _TD] = _link_fluid(vperp, vpar, w, g[_G_H], g[_G_LAT], g[_G_FRIC],
+                                             g[_G_CAMA], strip, link_frame)
+        ex, ey = g[_G_EX], g[_G_EY]
+        fx, fy = ex * fpar - ey * fperp, ey * fpar + ex * fperp
+        vx = U + om * g[_G_DX] + g[_G_SX]
+        vy = V + om * g[_G_DY] + g[_G_SY]
+        bx = g[_G_B0X] + om * g[_G_B1X] - om * om * g[_G_RX]
+        by = g[_G_B0Y] + om * g[_G_B1Y] - om * om * g[_G_RY]
+        W[i, _TH] = th + g[_G_PHI]
+        W[i, _W] = w
+        W[i, _AL0] = g[_G_AL]
+        W[i, _EX], W[i, _EY] = c * ex - s * ey, s * ex + c * ey
+        W[i, _RX], W[i, _RY] = c * g[_G_RX] - s * g[_G_RY], s * g[_G_RX] + c * g[_G_RY]
+        W[i, _VX], W[i, _VY] = c * vx - s * vy, s * vx + c * vy
+        W[i, _DX], W[i, _DY] = c * g[_G_DX] - s * g[_G_DY], s * g[_G_DX] + c * g[_G_DY]
+        W[i, _BX], W[i, _BY] = c * bx - s * by, s * bx + c * by
+        W[i, _FX], W[i, _FY] = c * fx - s * fy, s * fx + c * fy
+
+
+@njit(**KERNEL)
 def _abs_moments(u, w, h):
     """int_-h^h |v| x^k dx for k = 0, 1, 2 and v(x) = u + w x: the slopes of _strip_drag's
     integrals (d/du int v|v| = 2 int |v|, ...), split at the zero crossing as there."""
+    h3 = h * h * h
     full0 = 2.0 * h * u
-    full1 = 2.0 * h ** 3 * w / 3.0
-    full2 = 2.0 * h ** 3 * u / 3.0
+    full1 = 2.0 * h3 * w / 3.0
+    full2 = 2.0 * h3 * u / 3.0
     if abs(u) >= abs(w) * h:
         sign = 1.0 if u >= 0.0 else -1.0
         return sign * full0, sign * full1, sign * full2
-    x0 = -u / w
-    a = -h
-    left0 = u * (x0 - a) + w * (x0 ** 2 - a ** 2) / 2.0
-    left1 = u * (x0 ** 2 - a ** 2) / 2.0 + w * (x0 ** 3 - a ** 3) / 3.0
-    left2 = u * (x0 ** 3 - a ** 3) / 3.0 + w * (x0 ** 4 - a ** 4) / 4.0
+    a = u - w * h   # v(-h); on [-h, x0], x = (v - u) / w
+    a2 = a * a / w
+    left0 = -a2 / 2.0
+    left1 = -a2 * (a / 3.0 - u / 2.0) / w
+    left2 = -a2 * (a * a / 4.0 - 2.0 * u * a / 3.0 + u * u / 2.0) / (w * w)
     sign = 1.0 if w < 0.0 else -1.0
     return sign * (2.0 * left0 - full0), sign * (2.0 * left1 - full1), sign * (2.0 * left2 - full2)
 
 
-@njit(cache=True)
-def head_jacobian(state, a, p, W, A):
-    """A (3, 4) = d(ax, ay, theta_dd) / d(theta, vx, vy, omega) of the head at ``state``, whose
-    kinematics W holds (head_accelerations(state, ...) was the last call on W; a its result).
+@njit(**KERNEL)
+def stage_jacobian(th, vx, vy, om, a, G, p, A):
+    """A (3, 4) = d(ax, ay, theta_dd) / d(theta, vx, vy, omega), world frame, of
+    stage_accelerations at that state (a its result).
 
-    H depends on the velocities not at all, so d u / d v = H^-1 d b / d v, with d b / d v summed
-    link by link (the link velocities are affine in (vx, vy, omega): d v_i / d omega = D_i,
-    d w_i / d omega = 1, and the centripetal terms of B_i are quadratic in the link rates).
-    The heading's column follows from the isotropy of the fluid: turning the swimmer and its
-    velocity by phi turns its acceleration by phi.
+    H does not depend on velocity, so in the head frame d a / d(U, V, omega) = H^-1 d b /
+    d(U, V, omega), summed link by link: the slopes of the drag strip integrals are the moments
+    int |v| x^k dx (k = 0, 1, 2; exact, split at the zero crossing like the integrals
+    themselves), and the centripetal part of b is a quadratic in omega. The heading's column
+    follows from the isotropy of the fluid: turning the swimmer and its velocity by phi turns
+    its acceleration by phi.
     """
-    n = W.shape[0]
-    length, mass, inertia, added, diameter = link_arrays(p, n)
+    n = G.shape[0] - GEOM_EXTRA_ROWS
     link_frame = p[P_APERP] == 1.0
     strip = p[P_LAT] == 1.0
-    db = np.zeros((3, 3))
-    dbx = dby = 0.0   # d B_i / d omega
+    c, s, U, V = _head_frame(th, vx, vy)
+    bm = G[n + 1]
+    db = np.zeros((3, 3))   # d b / d(U, V, omega), head frame
+    for r in range(3):
+        db[r, 2] = bm[3 + r] + 2.0 * om * bm[6 + r]
     for i in range(n):
-        h = 0.5 * length[i]
-        m = mass[i]
-        lat = 0.5 * p[P_CD] * p[P_RHO] * diameter[i]
-        fric = 0.5 * p[P_RHO] * diameter[i] * length[i] * p[P_CF]
-        ca_ma = p[P_CA] * added[i]
-        ex, ey, wi = W[i, _EX], W[i, _EY], W[i, _W]
+        g = G[i]
+        ex, ey = g[_G_EX], g[_G_EY]
         nx, ny = -ey, ex
-        rx, ry = W[i, _RX], W[i, _RY]
-        rn = rx * ny - ry * nx
-        if i > 0:
-            k = i - 1
-            hk = 0.5 * length[k]
-            dbx += 2.0 * (hk * W[k, _W] * W[k, _EX] + h * wi * ex)
-            dby += 2.0 * (hk * W[k, _W] * W[k, _EY] + h * wi * ey)
-        vx, vy = W[i, _VX], W[i, _VY]
-        vperp = vx * nx + vy * ny
-        vpar = vx * ex + vy * ey
-        speed = math.sqrt(vx * vx + vy * vy)
+        h, lat, fric, ca_ma = g[_G_H], g[_G_LAT], g[_G_FRIC], g[_G_CAMA]
+        vperp, vpar, wi = _link_velocity(g, U, V, om)
+        speed = math.sqrt(vperp * vperp + vpar * vpar)
         j0, j1, j2 = _abs_moments(vperp, wi, h)
         for d in range(3):
             if d == 0:
-                dvx, dvy, dw = 1.0, 0.0, 0.0
+                dperp, dpar, dw = nx, ex, 0.0
             elif d == 1:
-                dvx, dvy, dw = 0.0, 1.0, 0.0
+                dperp, dpar, dw = ny, ey, 0.0
             else:
-                dvx, dvy, dw = W[i, _DX], W[i, _DY], 1.0
-            dperp = dvx * nx + dvy * ny
-            dpar = dvx * ex + dvy * ey
+                dperp, dpar, dw = g[_G_DN], g[_G_DE], 1.0
             if strip:
                 dfperp = -lat * 2.0 * (j0 * dperp + j1 * dw)
             else:
@@ -296,29 +386,35 @@ def head_jacobian(state, a, p, W, A):
                 dfperp += ca_ma * (dw * vpar + wi * dpar)
             dfpar = 0.0
             if speed > 0.0:
-                dfpar = -fric * (dpar * speed + vpar * (vx * dvx + vy * dvy) / speed)
-            dfx = dfperp * nx + dfpar * ex
-            dfy = dfperp * ny + dfpar * ey
-            dtd = -lat * 2.0 * (j1 * dperp + j2 * dw)
-            bx, by = (dbx, dby) if d == 2 else (0.0, 0.0)
-            nb = nx * bx + ny * by
-            db[0, d] += dfx - (m * bx + ca_ma * nb * nx)
-            db[1, d] += dfy - (m * by + ca_ma * nb * ny)
-            db[2, d] += dtd + rx * dfy - ry * dfx - m * (rx * by - ry * bx) - ca_ma * nb * rn
-    h00, h01, h11, h02, h12, h20, h21, h22, _, _, _ = _assemble(p, W)
+                dfpar = -fric * (dpar * speed + vpar * (vperp * dperp + vpar * dpar) / speed)
+            db[0, d] += dfperp * nx + dfpar * ex
+            db[1, d] += dfperp * ny + dfpar * ey
+            db[2, d] += -lat * 2.0 * (j1 * dperp + j2 * dw) + dfperp * g[_G_RN] + dfpar * g[_G_RE]
+    hi = G[n]
+    ah = np.empty((3, 3))   # d a_head / d(U, V, omega)
+    for r in range(3):
+        for d in range(3):
+            ah[r, d] = hi[3 * r] * db[0, d] + hi[3 * r + 1] * db[1, d] + hi[3 * r + 2] * db[2, d]
+    # a = R(th) a_head(R(th)^T v, omega): the velocity columns turn on both sides.
+    for r in range(3):
+        wx = c * ah[r, 0] - s * ah[r, 1]   # d a_head[r] / d vx
+        wy = s * ah[r, 0] + c * ah[r, 1]   # d a_head[r] / d vy
+        ah[r, 0], ah[r, 1] = wx, wy
     for d in range(3):
-        A[0, 1 + d], A[1, 1 + d], A[2, 1 + d] = _cramer(h00, h01, h11, h02, h12, h20, h21, h22,
-                                                       db[0, d], db[1, d], db[2, d])
+        A[0, 1 + d] = c * ah[0, d] - s * ah[1, d]
+        A[1, 1 + d] = s * ah[0, d] + c * ah[1, d]
+        A[2, 1 + d] = ah[2, d]
     # d/dphi of u(theta + phi, R(phi) v, omega) = R(phi) u at phi = 0.
     for r in range(3):
-        A[r, 0] = A[r, 1] * state[4] - A[r, 2] * state[3]
+        A[r, 0] = A[r, 1] * vy - A[r, 2] * vx
     A[0, 0] += -a[1]
     A[1, 0] += a[0]
 
 
-@njit(cache=True)
+@njit(**KERNEL)
 def loads(state, q, p, W, u, torque, rec, row):
-    """Joint torques (n-1,) [N m] and the energetics of one instant, after head_accelerations.
+    """Joint torques (n-1,) [N m] and the energetics of one instant, for head accelerations u
+    and W as link_state filled it.
 
     torque[j] is the moment link j+1 exerts on link j; joint power is -torque[j] * phi_dot[j]
     (eq. 2.23; positive when the actuator delivers energy). Writes center-of-mass,
@@ -401,11 +497,11 @@ def loads(state, q, p, W, u, torque, rec, row):
     rec[row, R_REST] = t_next
 
 
-@njit(cache=True)
-def _stage_tangent(Ys, K, A, state, a, p, W):
+@njit(**KERNEL)
+def _stage_tangent(Ys, K, A, th, vx, vy, om, a, G, p):
     """The tangent of one RK4 stage: K = d k / d z for the stage state whose tangent is Ys
     (rows theta, vx, vy, omega; one column per direction), k = (omega, u) its slope."""
-    head_jacobian(state, a, p, W, A)
+    stage_jacobian(th, vx, vy, om, a, G, p, A)
     for c in range(Ys.shape[1]):
         K[0, c] = Ys[3, c]
         for r in range(3):
@@ -417,7 +513,7 @@ def _stage_tangent(Ys, K, A, state, a, p, W):
 NO_TANGENT = np.empty((4, 0))
 
 
-@njit(cache=True)
+@njit(**KERNEL)
 def _tangent_update(Y, Ys, dY, K, weight, shift):
     """dY += weight K; Ys = Y + shift K (the next stage's tangent)."""
     for r in range(4):
@@ -426,79 +522,82 @@ def _tangent_update(Y, Ys, dY, K, weight, shift):
             Ys[r, c] = Y[r, c] + shift * K[r, c]
 
 
-@njit(cache=True)
-def rk4_step(state, dt, u0, F_half, F_end, p, W, Y=NO_TANGENT):
+@njit(**KERNEL)
+def rk4_step(state, dt, u0, G0, G_half, G_end, p, Y=NO_TANGENT):
     """Advance the head state (x, y, theta, vx, vy, omega) in place by one classical RK4 step.
 
-    u0 are the head accelerations already solved at the step's start (reused as
-    the first stage; W still holds that state's kinematics); F_half and F_end are the joint
-    frames at t + dt/2 and t + dt. Y (4, m), the derivative of (theta, vx, vy, omega) in m
-    directions, is advanced too: by the exact derivative of this step (the variational
-    equations, discretized as the step discretizes the motion), one head_jacobian a stage.
+    u0 are the head accelerations already solved at the step's start (reused as the first
+    stage); G0, G_half and G_end the stage geometry (stage_geometry) at t, t + dt/2 and
+    t + dt. Y (4, m), the derivative of (theta, vx, vy, omega) in m directions, is advanced
+    too: by the exact derivative of this step (the variational equations, discretized as the
+    step discretizes the motion), one stage_jacobian a stage.
     """
     tangent = Y.shape[1] > 0
-    s = np.empty(6)
-    k1 = (state[3], state[4], state[5], u0[0], u0[1], u0[2])
+    th, vx, vy, om = state[2], state[3], state[4], state[5]
     if tangent:
         A = np.empty((3, 4))
         Ys = np.empty_like(Y)
         K = np.empty_like(Y)
         dY = np.zeros_like(Y)
-        _stage_tangent(Y, K, A, state, u0, p, W)
+        _stage_tangent(Y, K, A, th, vx, vy, om, u0, G0, p)
         _tangent_update(Y, Ys, dY, K, 1.0, 0.5 * dt)
-    for c in range(6):
-        s[c] = state[c] + 0.5 * dt * k1[c]
-    a = head_accelerations(s, F_half, p, W)
-    k2 = (s[3], s[4], s[5], a[0], a[1], a[2])
+    h = 0.5 * dt
+    th2, vx2, vy2, om2 = th + h * om, vx + h * u0[0], vy + h * u0[1], om + h * u0[2]
+    a2 = stage_accelerations(th2, vx2, vy2, om2, G_half, p)
     if tangent:
-        _stage_tangent(Ys, K, A, s, a, p, W)
+        _stage_tangent(Ys, K, A, th2, vx2, vy2, om2, a2, G_half, p)
         _tangent_update(Y, Ys, dY, K, 2.0, 0.5 * dt)
-    for c in range(6):
-        s[c] = state[c] + 0.5 * dt * k2[c]
-    a = head_accelerations(s, F_half, p, W)
-    k3 = (s[3], s[4], s[5], a[0], a[1], a[2])
+    th3, vx3, vy3, om3 = th + h * om2, vx + h * a2[0], vy + h * a2[1], om + h * a2[2]
+    a3 = stage_accelerations(th3, vx3, vy3, om3, G_half, p)
     if tangent:
-        _stage_tangent(Ys, K, A, s, a, p, W)
+        _stage_tangent(Ys, K, A, th3, vx3, vy3, om3, a3, G_half, p)
         _tangent_update(Y, Ys, dY, K, 2.0, dt)
-    for c in range(6):
-        s[c] = state[c] + dt * k3[c]
-    a = head_accelerations(s, F_end, p, W)
-    k4 = (s[3], s[4], s[5], a[0], a[1], a[2])
+    th4, vx4, vy4, om4 = th + dt * om3, vx + dt * a3[0], vy + dt * a3[1], om + dt * a3[2]
+    a4 = stage_accelerations(th4, vx4, vy4, om4, G_end, p)
     if tangent:
-        _stage_tangent(Ys, K, A, s, a, p, W)
+        _stage_tangent(Ys, K, A, th4, vx4, vy4, om4, a4, G_end, p)
         _tangent_update(Y, Ys, dY, K, 1.0, 0.0)
         for r in range(4):
             for c in range(Y.shape[1]):
                 Y[r, c] += dt / 6.0 * dY[r, c]
-    for c in range(6):
-        state[c] += dt / 6.0 * (k1[c] + 2.0 * k2[c] + 2.0 * k3[c] + k4[c])
+    w = dt / 6.0
+    state[0] += w * (vx + 2.0 * vx2 + 2.0 * vx3 + vx4)
+    state[1] += w * (vy + 2.0 * vy2 + 2.0 * vy3 + vy4)
+    state[2] += w * (om + 2.0 * om2 + 2.0 * om3 + om4)
+    state[3] += w * (u0[0] + 2.0 * a2[0] + 2.0 * a3[0] + a4[0])
+    state[4] += w * (u0[1] + 2.0 * a2[1] + 2.0 * a3[1] + a4[1])
+    state[5] += w * (u0[2] + 2.0 * a2[2] + 2.0 * a3[2] + a4[2])
 
 
-@njit(cache=True)
-def rk4_span(state, dt, Q, p, W):
+@njit(**KERNEL)
+def rk4_span(state, dt, Q, p):
     """Advance the head state in place by m = (len(Q) - 1) // 2 RK4 steps of dt, with the joint
-    motion Q (2m+1, 3, n-1) at t, t + dt/2, t + dt, ... (each stage's frames computed once).
+    motion Q (2m+1, 3, n-1) at t, t + dt/2, t + dt, ... (each stage's geometry computed once).
     Returns the number of steps done: m, or fewer if the state became non-finite."""
-    n = W.shape[0]
-    F0 = np.empty((n, N_FRAME))
-    Fh = np.empty((n, N_FRAME))
-    F1 = np.empty((n, N_FRAME))
+    n = Q.shape[2] + 1
+    F = np.empty((n, N_FRAME))
+    G0 = np.empty((n + GEOM_EXTRA_ROWS, N_GEOM))
+    Gh = np.empty((n + GEOM_EXTRA_ROWS, N_GEOM))
+    G1 = np.empty((n + GEOM_EXTRA_ROWS, N_GEOM))
     u0 = np.empty(3)
-    joint_frames(Q[0], F0)
+    joint_frames(Q[0], F)
+    stage_geometry(F, p, G0)
     m = (Q.shape[0] - 1) // 2
     for k in range(m):
-        u0[0], u0[1], u0[2] = head_accelerations(state, F0, p, W)
-        joint_frames(Q[2 * k + 1], Fh)
-        joint_frames(Q[2 * k + 2], F1)
-        rk4_step(state, dt, u0, Fh, F1, p, W)
+        u0[0], u0[1], u0[2] = stage_accelerations(state[2], state[3], state[4], state[5], G0, p)
+        joint_frames(Q[2 * k + 1], F)
+        stage_geometry(F, p, Gh)
+        joint_frames(Q[2 * k + 2], F)
+        stage_geometry(F, p, G1)
+        rk4_step(state, dt, u0, G0, Gh, G1, p)
         for c in range(6):
             if not math.isfinite(state[c]):
                 return k
-        F0, F1 = F1, F0
+        G0, G1 = G1, G0
     return m
 
 
-@njit(cache=True)
+@njit(**KERNEL)
 def simulate_span(state, t0, dt, n_steps, amp, phase, offset, omega, t_ramp, p, rec, jpow):
     """Integrate a coefficient gait for n_steps from (state, t0), recording every node.
 
@@ -507,33 +606,36 @@ def simulate_span(state, t0, dt, n_steps, amp, phase, offset, omega, t_ramp, p, 
     """
     nj = amp.size
     W = np.empty((nj + 1, N_WORK))
-    q0 = np.empty((3, nj))
-    qh = np.empty((3, nj))
-    q1 = np.empty((3, nj))
-    F0 = np.empty((nj + 1, N_FRAME))
-    Fh = np.empty((nj + 1, N_FRAME))
-    F1 = np.empty((nj + 1, N_FRAME))
+    q = np.empty((3, nj))
+    F = np.empty((nj + 1, N_FRAME))
+    G0 = np.empty((nj + 1 + GEOM_EXTRA_ROWS, N_GEOM))
+    Gh = np.empty((nj + 1 + GEOM_EXTRA_ROWS, N_GEOM))
+    G1 = np.empty((nj + 1 + GEOM_EXTRA_ROWS, N_GEOM))
     torque = np.empty(nj)
     sp = np.sin(phase)
     cp = np.cos(phase)
-    _gait_joints(amp, sp, cp, offset, omega, t_ramp, t0, q0)
-    joint_frames(q0, F0)
+    _gait_joints(amp, sp, cp, offset, omega, t_ramp, t0, q)
+    joint_frames(q, F)
+    stage_geometry(F, p, G0)
+    u = np.empty(3)
     for k in range(n_steps + 1):
         t = t0 + k * dt
-        u = head_accelerations(state, F0, p, W)
-        loads(state, q0, p, W, u, torque, rec, k)
+        u[0], u[1], u[2] = stage_accelerations(state[2], state[3], state[4], state[5], G0, p)
+        link_state(state, G0, p, W)
+        loads(state, q, p, W, u, torque, rec, k)
         rec[k, R_T] = t
         for j in range(nj):
-            jpow[k, j] = -torque[j] * q0[1, j]
+            jpow[k, j] = -torque[j] * q[1, j]
         if k == n_steps:
             break
-        _gait_joints(amp, sp, cp, offset, omega, t_ramp, t + 0.5 * dt, qh)
-        _gait_joints(amp, sp, cp, offset, omega, t_ramp, t + dt, q1)
-        joint_frames(qh, Fh)
-        joint_frames(q1, F1)
-        rk4_step(state, dt, u, Fh, F1, p, W)
-        q0[:, :] = q1
-        F0[:, :] = F1
+        _gait_joints(amp, sp, cp, offset, omega, t_ramp, t + 0.5 * dt, q)
+        joint_frames(q, F)
+        stage_geometry(F, p, Gh)
+        _gait_joints(amp, sp, cp, offset, omega, t_ramp, t + dt, q)
+        joint_frames(q, F)
+        stage_geometry(F, p, G1)
+        rk4_step(state, dt, u, G0, Gh, G1, p)
+        G0, G1 = G1, G0
 
 
 # Columns of the steady-state output (steady_batch and _periodic.periodic_batch).
@@ -549,7 +651,7 @@ STATUS_NAMES = ("not_converged", "limit_cycle", "turning", "diverged")
 TURNING_PER_CYCLE = 1e-3
 
 
-@njit(cache=True)
+@njit(**KERNEL)
 def _abs_interval(a, b, c, d):
     """int_0^1 |f| for the cubic f through (-1, a), (0, b), (1, c), (2, d), exact across a sign
     change of f in (0, 1): |P| has a kink where P changes sign, where the trapezoid rule is
@@ -570,7 +672,7 @@ def _abs_interval(a, b, c, d):
     return abs(left) + abs(whole - left)
 
 
-@njit(cache=True)
+@njit(**KERNEL)
 def _mean_abs(values, steps):
     """(1/T) int_0^T |P| dt over one period from P at the steps + 1 nodes (the period's two
     ends coincide on a closed orbit: the nodes beyond them wrap around), by _abs_interval."""
@@ -582,7 +684,7 @@ def _mean_abs(values, steps):
     return total / steps
 
 
-@njit(cache=True)
+@njit(**KERNEL)
 def cycle_metrics(rec, jpow, steps, period, status, cycles, residual, out):
     """STEADY_COLUMNS of one recorded period (rec, jpow over steps + 1 nodes) into out: net
     power by the trapezoid rule over the step nodes (spectrally accurate on a smooth periodic
@@ -637,7 +739,7 @@ def cycle_metrics(rec, jpow, steps, period, status, cycles, residual, out):
     out[15] = torque_peak
 
 
-@njit(cache=True)
+@njit(**KERNEL)
 def _steady_one(amp, phase, offset, omega, t_ramp, p, steps, tol, max_cycles, out):
     """The thesis's rule: from rest, period after period, until the cycle-mean speed changes by
     less than tol (relative) from one cycle to the next, judged after the ramp."""
@@ -673,7 +775,7 @@ def _steady_one(amp, phase, offset, omega, t_ramp, p, steps, tol, max_cycles, ou
     cycle_metrics(rec, jpow, steps, period, status, cycle + 1, change, out)
 
 
-@njit(cache=True, parallel=True)
+@njit(parallel=True, **KERNEL)
 def steady_batch(amp, phase, offset, omega, t_ramp, p, steps, tol, max_cycles):
     """Evaluate B coefficient gaits (rows of amp/phase/offset (B, n-1); omega, t_ramp (B,))
     from rest to steady state, in parallel across gaits. Returns (B, len(STEADY_COLUMNS))."""
@@ -685,7 +787,7 @@ def steady_batch(amp, phase, offset, omega, t_ramp, p, steps, tol, max_cycles):
     return out
 
 
-@njit(cache=True, parallel=True)
+@njit(parallel=True, **KERNEL)
 def trajectory_batch(amp, phase, offset, omega, t_ramp, p, dt, n_steps):
     """Record B gaits from rest for n_steps of dt: (B, n_steps+1, N_REC), (B, n_steps+1, n-1)."""
     B = amp.shape[0]

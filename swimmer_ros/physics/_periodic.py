@@ -28,7 +28,10 @@ from numba import njit, prange
 # or the cached machine code keeps calling the old one.
 from swimmer_ros.gaits.kernel import gait_joints_sincos
 from swimmer_ros.physics._kernel import (
+    GEOM_EXTRA_ROWS,
+    KERNEL,
     N_FRAME,
+    N_GEOM,
     N_REC,
     N_WORK,
     P_L,
@@ -37,10 +40,12 @@ from swimmer_ros.physics._kernel import (
     STATUS_NOT_CONVERGED,
     STEADY_COLUMNS,
     cycle_metrics,
-    head_accelerations,
     joint_frames,
+    link_state,
     loads,
     rk4_step,
+    stage_accelerations,
+    stage_geometry,
 )
 
 NO_MONODROMY = np.empty((3, 0))   # _period_map's M when none is wanted
@@ -53,40 +58,58 @@ MAX_HALVINGS = 3
 # The coarse level closes well inside its gap to the fine level's orbit (~5e-3 on random gaits,
 # a few 1e-4 near an optimizer's optimum): a coarse step costs coarse/steps of a fine one.
 COARSE_TOL = 1e-4
-# Cost of a period with the tangent (three directions, a head_jacobian every stage) in plain
+# Cost of a period with the tangent (three directions, a stage_jacobian every stage) in plain
 # periods, measured by benchmarks/physics_bench.py: how the cycles column counts it.
 TANGENT_COST = 2.7
 RECORD_MARGIN = 30.0   # of orbit_tol; see _broyden
+TABLE_CHUNKS = 16      # periodic_batch's gait chunks, each with one table
 
 
-@njit(cache=True)
-def _gait_table(amp, phase, offset, omega, dt, steps):
-    """Joint frames (2 steps + 1, n, N_FRAME) at every RK4 node and half-step of one period,
-    and joint rates (steps + 1, n - 1) at the nodes, ramp over: the gait's trigonometry is
-    paid once per gait, not once per period."""
+@njit(**KERNEL)
+def _fill_gait_table(amp, phase, offset, omega, p, dt, geometry, rates):
+    """The stage geometry (2 steps + 1, n + GEOM_EXTRA_ROWS, N_GEOM) at every RK4 node and
+    half-step of one period and the joint rates (steps + 1, n - 1) at the nodes, ramp over,
+    into those arrays; returns them, the table _period_map reads. The gait's trigonometry and
+    mass matrices are paid once per gait, not once per period."""
     nj = amp.size
-    frames = np.empty((2 * steps + 1, nj + 1, N_FRAME))
-    rates = np.empty((steps + 1, nj))
     q = np.empty((3, nj))
+    F = np.empty((nj + 1, N_FRAME))
     sp = np.sin(phase)
     cp = np.cos(phase)
-    for k in range(2 * steps + 1):
+    for k in range(geometry.shape[0]):
         gait_joints_sincos(amp, sp, cp, offset, omega, 0.0, 0.5 * k * dt, q)
-        joint_frames(q, frames[k])
+        joint_frames(q, F)
+        stage_geometry(F, p, geometry[k])
         if k % 2 == 0:
             rates[k // 2] = q[1]
-    return frames, rates
+    return geometry, rates
 
 
-@njit(cache=True)
-def _period_map(z, frames, rates, dt, p, W, g, record, rec, jpow, M=NO_MONODROMY):
-    """g = P(z) - z: one period from head-frame velocity z at phase 0. False if it diverged.
+@njit(**KERNEL)
+def _table_arrays(nj, steps):
+    """Empty arrays for the _fill_gait_table of nj joints at ``steps`` steps a period."""
+    return (np.empty((2 * steps + 1, nj + 1 + GEOM_EXTRA_ROWS, N_GEOM)),
+            np.empty((steps + 1, nj)))
+
+
+@njit(**KERNEL)
+def _gait_table(amp, phase, offset, omega, p, dt, steps):
+    """_fill_gait_table into new arrays."""
+    geometry, rates = _table_arrays(amp.size, steps)
+    return _fill_gait_table(amp, phase, offset, omega, p, dt, geometry, rates)
+
+
+@njit(**KERNEL)
+def _period_map(z, table, dt, p, W, g, record, rec, jpow, M=NO_MONODROMY):
+    """g = P(z) - z: one period from head-frame velocity z at phase 0, table = _gait_table's
+    (geometry, rates). False if it diverged.
 
     With ``record`` the joint powers and the STEADY_COLUMNS inputs of every node go to rec
-    (steps + 1, N_REC) and jpow (steps + 1, n - 1), at one extra right-hand side per period.
+    (steps + 1, N_REC) and jpow (steps + 1, n - 1), at one link_state and loads a node.
     With M (3, 3) (not NO_MONODROMY), also the monodromy M = dP/dz, exact for the discrete
     map: the variational equations ride along the same RK4 steps (rk4_step's tangent).
     """
+    geometry, rates = table
     steps = rates.shape[0] - 1
     nj = rates.shape[1]
     state = np.zeros(6)
@@ -100,14 +123,16 @@ def _period_map(z, frames, rates, dt, p, W, g, record, rec, jpow, M=NO_MONODROMY
     for k in range(steps + 1):
         if k == steps and not record:
             break
-        u0[0], u0[1], u0[2] = head_accelerations(state, frames[2 * k], p, W)
+        G = geometry[2 * k]
+        u0[0], u0[1], u0[2] = stage_accelerations(state[2], state[3], state[4], state[5], G, p)
         if record:
+            link_state(state, G, p, W)
             q[1] = rates[k]
             loads(state, q, p, W, u0, torque, rec, k)
             for j in range(nj):
                 jpow[k, j] = -torque[j] * rates[k, j]
         if k < steps:
-            rk4_step(state, dt, u0, frames[2 * k + 1], frames[2 * k + 2], p, W, Y)
+            rk4_step(state, dt, u0, G, geometry[2 * k + 1], geometry[2 * k + 2], p, Y)
     c = math.cos(state[2])
     s = math.sin(state[2])
     p0 = c * state[3] + s * state[4]
@@ -126,14 +151,14 @@ def _period_map(z, frames, rates, dt, p, W, g, record, rec, jpow, M=NO_MONODROMY
     return True
 
 
-@njit(cache=True)
+@njit(**KERNEL)
 def _relative(d, z, link):
     """Size of a change d of the velocity state relative to z, yaw rate scaled by a link length."""
     num = max(abs(d[0]), abs(d[1]), link * abs(d[2]))
     return num / max(abs(z[0]), abs(z[1]), link * abs(z[2]), _VELOCITY_FLOOR)
 
 
-@njit(cache=True)
+@njit(**KERNEL)
 def _solve3(J, g, step):
     """step = -J^-1 g for a 3x3 J (Gaussian elimination with partial pivoting); False if singular."""
     A = J.copy()
@@ -163,8 +188,8 @@ def _solve3(J, g, step):
     return True
 
 
-@njit(cache=True)
-def _broyden(z, J, frames, rates, dt, p, W, tol, max_evals, record, rec, jpow, far=False):
+@njit(**KERNEL)
+def _broyden(z, J, table, dt, p, W, tol, max_evals, record, rec, jpow, far=False):
     """Newton-Broyden iteration on G(z) = P(z) - z from z with Jacobian J (both updated in
     place); if J[0, 0] is NaN, J comes first from the tangent of a period. Stops when the
     cycle-to-cycle change |G(z)| relative to z is <= tol. With ``record`` the period from the
@@ -192,7 +217,7 @@ def _broyden(z, J, frames, rates, dt, p, W, tol, max_evals, record, rec, jpow, f
                 break
             z += g
         tangent = cold and it == PRE_ITERATIONS
-        ok = _period_map(z, frames, rates, dt, p, W, g, recording, rec, jpow,
+        ok = _period_map(z, table, dt, p, W, g, recording, rec, jpow,
                          M if tangent else plain)
         evals += TANGENT_COST if tangent else 1.0
         if not ok:
@@ -202,7 +227,7 @@ def _broyden(z, J, frames, rates, dt, p, W, tol, max_evals, record, rec, jpow, f
         residual = _relative(g, z, link)
     recorded = recording   # whether rec holds the period from z
     if math.isnan(J[0, 0]) and not record:   # closed early: the next level needs J
-        if not _period_map(z, frames, rates, dt, p, W, g, False, rec, jpow, M):
+        if not _period_map(z, table, dt, p, W, g, False, rec, jpow, M):
             return STATUS_DIVERGED, math.inf, evals + TANGENT_COST
         evals += TANGENT_COST
         J[:, :] = M - np.eye(3)
@@ -216,14 +241,14 @@ def _broyden(z, J, frames, rates, dt, p, W, tol, max_evals, record, rec, jpow, f
         if evals >= max_evals or not _solve3(J, g, step):
             if record and not recorded:   # the metrics of the last period, as for any gait
                 evals += 1.0
-                _period_map(z, frames, rates, dt, p, W, g, True, rec, jpow)
+                _period_map(z, table, dt, p, W, g, True, rec, jpow)
             return STATUS_NOT_CONVERGED, residual, evals
         # A step into a state the integrator cannot follow is halved (a few times) before
         # the gait is called divergent.
         for _ in range(MAX_HALVINGS + 1):
             z_new[:] = z + step
             evals += 1.0
-            ok = _period_map(z_new, frames, rates, dt, p, W, g_new, recording, rec, jpow)
+            ok = _period_map(z_new, table, dt, p, W, g_new, recording, rec, jpow)
             if ok:
                 break
             step *= 0.5
@@ -243,43 +268,54 @@ def _broyden(z, J, frames, rates, dt, p, W, tol, max_evals, record, rec, jpow, f
         recorded = recording
     if record and not recorded:
         evals += 1.0
-        _period_map(z, frames, rates, dt, p, W, g, True, rec, jpow)
+        _period_map(z, table, dt, p, W, g, True, rec, jpow)
     return STATUS_LIMIT_CYCLE, residual, evals
 
 
-@njit(cache=True)
-def _solve_cold(amp, phase, offset, omega, p, steps, coarse, tol, max_periods, z, J, W, rec,
+@njit(**KERNEL)
+def _coarsened(table, every):
+    """The _gait_table of every ``every``-th step: the same stage times, a coarser grid."""
+    geometry, rates = table
+    return np.ascontiguousarray(geometry[::every]), np.ascontiguousarray(rates[::every])
+
+
+@njit(**KERNEL)
+def _solve_cold(amp, phase, offset, omega, p, table, coarse, tol, max_periods, z, J, W, rec,
                 jpow):
     """From rest in the head frame: the orbit with ``coarse`` steps per period (to COARSE_TOL,
-    its Jacobian included), then to ``tol`` with ``steps``. Returns (status, residual, cost
-    in periods of ``steps``)."""
+    its Jacobian included), then to ``tol`` with the steps of ``table`` (_gait_table's).
+    Returns (status, residual, cost in periods of those steps)."""
+    steps = table[1].shape[0] - 1
     period = 2.0 * math.pi / omega
     z[:] = 0.0
     J[:, :] = math.nan
     periods = 0.0
     if coarse < steps:
-        frames, rates = _gait_table(amp, phase, offset, omega, period / coarse, coarse)
-        status, _, evals = _broyden(z, J, frames, rates, period / coarse, p, W, COARSE_TOL,
+        if steps % coarse == 0:
+            coarse_table = _coarsened(table, steps // coarse)
+        else:
+            coarse_table = _gait_table(amp, phase, offset, omega, p, period / coarse, coarse)
+        status, _, evals = _broyden(z, J, coarse_table, period / coarse, p, W, COARSE_TOL,
                                     max_periods, False, rec, jpow)
         periods += evals * coarse / steps
         if status != STATUS_LIMIT_CYCLE:   # the fine level starts afresh from rest
             z[:] = 0.0
             J[:, :] = math.nan
-    frames, rates = _gait_table(amp, phase, offset, omega, period / steps, steps)
-    status, residual, evals = _broyden(z, J, frames, rates, period / steps, p, W, tol,
+    status, residual, evals = _broyden(z, J, table, period / steps, p, W, tol,
                                        max(1, max_periods - int(periods)), True, rec, jpow,
                                        coarse < steps)
     return status, residual, periods + evals
 
 
-@njit(cache=True)
+@njit(**KERNEL)
 def _periodic_one(amp, phase, offset, omega, p, steps, coarse, tol, max_periods, start, out,
-                  cycle):
+                  cycle, table_arrays):
     """Limit cycle of one gait, from the warm start ``start`` (z* then dP/dz row by row, as
     ``cycle`` returns them; NaN: none) or cold. A warm start that fails falls back to cold.
 
     Writes the STEADY_COLUMNS metrics of the period on the limit cycle to ``out`` (cycles:
     periods integrated, counted in periods of ``steps``) and z* with dP/dz to ``cycle``.
+    table_arrays: _table_arrays(n - 1, steps), overwritten.
     """
     nj = amp.size
     period = 2.0 * math.pi / omega
@@ -291,17 +327,17 @@ def _periodic_one(amp, phase, offset, omega, p, steps, coarse, tol, max_periods,
     status = STATUS_NOT_CONVERGED
     residual = math.inf
     periods = 0.0
+    table = _fill_gait_table(amp, phase, offset, omega, p, period / steps, *table_arrays)
     if np.all(np.isfinite(start)):
         z[:] = start[:3]
         for r in range(3):
             for c in range(3):
                 J[r, c] = start[3 + 3 * r + c] - (1.0 if r == c else 0.0)
-        frames, rates = _gait_table(amp, phase, offset, omega, period / steps, steps)
-        status, residual, evals = _broyden(z, J, frames, rates, period / steps, p, W, tol,
+        status, residual, evals = _broyden(z, J, table, period / steps, p, W, tol,
                                            max_periods, True, rec, jpow)
         periods += evals
     if status != STATUS_LIMIT_CYCLE:
-        status, residual, evals = _solve_cold(amp, phase, offset, omega, p, steps, coarse, tol,
+        status, residual, evals = _solve_cold(amp, phase, offset, omega, p, table, coarse, tol,
                                               max_periods, z, J, W, rec, jpow)
         periods += evals
     cycle_metrics(rec, jpow, steps, period, status, periods, residual, out)
@@ -312,7 +348,7 @@ def _periodic_one(amp, phase, offset, omega, p, steps, coarse, tol, max_periods,
             cycle[3 + 3 * r + c] = J[r, c] + (1.0 if r == c else 0.0)
 
 
-@njit(cache=True, parallel=True)
+@njit(parallel=True, **KERNEL)
 def periodic_batch(amp, phase, offset, omega, p, steps, coarse, tol, max_periods, start):
     """Limit cycles of B coefficient gaits (rows of amp/phase/offset (B, n-1); omega (B,)),
     in parallel; start (B, N_CYCLE) warm starts (NaN rows: cold). The ramp plays no part.
@@ -320,7 +356,13 @@ def periodic_batch(amp, phase, offset, omega, p, steps, coarse, tol, max_periods
     B = amp.shape[0]
     out = np.empty((B, len(STEADY_COLUMNS)))
     cycles = np.empty((B, N_CYCLE))
-    for b in prange(B):
-        _periodic_one(amp[b], phase[b], offset[b], omega[b], p, steps, coarse, tol, max_periods,
-                      start[b], out[b], cycles[b])
+    # A gait's table (~230 kB at 48 steps) is allocated once per chunk of gaits: allocated
+    # per gait it came fresh from the system (beyond malloc's mmap threshold) and its page
+    # faults cost as much as the table itself. Gaits are dealt to chunks in turn.
+    chunks = min(B, TABLE_CHUNKS)
+    for chunk in prange(chunks):
+        arrays = _table_arrays(amp.shape[1], steps)
+        for b in range(chunk, B, chunks):
+            _periodic_one(amp[b], phase[b], offset[b], omega[b], p, steps, coarse, tol,
+                          max_periods, start[b], out[b], cycles[b], arrays)
     return out, cycles

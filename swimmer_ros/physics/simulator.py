@@ -61,6 +61,7 @@ class Swimmer:
         self.params = params
         self._p = params.as_kernel_array()
         self._W = np.empty((params.n_links, _kernel.N_WORK))
+        self._G = np.empty((params.n_links + _kernel.GEOM_EXTRA_ROWS, _kernel.N_GEOM))
         self._state = np.zeros(6) if head is None else np.array(head, dtype=np.float64)
         if self._state.shape != (6,):
             raise SimulationError(f"Swimmer: head state must have 6 values, got {self._state.shape}")
@@ -84,7 +85,7 @@ class Swimmer:
     def _accelerations(self, q: np.ndarray) -> np.ndarray:
         F = np.empty((self.params.n_links, _kernel.N_FRAME))
         _kernel.joint_frames(q, F)
-        return np.array(_kernel.head_accelerations(self._state, F, self._p, self._W))
+        return np.array(_kernel.head_accelerations(self._state, F, self._p, self._G))
 
     def sample(self, joints: JointMotion) -> SwimmerSample:
         """The swimmer now, with the joints at ``joints(self.t)``."""
@@ -113,7 +114,7 @@ class Swimmer:
     def _integrate(self, dt: float, q: np.ndarray) -> SwimmerSample:
         """RK4 steps of dt over the joint motion q (2m+1, 3, n-1) at the stage times."""
         steps = (q.shape[0] - 1) // 2
-        done = _kernel.rk4_span(self._state, dt, q, self._p, self._W)
+        done = _kernel.rk4_span(self._state, dt, q, self._p)
         if done < steps:
             raise SimulationError(f"Swimmer: state became non-finite at t={self.t + (done + 1) * dt}")
         self.t += steps * dt
@@ -122,6 +123,7 @@ class Swimmer:
     def _sample(self, q: np.ndarray, u: np.ndarray) -> SwimmerSample:
         torque = np.empty(self.params.n_joints)
         rec = np.empty((1, _kernel.N_REC))
+        _kernel.link_state(self._state, self._G, self._p, self._W)   # _accelerations' geometry
         _kernel.loads(self._state, q, self._p, self._W, u, torque, rec, 0)
         W = self._W
         links = np.column_stack([self._state[0] + W[:, _kernel._RX],
