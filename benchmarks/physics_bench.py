@@ -2,8 +2,8 @@
 literal method (the 6n-3 system at every step, adaptive RK45), for both ways to the steady
 state: the periodic-orbit solver (cold, and warm-started from a nearby gait as within an
 optimization run; cold at 64 steps; and, for comparison, the solver before the monodromy
-Jacobian, "today" in the results: benchmarks/baseline_solver.py) and the thesis's 1 % rule
-from rest.
+Jacobian, "today" in the results, and the previous solver, before the stage geometry:
+benchmarks/baseline_solver.py) and the thesis's 1 % rule from rest.
 
     .venv/bin/python benchmarks/physics_bench.py [--gaits 2000] [--out benchmarks/results/physics.json]
     .venv/bin/python benchmarks/physics_bench.py --quick     # 200 gaits, 2 literal: a smoke run
@@ -29,7 +29,12 @@ from pathlib import Path
 
 import numba
 import numpy as np
-from baseline_solver import BASELINE_COMMIT, BASELINE_SETTINGS, baseline  # the script's directory
+from baseline_solver import (  # the script's directory
+    BASELINE_COMMIT,
+    BASELINE_SETTINGS,
+    PREVIOUS_COMMIT,
+    baseline,
+)
 
 from swimmer_ros import __version__
 from swimmer_ros.gaits import SplineA
@@ -142,6 +147,8 @@ def main() -> None:
         limit_cycles(coefs[:2], params, settings)          # compile outside the timings
     with baseline():
         limit_cycles(coefs[:2], params, BASELINE_SETTINGS)
+    with baseline(PREVIOUS_COMMIT):
+        limit_cycles(coefs[:2], params, modes["periodic"])
     load_before = os.getloadavg()
     tangent_cost = _tangent_cost(coefs[:20], params, modes["periodic"].steps_per_cycle)
 
@@ -150,7 +157,12 @@ def main() -> None:
             return limit_cycles(gaits[:k], params, BASELINE_SETTINGS,
                                 None if start is None else start[:k])
 
+    def previous(k: int):
+        with baseline(PREVIOUS_COMMIT):
+            return limit_cycles(coefs[:k], params, modes["periodic"])
+
     rows, cycles = limit_cycles(coefs, params, modes["periodic"])
+    previous_rows = previous(len(coefs))[0]
     rows_64 = limit_cycles(coefs, params, modes["periodic_64"])[0]
     today_rows, today_cycles = today(len(coefs))
     thesis_rows = limit_cycles(coefs, params, modes["thesis"])[0]
@@ -163,6 +175,7 @@ def main() -> None:
                                                          modes["periodic_64"]),
         "today_cold": today,
         "today_warm": lambda k: today(k, moved, today_cycles),
+        "previous_cold": previous,
         "thesis": lambda k: limit_cycles(coefs[:k], params, modes["thesis"]),
     }, len(coefs))
     periods = {"periodic_cold": _periods(rows, modes["periodic"]),
@@ -170,6 +183,7 @@ def main() -> None:
                "periodic_cold_64_steps": _periods(rows_64, modes["periodic_64"]),
                "today_cold": _periods(today_rows, BASELINE_SETTINGS),
                "today_warm": _periods(today_warm_rows, BASELINE_SETTINGS),
+               "previous_cold": _periods(previous_rows, modes["periodic"]),
                "thesis": _periods(thesis_rows, modes["thesis"])}
     moving = today_rows[:, 0] > MOVING
 
@@ -207,7 +221,10 @@ def main() -> None:
                      "today": {"commit": BASELINE_COMMIT,
                                "steps_per_cycle": BASELINE_SETTINGS.steps_per_cycle,
                                "jacobian": "forward differences of the coarse period map",
-                               "coarse_tol": 1e-2, "power_abs": "trapezoid rule"}},
+                               "coarse_tol": 1e-2, "power_abs": "trapezoid rule"},
+                     "previous": {"commit": PREVIOUS_COMMIT, "settings": "today's defaults",
+                                  "right_hand_side": "every link's kinematics and the mass "
+                                                     "matrix rebuilt at every stage"}},
         "tangent_cost": {"assumed": _periodic.TANGENT_COST, "measured": tangent_cost},
         "gaits": len(coefs),
         "ms_per_gait": {k: 1e3 * v for k, v in cost.items()},
@@ -222,6 +239,7 @@ def main() -> None:
                              "gaits_moving": int(moving.sum()),
                              "default": _moved(rows, today_rows, moving),
                              "at_64_steps": _moved(rows_64, today_rows, moving)},
+        "moved_from_previous": _moved(rows, previous_rows, moving),
         "thesis_rule_speed_vs_orbit": {"mean": float(thesis_gap.mean()),
                                        "min": float(thesis_gap.min())},
         "baseline": {"method": "6n-3 system + scipy RK45 rtol 1e-6 atol 1e-9, thesis 1 % rule",
@@ -253,6 +271,8 @@ def main() -> None:
             print(f"moved from today's solver ({label}): " + "; ".join(
                 f"{k} median {v['median']:.1e} p99 {v['p99']:.1e} worst {v['max']:.1e} "
                 f"(> {MOVING} m/s {v['max_moving']:.1e})" for k, v in table.items()))
+    worst = max(v["max"] for v in result["moved_from_previous"].values())
+    print(f"moved from the previous solver (same settings): at most {worst:.1e} relative")
     print(f"a period with the tangent costs {tangent_cost:.2f} plain ones "
           f"(counted as {_periodic.TANGENT_COST})")
     verdict = "met" if result["speedup_vs_literal"]["periodic_cold"] >= TARGETS["speedup"] else "missed"

@@ -349,20 +349,23 @@ def stage_jacobian(th, vx, vy, om, a, G, p, A):
     stage_accelerations at that state (a its result).
 
     H does not depend on velocity, so in the head frame d a / d(U, V, omega) = H^-1 d b /
-    d(U, V, omega), summed link by link: the slopes of the drag strip integrals are the moments
-    int |v| x^k dx (k = 0, 1, 2; exact, split at the zero crossing like the integrals
-    themselves), and the centripetal part of b is a quadratic in omega. The heading's column
-    follows from the isotropy of the fluid: turning the swimmer and its velocity by phi turns
-    its acceleration by phi.
+    d(U, V, omega), summed link by link: each link's loads are linear in the changes of its
+    velocity across and along it and of its rate (the slopes of the drag strip integrals are
+    the moments int |v| x^k dx, k = 0, 1, 2, exact, split at the zero crossing like the
+    integrals themselves), and the centripetal part of b is a quadratic in omega. The
+    heading's column follows from the isotropy of the fluid: turning the swimmer and its
+    velocity by phi turns its acceleration by phi. No allocation.
     """
     n = G.shape[0] - GEOM_EXTRA_ROWS
     link_frame = p[P_APERP] == 1.0
     strip = p[P_LAT] == 1.0
     c, s, U, V = _head_frame(th, vx, vy)
     bm = G[n + 1]
-    db = np.zeros((3, 3))   # d b / d(U, V, omega), head frame
-    for r in range(3):
-        db[r, 2] = bm[3 + r] + 2.0 * om * bm[6 + r]
+    # d b / d(U, V, omega), head frame: row r, column d as b<r><d>
+    b00 = b01 = b10 = b11 = b20 = b21 = 0.0
+    b02 = bm[3] + 2.0 * om * bm[6]
+    b12 = bm[4] + 2.0 * om * bm[7]
+    b22 = bm[5] + 2.0 * om * bm[8]
     for i in range(n):
         g = G[i]
         ex, ey = g[_G_EX], g[_G_EY]
@@ -371,39 +374,60 @@ def stage_jacobian(th, vx, vy, om, a, G, p, A):
         vperp, vpar, wi = _link_velocity(g, U, V, om)
         speed = math.sqrt(vperp * vperp + vpar * vpar)
         j0, j1, j2 = _abs_moments(vperp, wi, h)
+        # d fperp = f_p dperp + f_w dw + f_a dpar; d fpar = q_p dperp + q_a dpar; d td = t_p dperp
+        # + t_w dw, for changes dperp, dpar, dw of the link's velocity across, along, and rate.
+        if strip:
+            f_p, f_w = -2.0 * lat * j0, -2.0 * lat * j1
+        else:
+            f_p, f_w = -4.0 * lat * h * abs(vperp), 0.0
+        f_a = 0.0
+        if link_frame:
+            f_w += ca_ma * vpar
+            f_a = ca_ma * wi
+        q_p = q_a = 0.0
+        if speed > 0.0:
+            q_p = -fric * vpar * vperp / speed
+            q_a = -fric * (speed + vpar * vpar / speed)
+        t_p, t_w = -2.0 * lat * j1, -2.0 * lat * j2
+        rn, re = g[_G_RN], g[_G_RE]
+        # U moves (dperp, dpar, dw) by (nx, ex, 0), V by (ny, ey, 0), omega by (DN, DE, 1).
+        dn, de = g[_G_DN], g[_G_DE]
         for d in range(3):
             if d == 0:
                 dperp, dpar, dw = nx, ex, 0.0
             elif d == 1:
                 dperp, dpar, dw = ny, ey, 0.0
             else:
-                dperp, dpar, dw = g[_G_DN], g[_G_DE], 1.0
-            if strip:
-                dfperp = -lat * 2.0 * (j0 * dperp + j1 * dw)
+                dperp, dpar, dw = dn, de, 1.0
+            dfperp = f_p * dperp + f_w * dw + f_a * dpar
+            dfpar = q_p * dperp + q_a * dpar
+            d0 = dfperp * nx + dfpar * ex
+            d1 = dfperp * ny + dfpar * ey
+            d2 = t_p * dperp + t_w * dw + dfperp * rn + dfpar * re
+            if d == 0:
+                b00 += d0
+                b10 += d1
+                b20 += d2
+            elif d == 1:
+                b01 += d0
+                b11 += d1
+                b21 += d2
             else:
-                dfperp = -lat * 4.0 * h * abs(vperp) * dperp
-            if link_frame:
-                dfperp += ca_ma * (dw * vpar + wi * dpar)
-            dfpar = 0.0
-            if speed > 0.0:
-                dfpar = -fric * (dpar * speed + vpar * (vperp * dperp + vpar * dpar) / speed)
-            db[0, d] += dfperp * nx + dfpar * ex
-            db[1, d] += dfperp * ny + dfpar * ey
-            db[2, d] += -lat * 2.0 * (j1 * dperp + j2 * dw) + dfperp * g[_G_RN] + dfpar * g[_G_RE]
+                b02 += d0
+                b12 += d1
+                b22 += d2
     hi = G[n]
-    ah = np.empty((3, 3))   # d a_head / d(U, V, omega)
     for r in range(3):
-        for d in range(3):
-            ah[r, d] = hi[3 * r] * db[0, d] + hi[3 * r + 1] * db[1, d] + hi[3 * r + 2] * db[2, d]
-    # a = R(th) a_head(R(th)^T v, omega): the velocity columns turn on both sides.
-    for r in range(3):
-        wx = c * ah[r, 0] - s * ah[r, 1]   # d a_head[r] / d vx
-        wy = s * ah[r, 0] + c * ah[r, 1]   # d a_head[r] / d vy
-        ah[r, 0], ah[r, 1] = wx, wy
-    for d in range(3):
-        A[0, 1 + d] = c * ah[0, d] - s * ah[1, d]
-        A[1, 1 + d] = s * ah[0, d] + c * ah[1, d]
-        A[2, 1 + d] = ah[2, d]
+        # d a_head[r] / d(U, V, omega), then by (vx, vy): a = R(th) a_head(R(th)^T v, omega)
+        au = hi[3 * r] * b00 + hi[3 * r + 1] * b10 + hi[3 * r + 2] * b20
+        av = hi[3 * r] * b01 + hi[3 * r + 1] * b11 + hi[3 * r + 2] * b21
+        A[r, 3] = hi[3 * r] * b02 + hi[3 * r + 1] * b12 + hi[3 * r + 2] * b22
+        A[r, 1] = c * au - s * av
+        A[r, 2] = s * au + c * av
+    for d in range(1, 4):
+        x, y = A[0, d], A[1, d]
+        A[0, d] = c * x - s * y
+        A[1, d] = s * x + c * y
     # d/dphi of u(theta + phi, R(phi) v, omega) = R(phi) u at phi = 0.
     for r in range(3):
         A[r, 0] = A[r, 1] * vy - A[r, 2] * vx

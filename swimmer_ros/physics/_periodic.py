@@ -60,7 +60,7 @@ MAX_HALVINGS = 3
 COARSE_TOL = 1e-4
 # Cost of a period with the tangent (three directions, a stage_jacobian every stage) in plain
 # periods, measured by benchmarks/physics_bench.py: how the cycles column counts it.
-TANGENT_COST = 2.7
+TANGENT_COST = 3.3
 RECORD_MARGIN = 30.0   # of orbit_tol; see _broyden
 TABLE_CHUNKS = 16      # periodic_batch's gait chunks, each with one table
 
