@@ -17,9 +17,8 @@ MODES = list(itertools.product(("projected", "link_frame"), ("center", "strip"))
 OPTIMUM = SplineA(nodes=(0.0747, 0.0254, 0.0055, 0.157, 0.4498), wavelength=1.2466, period=1.0)
 
 
-def _accelerations(state, F, p, n):
-    G = np.empty((n + _kernel.GEOM_EXTRA_ROWS, _kernel.N_GEOM))
-    return np.array(_kernel.head_accelerations(state, F, p, G))
+def _accelerations(state, q, p, n):
+    return np.array(_kernel.head_accelerations(state, q, p, _kernel.geometry_array(n)))
 
 
 @pytest.mark.parametrize("accel_perp,lateral", MODES)
@@ -29,10 +28,9 @@ def test_stage_jacobian_is_the_derivative_of_the_head_accelerations(accel_perp, 
     rng = np.random.default_rng(7)
     for _ in range(5):
         state = np.concatenate([rng.normal(size=3), rng.normal(scale=0.5, size=3)])
-        F = np.empty((n, _kernel.N_FRAME))
-        _kernel.joint_frames(rng.normal(scale=0.5, size=(3, n - 1)), F)
-        G = np.empty((n + _kernel.GEOM_EXTRA_ROWS, _kernel.N_GEOM))
-        a = _kernel.head_accelerations(state, F, p, G)
+        q = rng.normal(scale=0.5, size=(3, n - 1))
+        G = _kernel.geometry_array(n)
+        a = _kernel.head_accelerations(state, q, p, G)
         A = np.empty((3, 4))
         _kernel.stage_jacobian(state[2], state[3], state[4], state[5], a, G, p, A)
         fd = np.empty((3, 4))
@@ -41,7 +39,7 @@ def test_stage_jacobian_is_the_derivative_of_the_head_accelerations(accel_perp, 
             up, down = state.copy(), state.copy()
             up[i] += h
             down[i] -= h
-            fd[:, col] = (_accelerations(up, F, p, n) - _accelerations(down, F, p, n)) / (2 * h)
+            fd[:, col] = (_accelerations(up, q, p, n) - _accelerations(down, q, p, n)) / (2 * h)
         np.testing.assert_allclose(A, fd, rtol=1e-6, atol=1e-6 * np.abs(fd).max())
 
 

@@ -151,3 +151,28 @@ def test_the_torque_peak_is_the_largest_joint_torque_swimming_the_cycle():
     row = dict(zip(STEADY_COLUMNS, steady_state([SPLINE], PARAMS)[0]))
     assert row["joint_torque_peak"] == pytest.approx(peak, rel=2e-2)
     assert row["joint_torque_peak"] <= peak * (1 + 1e-3)   # the nodes are a subset of the period
+
+
+def test_a_gaits_result_does_not_depend_on_its_batch():
+    # periodic_batch reuses one gait table per chunk of gaits: nothing of one gait may leak
+    # into the next, whatever the batch's size and order.
+    rng = np.random.default_rng(3)
+    gaits = [SplineA(nodes=rng.uniform(0.02, 0.6, 5), wavelength=rng.uniform(0.6, 2.0),
+                     period=rng.uniform(1.0, 2.0)) for _ in range(40)]
+    rows, cycles = limit_cycles(gaits, PARAMS)
+    order = rng.permutation(len(gaits))
+    shuffled, shuffled_cycles = limit_cycles([gaits[i] for i in order], PARAMS)
+    np.testing.assert_array_equal(shuffled, rows[order])
+    np.testing.assert_array_equal(shuffled_cycles, cycles[order])
+    for i in (0, 17, 39):
+        alone, alone_cycle = limit_cycles([gaits[i]], PARAMS)
+        np.testing.assert_array_equal(alone[0], rows[i])
+        np.testing.assert_array_equal(alone_cycle[0], cycles[i])
+    # warm starts, and a step count the coarse pass does not divide (its own table)
+    settings = SimSettings(steps_per_cycle=64)
+    start = np.where(np.arange(len(gaits))[:, None] % 2 == 0, cycles, np.nan)
+    rows, cycles = limit_cycles(gaits, PARAMS, settings, start)
+    shuffled, shuffled_cycles = limit_cycles([gaits[i] for i in order], PARAMS, settings,
+                                             start[order])
+    np.testing.assert_array_equal(shuffled, rows[order])
+    np.testing.assert_array_equal(shuffled_cycles, cycles[order])

@@ -14,11 +14,9 @@ MODES = list(itertools.product(("projected", "link_frame"), ("center", "strip"),
 
 def _kernel_solution(state, q, params):
     W = np.empty((params.n_links, _kernel.N_WORK))
-    G = np.empty((params.n_links + _kernel.GEOM_EXTRA_ROWS, _kernel.N_GEOM))
+    G = _kernel.geometry_array(params.n_links)
     pa = params.as_kernel_array()
-    F = np.empty((params.n_links, _kernel.N_FRAME))
-    _kernel.joint_frames(q, F)
-    u = np.array(_kernel.head_accelerations(state, F, pa, G))
+    u = np.array(_kernel.head_accelerations(state, q, pa, G))
     _kernel.link_state(state, G, pa, W)
     torque = np.empty(params.n_joints)
     rec = np.empty((1, _kernel.N_REC))

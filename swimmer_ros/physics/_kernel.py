@@ -116,7 +116,7 @@ def _link_fluid(vperp, vpar, w, h, lat, fric, ca_ma, strip, link_frame):
 def joint_frames(q, F):
     """Each link's orientation relative to the head from joint motion q (3, n-1).
 
-    F (n, 5): Phi_i = phi_0 + ... + phi_{i-1}, its cos and sin, and its first two
+    F (n, N_FRAME): Phi_i = phi_0 + ... + phi_{i-1}, its cos and sin, and its first two
     rates. Computed once per joint motion, so the four RK4 stages pay for the
     joints' trigonometry only twice per step (the heading costs one sin/cos).
     """
@@ -142,13 +142,14 @@ GEOM_EXTRA_ROWS = 2
 
 
 @njit(**KERNEL)
-def _det3(a, b, c, d, e, f, g, h, i):
-    return a * (e * i - f * h) - b * (d * i - f * g) + c * (d * h - e * g)
+def geometry_array(n):
+    """An empty stage geometry for n links (stage_geometry's G)."""
+    return np.empty((n + GEOM_EXTRA_ROWS, N_GEOM))
 
 
 @njit(**KERNEL)
 def stage_geometry(F, p, G):
-    """G (n + GEOM_EXTRA_ROWS, N_GEOM): everything the head accelerations need that the joint
+    """G (geometry_array(n)): everything the head accelerations need that the joint
     frames F (n, N_FRAME) fix, computed once per stage time and read by every period (and
     every RK4 stage) that passes it.
 
@@ -224,18 +225,29 @@ def stage_geometry(F, p, G):
         bm[6] += m * rx - ca_ma * nb * nx
         bm[7] += m * ry - ca_ma * nb * ny
         bm[8] -= ca_ma * nb * rn
-    # H's rows are (h00, h01, h02), (h01, h11, h12), (h20, h21, h22); its inverse by cofactors.
-    det = _det3(h00, h01, h02, h01, h11, h12, h20, h21, h22)
+    # H's rows are (h00, h01, h02), (h01, h11, h12), (h20, h21, h22); its inverse by cofactors,
+    # the determinant from the first column's.
+    c00 = h11 * h22 - h12 * h21
+    c10 = h12 * h20 - h01 * h22
+    c20 = h01 * h21 - h11 * h20
+    det = h00 * c00 + h01 * c10 + h02 * c20
     hi = G[n]
-    hi[0] = (h11 * h22 - h12 * h21) / det
+    hi[0] = c00 / det
     hi[1] = (h02 * h21 - h01 * h22) / det
     hi[2] = (h01 * h12 - h02 * h11) / det
-    hi[3] = (h12 * h20 - h01 * h22) / det
+    hi[3] = c10 / det
     hi[4] = (h00 * h22 - h02 * h20) / det
     hi[5] = (h02 * h01 - h00 * h12) / det
-    hi[6] = (h01 * h21 - h11 * h20) / det
+    hi[6] = c20 / det
     hi[7] = (h01 * h20 - h00 * h21) / det
     hi[8] = (h00 * h11 - h01 * h01) / det
+
+
+@njit(**KERNEL)
+def stage_of(q, F, p, G):
+    """The stage geometry G of joint motion q (3, n-1), through its joint frames F (scratch)."""
+    joint_frames(q, F)
+    stage_geometry(F, p, G)
 
 
 @njit(**KERNEL)
@@ -283,11 +295,11 @@ def stage_accelerations(th, vx, vy, om, G, p):
 
 
 @njit(**KERNEL)
-def head_accelerations(state, F, p, G):
+def head_accelerations(state, q, p, G):
     """Head accelerations (ax, ay, theta_dd) for head state (x, y, theta, vx, vy, omega) and
-    joint frames F, once: G (n + GEOM_EXTRA_ROWS, N_GEOM) receives the stage geometry (for
+    joint motion q (3, n-1), once: G (geometry_array) receives the stage geometry (for
     link_state, or for more states at the same instant)."""
-    stage_geometry(F, p, G)
+    stage_of(q, np.empty((q.shape[1] + 1, N_FRAME)), p, G)
     return stage_accelerations(state[2], state[3], state[4], state[5], G, p)
 
 
@@ -600,19 +612,14 @@ def rk4_span(state, dt, Q, p):
     Returns the number of steps done: m, or fewer if the state became non-finite."""
     n = Q.shape[2] + 1
     F = np.empty((n, N_FRAME))
-    G0 = np.empty((n + GEOM_EXTRA_ROWS, N_GEOM))
-    Gh = np.empty((n + GEOM_EXTRA_ROWS, N_GEOM))
-    G1 = np.empty((n + GEOM_EXTRA_ROWS, N_GEOM))
+    G0, Gh, G1 = geometry_array(n), geometry_array(n), geometry_array(n)
     u0 = np.empty(3)
-    joint_frames(Q[0], F)
-    stage_geometry(F, p, G0)
+    stage_of(Q[0], F, p, G0)
     m = (Q.shape[0] - 1) // 2
     for k in range(m):
         u0[0], u0[1], u0[2] = stage_accelerations(state[2], state[3], state[4], state[5], G0, p)
-        joint_frames(Q[2 * k + 1], F)
-        stage_geometry(F, p, Gh)
-        joint_frames(Q[2 * k + 2], F)
-        stage_geometry(F, p, G1)
+        stage_of(Q[2 * k + 1], F, p, Gh)
+        stage_of(Q[2 * k + 2], F, p, G1)
         rk4_step(state, dt, u0, G0, Gh, G1, p)
         for c in range(6):
             if not math.isfinite(state[c]):
@@ -632,15 +639,12 @@ def simulate_span(state, t0, dt, n_steps, amp, phase, offset, omega, t_ramp, p, 
     W = np.empty((nj + 1, N_WORK))
     q = np.empty((3, nj))
     F = np.empty((nj + 1, N_FRAME))
-    G0 = np.empty((nj + 1 + GEOM_EXTRA_ROWS, N_GEOM))
-    Gh = np.empty((nj + 1 + GEOM_EXTRA_ROWS, N_GEOM))
-    G1 = np.empty((nj + 1 + GEOM_EXTRA_ROWS, N_GEOM))
+    G0, Gh, G1 = geometry_array(nj + 1), geometry_array(nj + 1), geometry_array(nj + 1)
     torque = np.empty(nj)
     sp = np.sin(phase)
     cp = np.cos(phase)
     _gait_joints(amp, sp, cp, offset, omega, t_ramp, t0, q)
-    joint_frames(q, F)
-    stage_geometry(F, p, G0)
+    stage_of(q, F, p, G0)
     u = np.empty(3)
     for k in range(n_steps + 1):
         t = t0 + k * dt
@@ -653,11 +657,9 @@ def simulate_span(state, t0, dt, n_steps, amp, phase, offset, omega, t_ramp, p, 
         if k == n_steps:
             break
         _gait_joints(amp, sp, cp, offset, omega, t_ramp, t + 0.5 * dt, q)
-        joint_frames(q, F)
-        stage_geometry(F, p, Gh)
+        stage_of(q, F, p, Gh)
         _gait_joints(amp, sp, cp, offset, omega, t_ramp, t + dt, q)
-        joint_frames(q, F)
-        stage_geometry(F, p, G1)
+        stage_of(q, F, p, G1)
         rk4_step(state, dt, u, G0, Gh, G1, p)
         G0, G1 = G1, G0
 

@@ -24,8 +24,8 @@ import numpy as np
 from numba import njit, prange
 
 # numba's cache is keyed on this file alone: after an edit to a compiled function this module
-# calls (in _kernel.py or gaits/kernel.py), edit this file too (or delete its __pycache__/*.nb*),
-# or the cached machine code keeps calling the old one.
+# calls (in _kernel.py or gaits/kernel.py), or to _kernel.KERNEL's flags, edit this file too
+# (or delete its __pycache__/*.nb*), or the cached machine code keeps calling the old one.
 from swimmer_ros.gaits.kernel import gait_joints_sincos
 from swimmer_ros.physics._kernel import (
     GEOM_EXTRA_ROWS,
@@ -40,12 +40,11 @@ from swimmer_ros.physics._kernel import (
     STATUS_NOT_CONVERGED,
     STEADY_COLUMNS,
     cycle_metrics,
-    joint_frames,
     link_state,
     loads,
     rk4_step,
     stage_accelerations,
-    stage_geometry,
+    stage_of,
 )
 
 NO_MONODROMY = np.empty((3, 0))   # _period_map's M when none is wanted
@@ -62,7 +61,9 @@ COARSE_TOL = 1e-4
 # periods, measured by benchmarks/physics_bench.py: how the cycles column counts it.
 TANGENT_COST = 3.3
 RECORD_MARGIN = 30.0   # of orbit_tol; see _broyden
-TABLE_CHUNKS = 16      # periodic_batch's gait chunks, each with one table
+# periodic_batch's gait chunks, each with one table: enough to share among many threads (the
+# thread count inside a cached kernel is not known when it compiles); per chunk an allocation.
+TABLE_CHUNKS = 32
 
 
 @njit(**KERNEL)
@@ -78,8 +79,7 @@ def _fill_gait_table(amp, phase, offset, omega, p, dt, geometry, rates):
     cp = np.cos(phase)
     for k in range(geometry.shape[0]):
         gait_joints_sincos(amp, sp, cp, offset, omega, 0.0, 0.5 * k * dt, q)
-        joint_frames(q, F)
-        stage_geometry(F, p, geometry[k])
+        stage_of(q, F, p, geometry[k])
         if k % 2 == 0:
             rates[k // 2] = q[1]
     return geometry, rates

@@ -34,10 +34,8 @@ def full_system(state: np.ndarray, q: np.ndarray, params: SwimmerParams) -> dict
     p = params.as_kernel_array()
     n = params.n_links
     W = np.empty((n, _kernel.N_WORK))
-    F = np.empty((n, _kernel.N_FRAME))
-    G = np.empty((n + _kernel.GEOM_EXTRA_ROWS, _kernel.N_GEOM))
-    _kernel.joint_frames(q, F)
-    _kernel.stage_geometry(F, p, G)
+    G = _kernel.geometry_array(n)
+    _kernel.stage_of(q, np.empty((n, _kernel.N_FRAME)), p, G)
     _kernel.link_state(state, G, p, W)  # kinematics and velocity-dependent loads
     e = W[:, [_kernel._EX, _kernel._EY]]
     nrm = np.column_stack([-e[:, 1], e[:, 0]])

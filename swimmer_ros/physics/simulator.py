@@ -61,7 +61,7 @@ class Swimmer:
         self.params = params
         self._p = params.as_kernel_array()
         self._W = np.empty((params.n_links, _kernel.N_WORK))
-        self._G = np.empty((params.n_links + _kernel.GEOM_EXTRA_ROWS, _kernel.N_GEOM))
+        self._G = _kernel.geometry_array(params.n_links)
         self._state = np.zeros(6) if head is None else np.array(head, dtype=np.float64)
         if self._state.shape != (6,):
             raise SimulationError(f"Swimmer: head state must have 6 values, got {self._state.shape}")
@@ -83,9 +83,7 @@ class Swimmer:
         return q
 
     def _accelerations(self, q: np.ndarray) -> np.ndarray:
-        F = np.empty((self.params.n_links, _kernel.N_FRAME))
-        _kernel.joint_frames(q, F)
-        return np.array(_kernel.head_accelerations(self._state, F, self._p, self._G))
+        return np.array(_kernel.head_accelerations(self._state, q, self._p, self._G))
 
     def sample(self, joints: JointMotion) -> SwimmerSample:
         """The swimmer now, with the joints at ``joints(self.t)``."""
