@@ -8,6 +8,7 @@ import yaml
 
 from swimmer_ros.cli import exit_codes
 from swimmer_ros.cli.main import main
+from swimmer_ros.cli.study_cmd import _phases
 from swimmer_ros.gait_optimization.objectives import FAILED_FITNESS, EfficiencyObjective
 from swimmer_ros.gait_optimization.runs import RunSpec, result_problem
 from swimmer_ros.gaits.families import SplineA, gait_from_dict
@@ -97,7 +98,8 @@ def test_study_skips_finished_runs_and_builds_a_table(tmp_path, capsys):
             "--budget", "efficiency=6x2", "--budget", "acceleration=6x2x2",
             "--budget", "parameterizations=4x1", "--budget", "algorithms=4x1x1"]
     assert main(args) == exit_codes.NO_RESULT   # budgets this small reach no desired speed
-    first = capsys.readouterr().out
+    first, err = capsys.readouterr()
+    assert "no finished acceleration run" not in err   # study all runs acceleration first
     assert "already finished" not in first and first.count(": fitness ") == 10 + 2 + 12 + 6
     assert "no result: no gait reached the desired speed" in first
     assert main(args) == 0
@@ -177,3 +179,42 @@ def test_an_empty_convergence_plot_says_why():
     assert any("every fitness is penalized" in t and "no gait reached" in t for t in texts)
     feasible = {**history, "best_so_far": [0.5, 0.9]}
     assert not convergence_figure(feasible, "t", "unused").axes[0].texts
+
+
+def test_an_efficiency_study_without_the_known_start_says_so(tmp_path, capsys):
+    args = ["study", "efficiency", "--out", str(tmp_path), "--no-progress", "--work", "absolute",
+            "--budget", "efficiency=2x1"]
+    main(args)
+    err = capsys.readouterr().err
+    assert "no finished acceleration run under" in err and "--start random" in err
+    main([*args, "--start", "random", "--out", str(tmp_path / "random")])
+    assert "no finished acceleration run" not in capsys.readouterr().err
+
+
+def test_on_a_cluster_acceleration_runs_before_the_efficiency_runs_it_starts():
+    order = [("acceleration", ("absolute",)), ("efficiency", ("absolute",)),
+             ("algorithms", ("absolute",))]
+    assert _phases(order, "known") == [order[:1], order[1:]]
+    assert _phases(order, "random") == [order]
+    assert _phases(order[1:], "known") == [order[1:]]
+    assert _phases([order[0], order[2]], "known") == [[order[0], order[2]]]
+
+
+def test_study_all_on_a_cluster_starts_the_efficiency_runs_as_one_process_does(tmp_path, capsys):
+    # Every run used to be sent at once, so the efficiency runs started before any acceleration
+    # run had finished, without its gait: another study than in one process.
+    distributed = pytest.importorskip("distributed")
+    args = ["study", "all", "--no-progress", "--work", "absolute", "--budget", "efficiency=4x1",
+            "--budget", "acceleration=4x1x1", "--budget", "parameterizations=2x1",
+            "--budget", "algorithms=2x1x1"]
+    main([*args, "--out", str(tmp_path / "here")])
+    with distributed.LocalCluster(n_workers=1, threads_per_worker=1, processes=False,
+                                  protocol="tcp", host="127.0.0.1", dashboard_address=None) as lc:
+        main([*args, "--out", str(tmp_path / "cluster"), "--scheduler", lc.scheduler_address])
+    capsys.readouterr()
+    for run in ("absolute_v0.50", "absolute_v1.00"):
+        here, there = (json.loads((tmp_path / where / "efficiency" / run / "history.json")
+                                  .read_text()) for where in ("here", "cluster"))
+        assert here["spec"]["start"], run          # the acceleration gait was put in
+        assert there["spec"]["start"] == here["spec"]["start"]
+        assert there["best_fitness"] == here["best_fitness"]

@@ -27,6 +27,7 @@ from swimmer_ros.gait_optimization.studies import (
     STARTS,
     STUDIES,
     Budget,
+    best_acceleration_run,
     run_study,
     starting,
     study_runs,
@@ -121,6 +122,14 @@ def run(args: argparse.Namespace) -> int:
         order = [(s, (w,) if w else works) for s, w in ALL_ORDER if w is None or w in works]
     else:
         order = [(args.study, works)]
+    studies = [study for study, _ in order]
+    if (args.start == "known" and "efficiency" in studies and "acceleration" not in studies
+            and best_acceleration_run(out) is None):
+        print(f"swimmer study: no finished acceleration run under {out / 'acceleration'}: "
+              "efficiency runs not yet begun start from random populations only, and at "
+              "1.0 m/s they end on a poor local optimum (docs/optimization.md); run `swimmer "
+              f"study acceleration --out {out}` first, or pass --start random to start that "
+              "way on purpose", file=sys.stderr)
     command = command_line()
     problems: list[str] = []
     with sigterm_as_interrupt():
@@ -159,22 +168,23 @@ def _here(args: argparse.Namespace, order: list, budgets: dict[str, Budget], out
                 close()
 
 
+def _phases(order: list, start: str) -> list[list]:
+    """The studies of ``order`` in the phases a cluster runs them: the efficiency runs' known
+    start is the best finished acceleration run (``known_start``), so with both, acceleration
+    goes first and alone, as it does in one process (ALL_ORDER), rather than beside runs that
+    would start without its gait."""
+    first = [item for item in order if item[0] == "acceleration"]
+    rest = [item for item in order if item[0] != "acceleration"]
+    if start != "known" or not first or not any(item[0] == "efficiency" for item in rest):
+        return [order]
+    return [first, rest]
+
+
 def _on_cluster(args: argparse.Namespace, order: list, budgets: dict[str, Budget], out: Path,
                 command: str, problems: list[str]) -> None:
-    """Every unfinished run of every study at once, as whole runs on the cluster."""
-    jobs = []
-    reporters = {}
-    for study, study_works in order:
-        reporters[study] = _reporter(study, problems)
-        for name, spec, directory, finished in study_runs(study, out, budgets[study],
-                                                          seed=args.seed, works=study_works,
-                                                          steady=args.steady,
-                                                          robot=args.robot):
-            if finished:
-                reporters[study](name, None)
-            else:
-                jobs.append((f"{study}/{name}", starting(spec, directory, out, args.start),
-                             directory))
+    """Every unfinished run of every study of a phase (``_phases``) at once, as whole runs on
+    the cluster."""
+    reporters = {study: _reporter(study, problems) for study, _ in order}
 
     def report(label: str, doc: dict) -> None:
         study, name = label.split("/", 1)
@@ -182,7 +192,19 @@ def _on_cluster(args: argparse.Namespace, order: list, budgets: dict[str, Budget
 
     client = cluster.connect(args.scheduler, args.connect_timeout)
     try:
-        with cluster.quiet():
-            run_on_cluster(jobs, client, command=command, timeout=args.timeout, report=report)
+        for phase in _phases(order, args.start):
+            jobs = []
+            for study, study_works in phase:
+                for name, spec, directory, finished in study_runs(
+                        study, out, budgets[study], seed=args.seed, works=study_works,
+                        steady=args.steady, robot=args.robot):
+                    if finished:
+                        reporters[study](name, None)
+                    else:
+                        jobs.append((f"{study}/{name}", starting(spec, directory, out, args.start),
+                                     directory))
+            with cluster.quiet():
+                run_on_cluster(jobs, client, command=command, timeout=args.timeout,
+                               report=report)
     finally:
         cluster.close(client)

@@ -150,6 +150,12 @@ def _best_doc(directories) -> dict | None:
     return max(docs, key=lambda d: d["best_fitness"]) if docs else None
 
 
+def best_acceleration_run(out: str | Path) -> dict | None:
+    """history.json of the best finished acceleration run under ``out``, None if there is none:
+    what the efficiency runs' known start (``known_start``) is made from."""
+    return _best_doc((Path(out) / "acceleration").glob("run*"))
+
+
 def known_start(spec: RunSpec, out: str | Path) -> tuple[tuple[float, ...], ...]:
     """Known feasible gaits for a spline-A efficiency run, from finished runs under ``out``:
     the best acceleration run's gait at its T = 1 s (it swims about 1 m/s, so it is feasible
@@ -159,7 +165,7 @@ def known_start(spec: RunSpec, out: str | Path) -> tuple[tuple[float, ...], ...]
     made a run's start depend on the order the runs execute (one process vs a cluster)."""
     if spec.objective != "efficiency" or spec.parameterization != "spline-a":
         return ()
-    accel = _best_doc((Path(out) / "acceleration").glob("run*"))
+    accel = best_acceleration_run(out)
     if accel is None:
         return ()
     g = accel["gait"]
