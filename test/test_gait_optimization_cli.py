@@ -8,9 +8,9 @@ import yaml
 
 from swimmer_ros.cli import exit_codes
 from swimmer_ros.cli.main import main
-from swimmer_ros.cli.study_cmd import _phases
 from swimmer_ros.gait_optimization.objectives import FAILED_FITNESS, EfficiencyObjective
 from swimmer_ros.gait_optimization.runs import RunSpec, result_problem
+from swimmer_ros.gait_optimization.studies import cluster_phases
 from swimmer_ros.gaits.families import SplineA, gait_from_dict
 from swimmer_ros.gaits.table import GaitTable
 from swimmer_ros.robot.description import default_robot
@@ -194,10 +194,10 @@ def test_an_efficiency_study_without_the_known_start_says_so(tmp_path, capsys):
 def test_on_a_cluster_acceleration_runs_before_the_efficiency_runs_it_starts():
     order = [("acceleration", ("absolute",)), ("efficiency", ("absolute",)),
              ("algorithms", ("absolute",))]
-    assert _phases(order, "known") == [order[:1], order[1:]]
-    assert _phases(order, "random") == [order]
-    assert _phases(order[1:], "known") == [order[1:]]
-    assert _phases([order[0], order[2]], "known") == [[order[0], order[2]]]
+    assert cluster_phases(order, "known") == [order[:1], order[1:]]
+    assert cluster_phases(order, "random") == [order]
+    assert cluster_phases(order[1:], "known") == [order[1:]]
+    assert cluster_phases([order[0], order[2]], "known") == [[order[0], order[2]]]
 
 
 def test_study_all_on_a_cluster_starts_the_efficiency_runs_as_one_process_does(tmp_path, capsys):

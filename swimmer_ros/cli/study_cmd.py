@@ -28,6 +28,7 @@ from swimmer_ros.gait_optimization.studies import (
     STUDIES,
     Budget,
     best_acceleration_run,
+    cluster_phases,
     run_study,
     starting,
     study_runs,
@@ -168,21 +169,9 @@ def _here(args: argparse.Namespace, order: list, budgets: dict[str, Budget], out
                 close()
 
 
-def _phases(order: list, start: str) -> list[list]:
-    """The studies of ``order`` in the phases a cluster runs them: the efficiency runs' known
-    start is the best finished acceleration run (``known_start``), so with both, acceleration
-    goes first and alone, as it does in one process (ALL_ORDER), rather than beside runs that
-    would start without its gait."""
-    first = [item for item in order if item[0] == "acceleration"]
-    rest = [item for item in order if item[0] != "acceleration"]
-    if start != "known" or not first or not any(item[0] == "efficiency" for item in rest):
-        return [order]
-    return [first, rest]
-
-
 def _on_cluster(args: argparse.Namespace, order: list, budgets: dict[str, Budget], out: Path,
                 command: str, problems: list[str]) -> None:
-    """Every unfinished run of every study of a phase (``_phases``) at once, as whole runs on
+    """Every unfinished run of every study of a phase (``cluster_phases``) at once, as whole runs on
     the cluster."""
     reporters = {study: _reporter(study, problems) for study, _ in order}
 
@@ -192,7 +181,7 @@ def _on_cluster(args: argparse.Namespace, order: list, budgets: dict[str, Budget
 
     client = cluster.connect(args.scheduler, args.connect_timeout)
     try:
-        for phase in _phases(order, args.start):
+        for phase in cluster_phases(order, args.start):
             jobs = []
             for study, study_works in phase:
                 for name, spec, directory, finished in study_runs(

@@ -174,6 +174,18 @@ def known_start(spec: RunSpec, out: str | Path) -> tuple[tuple[float, ...], ...]
     return (tuple(float(v) for v in point),)
 
 
+def cluster_phases(order: list, start: str) -> list[list]:
+    """The (study, works) items of ``order`` in the phases a cluster runs them, each phase's
+    runs all at once: the efficiency runs' known start is the best finished acceleration run
+    (``known_start``), so with both, acceleration goes first and alone, as it does in one
+    process (ALL_ORDER), rather than beside runs that would start without its gait."""
+    first = [item for item in order if item[0] == "acceleration"]
+    rest = [item for item in order if item[0] != "acceleration"]
+    if start != "known" or not first or not any(item[0] == "efficiency" for item in rest):
+        return [order]
+    return [first, rest]
+
+
 def starting(spec: RunSpec, directory: Path, out: str | Path, start: str) -> RunSpec:
     """``spec`` with its start points: those its spec.json records if the run has begun,
     else ``known_start`` for "known" and none for "random"."""

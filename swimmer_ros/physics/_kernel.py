@@ -88,16 +88,6 @@ def link_arrays(p, n):
 
 
 @njit(**KERNEL)
-def _link_constants(p, n, i):
-    """Link i's half length and fluid coefficients: lateral drag per unit length over v^2,
-    axial friction over v^2 (eq. 2.21), added mass times C_A."""
-    length = p[N_SCALARS + LINK_L * n + i]   # indexed, not link_arrays: no views per link
-    diameter = p[N_SCALARS + LINK_D * n + i]
-    return (0.5 * length, 0.5 * p[P_CD] * p[P_RHO] * diameter,
-            0.5 * p[P_RHO] * diameter * length * p[P_CF], p[P_CA] * p[N_SCALARS + LINK_MA * n + i])
-
-
-@njit(**KERNEL)
 def _link_fluid(vperp, vpar, w, h, lat, fric, ca_ma, strip, link_frame):
     """Velocity-dependent fluid loads on one link from its center's velocity across and along
     it and its rate w: (lateral force, axial force, moment), Jordan's model (eqs. 2.18-2.22)."""
@@ -161,13 +151,16 @@ def stage_geometry(F, p, G):
     loads alone.
     """
     n = F.shape[0]
-    length, mass, inertia, added, _ = link_arrays(p, n)
+    length, mass, inertia, added, diameter = link_arrays(p, n)
     h00 = h01 = h11 = h02 = h12 = h20 = h21 = h22 = 0.0
     bm = G[n + 1]
     bm[:] = 0.0
     for i in range(n):
         g = G[i]
-        h, lat, fric, ca_ma = _link_constants(p, n, i)
+        h = 0.5 * length[i]
+        lat = 0.5 * p[P_CD] * p[P_RHO] * diameter[i]              # lateral drag / v^2 per length
+        fric = 0.5 * p[P_RHO] * diameter[i] * length[i] * p[P_CF]  # axial friction / v^2, eq. 2.21
+        ca_ma = p[P_CA] * added[i]
         ex, ey, rate, al = F[i, 1], F[i, 2], F[i, 3], F[i, 4]
         if i == 0:
             rx = ry = dx = dy = sx = sy = b0x = b0y = b1x = b1y = 0.0

@@ -55,11 +55,11 @@ class SimSettings:
     targets, docs/physics.md; trajectories from rest use TRAJECTORY_STEPS); steady:
     "periodic" (the limit cycle, closed to orbit_tol) or "thesis" (the 1 % rule, tol); tol:
     relative change of the cycle-mean speed that counts as steady under the thesis rule
-    (0.01); orbit_tol: relative
-    change of the head-frame velocity over one period at which the periodic orbit counts as
-    closed (1e-6: the metrics are then within ~1e-5 of the exactly closed orbit's, below the
-    integration error; docs/physics.md); coarse_steps: steps per period of the periodic
-    solver's rough first pass (cold starts only; steps_per_cycle or more turns it off);
+    (0.01); orbit_tol: relative change of the head-frame velocity over one period at which
+    the periodic orbit counts as closed (1e-6: the metrics are then within ~1e-5 of the
+    exactly closed orbit's, below the integration error; docs/physics.md); coarse_steps:
+    steps per period of the periodic solver's rough first pass (cold starts only;
+    steps_per_cycle or more turns it off);
     max_cycles: give up after this many periods (the result then has converged = False).
     """
 
